@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(drumdem VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the physics runs are long and the benchmarks must mean something.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DRUMDEM_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+option(DRUMDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DRUMDEM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Every library of the project, and only those, get the strict warning set.
+add_library(drumdem_warnings INTERFACE)
+target_compile_options(drumdem_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(DRUMDEM_NATIVE)
+  target_compile_options(drumdem_warnings INTERFACE -march=native)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(GSL 2.7 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_subdirectory(src)
+add_subdirectory(integrators)
+add_subdirectory(verification)
+add_subdirectory(src/cli)
+
+if(DRUMDEM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(DRUMDEM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# Google Benchmark programs (per-step cost); filled by the performance work.

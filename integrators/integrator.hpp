@@ -1,0 +1,44 @@
+#pragma once
+// One interface for every time integrator (DESIGN.md "Integrators"). One virtual call per step,
+// never per contact; an integrator sees the System's flat state and two calls, evaluate() and
+// commit(), and knows nothing of contacts.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "src/system.hpp"
+
+namespace drumdem {
+
+struct StepReport {
+  double t_s = 0;              // time reached
+  std::uint64_t internal_steps = 0;  // accepted steps taken to get there (1 for fixed-step)
+};
+
+struct IntegratorInfo {
+  std::string name;
+  int nominal_order = 0;       // the textbook order; the measured one is in docs/integrators.md
+  bool adaptive = false;
+  std::string description;
+};
+
+struct IntegratorStats {
+  std::uint64_t steps = 0, rejected_steps = 0, force_evaluations = 0;
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  // Advance the System by dt_s and commit every accepted step. A fixed-step integrator takes one
+  // step of dt_s; an adaptive one reaches t + dt_s with as many internal steps as it needs.
+  virtual StepReport advance(System& system, double dt_s) = 0;
+  virtual IntegratorInfo info() const = 0;
+  virtual IntegratorStats stats() const = 0;
+};
+
+// The registry: names accepted by --integrator and by scene files.
+std::unique_ptr<Integrator> make_integrator(const std::string& name);
+std::vector<IntegratorInfo> available_integrators();
+
+}  // namespace drumdem

@@ -1,0 +1,32 @@
+#pragma once
+#include "integrators/integrator.hpp"
+
+namespace drumdem {
+
+// Velocity Verlet for translation and spin (Swope et al. 1982), with the velocity-dependent
+// forces (damping, tangential spring) handled as documented in docs/model.md §Integration:
+//   x_{n+1}   = x_n + dt v_n + dt^2/2 a_n
+//   v*        = v_n + dt a_n                          (predicted velocity for the dashpot)
+//   zeta*     = zeta_n + dt s_n                       (predicted spring for the trial force)
+//   a_{n+1}, s_{n+1} = kernel(x_{n+1}, v*, zeta*, t_{n+1})
+//   v_{n+1}   = v_n + dt/2 (a_n + a_{n+1})
+//   zeta_{n+1} = zeta_n + dt/2 (s_n + s_{n+1})        (trapezoid), then commit (Coulomb projection)
+// One force evaluation per step; the rates are cached between steps and recomputed when the
+// System's epoch changes (new pair list).
+class VelocityVerlet final : public Integrator {
+ public:
+  StepReport advance(System& system, double dt_s) override;
+  IntegratorInfo info() const override;
+  IntegratorStats stats() const override { return stats_; }
+
+ private:
+  void prime(System& system);
+  Rates rates_[2];
+  int current_ = 0;
+  bool primed_ = false;
+  std::uint64_t epoch_ = 0;
+  const System* primed_for_ = nullptr;
+  IntegratorStats stats_;
+};
+
+}  // namespace drumdem

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs what drumdem needs from Debian 12 packages (only what is missing), then configures and
+# builds it in ./build. Idempotent: a second run installs nothing and rebuilds incrementally.
+# Sourced by run_main.sh and run_tests.sh; may be run alone.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libsundials-dev libboost-dev libgsl-dev
+  libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "drumdem setup: installing ${missing[*]}" >&2
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+if [ ! -f "$here/build/CMakeCache.txt" ]; then
+  cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=Release >&2
+fi
+cmake --build "$here/build" -j "$jobs" >&2

@@ -1,0 +1,9 @@
+# The model: contact law, state, force kernel, system.
+add_library(drumdem_core
+  model.cpp
+  pair_table.cpp
+  force_kernel.cpp
+  system.cpp
+)
+target_include_directories(drumdem_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(drumdem_core PUBLIC Eigen3::Eigen PRIVATE drumdem_warnings)

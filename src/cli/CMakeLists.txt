@@ -1,0 +1,4 @@
+# The drumdem executable.
+add_executable(drumdem main.cpp collide_command.cpp atomic_file.cpp)
+target_link_libraries(drumdem PRIVATE drumdem_verification drumdem_integrators drumdem_core
+                      CLI11::CLI11 drumdem_warnings)

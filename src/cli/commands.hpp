@@ -1,0 +1,8 @@
+#pragma once
+// Each subcommand registers itself on the CLI11 app and runs from its callback.
+#include <CLI/CLI.hpp>
+
+namespace drumdem::cli {
+void add_collide(CLI::App& app);
+void add_integrators(CLI::App& app);
+}  // namespace drumdem::cli

@@ -1,0 +1,30 @@
+// drumdem: the command line. Exit status: 0 success, 2 bad input (nothing written),
+// 3 numerical breakdown during a run, 1 anything else.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "src/cli/commands.hpp"
+#include "src/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"drumdem: DEM of binary disc mixtures in a rotating drum, and its verification"};
+  app.require_subcommand(1);
+  drumdem::cli::add_collide(app);
+  drumdem::cli::add_integrators(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const drumdem::InputError& e) {
+    std::cerr << "drumdem: error: " << e.what() << "\n";
+    return 2;
+  } catch (const drumdem::InstabilityError& e) {
+    std::cerr << "drumdem: unstable run: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "drumdem: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,40 @@
+#pragma once
+// The candidate pairs of a scene and the per-pair history that is not integrated (DESIGN.md
+// "Contact history is state": zeta lives in the State, k_t and the contact flag live here).
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace drumdem {
+
+// Pair p couples disc i[p] with partner j[p]; j >= number of discs means wall (j - discs).
+struct PairList {
+  std::vector<std::uint32_t> i, j;
+  std::size_t size() const { return i.size(); }
+  void add(std::uint32_t a, std::uint32_t b) { i.push_back(a); j.push_back(b); }
+  void clear() { i.clear(); j.clear(); }
+};
+
+struct ContactHistory {
+  std::vector<double> k_t;             // tangential stiffness fixed at onset [N/m]; 0 while apart
+  std::vector<double> impact_speed_m_s;  // normal speed at onset (floored), for reports
+  std::vector<std::uint8_t> touching;  // 1 while the pair is a committed contact
+  void resize(std::size_t pairs) {
+    k_t.assign(pairs, 0.0);
+    impact_speed_m_s.assign(pairs, 0.0);
+    touching.assign(pairs, 0);
+  }
+  std::size_t size() const { return k_t.size(); }
+};
+
+// Energy that leaves or enters through dissipation and moving walls, accumulated at commits.
+struct EnergyLedger {
+  double damping_J = 0;    // dissipated in the normal dashpot (and the lost spring energy of a force-criterion release)
+  double friction_J = 0;   // dissipated by Cundall–Strack truncation of tangential springs
+  double wall_work_J = 0;  // work done on the discs by moving walls
+  // power at the last commit, for the trapezoid rule
+  double damping_power_W = 0, wall_power_W = 0, last_t_s = 0;
+  bool started = false;
+};
+
+}  // namespace drumdem

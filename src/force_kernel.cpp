@@ -1,0 +1,287 @@
+#include "src/force_kernel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "src/contact_law.hpp"
+#include "src/error.hpp"
+
+namespace drumdem {
+namespace {
+
+// Where two bodies touch and how they move there (PHYSICS.md §1 sign conventions):
+// n points from the partner to disc i, the tangent is t = z x n = (-n_y, n_x),
+// vn = d(xi)/dt (> 0 approaching), vs = slip of the contact points along t.
+struct Geometry {
+  double xi, nx, ny, vn, vs;
+  double wall_speed;  // R * Omega of a moving drum wall at the contact (0 otherwise)
+};
+
+// Each geometry function returns whether the pair touches (xi > 0). With EarlyOut (the hot loop)
+// it stops as soon as the pair is known to be apart; without, it fills g for a gap too (xi < 0).
+
+// Disc–disc. Lever arm of each disc = its undeformed radius (the reference cases' convention).
+template <bool EarlyOut>
+inline bool disc_geometry(ConstStateView s, const DiscProperties& d, std::uint32_t i, std::uint32_t j,
+                          Geometry& g) {
+  const double dx = s.x()[i] - s.x()[j], dy = s.y()[i] - s.y()[j];
+  const double rs = d.radius_m[i] + d.radius_m[j];
+  const double d2 = dx * dx + dy * dy;
+  if (EarlyOut && !(d2 < rs * rs)) return false;
+  const double dist = std::sqrt(d2);
+  const double inv = dist > 0 ? 1.0 / dist : 0.0;
+  g.nx = dist > 0 ? dx * inv : 1.0;  // coincident centres: any normal will do
+  g.ny = dy * inv;
+  g.xi = rs - dist;
+  const double dvx = s.vx()[i] - s.vx()[j], dvy = s.vy()[i] - s.vy()[j];
+  g.vn = -(dvx * g.nx + dvy * g.ny);
+  g.vs = -dvx * g.ny + dvy * g.nx - (d.radius_m[i] * s.spin()[i] + d.radius_m[j] * s.spin()[j]);
+  g.wall_speed = 0;
+  return g.xi > 0;
+}
+
+template <bool EarlyOut>
+inline bool flat_wall_geometry(ConstStateView s, const DiscProperties& d, std::uint32_t i,
+                               const FlatWall& w, Geometry& g) {
+  const double r = d.radius_m[i];
+  g.xi = r - ((s.x()[i] - w.x_m) * w.nx + (s.y()[i] - w.y_m) * w.ny);
+  if (EarlyOut && !(g.xi > 0)) return false;
+  g.nx = w.nx;
+  g.ny = w.ny;
+  g.vn = -(s.vx()[i] * g.nx + s.vy()[i] * g.ny);
+  g.vs = -s.vx()[i] * g.ny + s.vy()[i] * g.nx - r * s.spin()[i];
+  g.wall_speed = 0;
+  return g.xi > 0;
+}
+
+// Concave drum wall: the wall point at the contact moves with velocity -R Omega t.
+template <bool EarlyOut>
+inline bool drum_geometry(ConstStateView s, const DiscProperties& d, std::uint32_t i,
+                          const DrumWall& w, double t_s, Geometry& g) {
+  const double r = d.radius_m[i];
+  const double rx = s.x()[i] - w.cx_m, ry = s.y()[i] - w.cy_m;
+  const double rho2 = rx * rx + ry * ry;
+  const double inner = w.radius_m - r;
+  if (EarlyOut && !(rho2 > inner * inner)) return false;
+  const double rho = std::sqrt(rho2);
+  g.nx = rho > 0 ? -rx / rho : 0.0;
+  g.ny = rho > 0 ? -ry / rho : 1.0;
+  g.xi = r + rho - w.radius_m;
+  g.vn = -(s.vx()[i] * g.nx + s.vy()[i] * g.ny);
+  g.wall_speed = w.radius_m * w.omega_at(t_s);
+  g.vs = -s.vx()[i] * g.ny + s.vy()[i] * g.nx - r * s.spin()[i] + g.wall_speed;
+  return g.xi > 0;
+}
+
+template <bool EarlyOut = true>
+inline bool geometry(ConstStateView s, const DiscProperties& d, const KernelSetup& k, std::uint32_t i,
+                     std::uint32_t j, double t_s, Geometry& g) {
+  const std::size_t n = d.size();
+  if (j < n) return disc_geometry<EarlyOut>(s, d, i, j, g);
+  const std::size_t w = j - n;
+  if (w < k.flat_walls.size()) return flat_wall_geometry<EarlyOut>(s, d, i, k.flat_walls[w], g);
+  return drum_geometry<EarlyOut>(s, d, i, k.drums[w - k.flat_walls.size()], t_s, g);
+}
+
+}  // namespace
+
+ForceKernel::ForceKernel(KernelSetup setup, const std::vector<std::uint32_t>& species_of_disc)
+    : setup_(std::move(setup)) {
+  for (std::size_t m = 0; m < setup_.materials.size(); ++m)
+    validate(setup_.materials[m], "materials[" + std::to_string(m) + "].");
+  for (std::size_t s = 0; s < setup_.species.size(); ++s)
+    validate(setup_.species[s], setup_.materials.size(), "species[" + std::to_string(s) + "].");
+  validate(setup_.contact, "contact.");
+  if (!(setup_.thickness_m > 0)) reject("thickness_m", setup_.thickness_m, "must be > 0 [m]");
+  table_ = PairTable(setup_.materials, setup_.species, setup_.thickness_m, setup_.contact,
+                     setup_.flat_walls, setup_.drums);
+  const std::size_t n = species_of_disc.size();
+  discs_.species = species_of_disc;
+  for (auto* v : {&discs_.radius_m, &discs_.mass_kg, &discs_.inertia_kg_m2, &discs_.inv_mass,
+                  &discs_.inv_inertia})
+    v->resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (species_of_disc[i] >= setup_.species.size())
+      reject("disc[" + std::to_string(i) + "].species", species_of_disc[i], "must name a defined species");
+    const Species& sp = setup_.species[species_of_disc[i]];
+    discs_.radius_m[i] = sp.radius_m;
+    discs_.mass_kg[i] = disc_mass(sp, setup_.thickness_m);
+    discs_.inertia_kg_m2[i] = disc_inertia(sp, setup_.thickness_m);
+    discs_.inv_mass[i] = 1.0 / discs_.mass_kg[i];
+    discs_.inv_inertia[i] = 1.0 / discs_.inertia_kg_m2[i];
+  }
+  friction_ = setup_.contact.friction_mu > 0;
+  for (const Material& m : setup_.materials) damping_ = damping_ || m.dissipation_a_s > 0;
+}
+
+const PairLaw& ForceKernel::law(const PairList& pairs, std::size_t p) const {
+  const std::uint32_t i = pairs.i[p], j = pairs.j[p];
+  const std::size_t n = discs_.size();
+  return j < n ? table_.disc(discs_.species[i], discs_.species[j])
+               : table_.wall(discs_.species[i], j - n);
+}
+
+void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const ContactHistory& h,
+                           double t_s, RatesView out) const {
+  const bool clamp = setup_.contact.end == EndCriterion::force;
+  // Compile-time specialisation on what the scene needs (DESIGN.md "Capabilities").
+  const int caps = (friction_ ? 4 : 0) | (damping_ ? 2 : 0) | (clamp ? 1 : 0);
+  switch (caps) {
+    case 0: return evaluate_pairs<false, false, false>(s, pairs, h, t_s, out);
+    case 1: return evaluate_pairs<false, false, true>(s, pairs, h, t_s, out);
+    case 2: return evaluate_pairs<false, true, false>(s, pairs, h, t_s, out);
+    case 3: return evaluate_pairs<false, true, true>(s, pairs, h, t_s, out);
+    case 4: return evaluate_pairs<true, false, false>(s, pairs, h, t_s, out);
+    case 5: return evaluate_pairs<true, false, true>(s, pairs, h, t_s, out);
+    case 6: return evaluate_pairs<true, true, false>(s, pairs, h, t_s, out);
+    default: return evaluate_pairs<true, true, true>(s, pairs, h, t_s, out);
+  }
+}
+
+template <bool Friction, bool Damping, bool Clamp>
+void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h,
+                                 double t_s, RatesView out) const {
+  const std::size_t n = discs_.size();
+  auto ax = out.ax(), ay = out.ay(), alpha = out.alpha(), slip = out.slip();
+  for (std::size_t i = 0; i < n; ++i) {
+    ax[i] = setup_.gravity_x_m_s2;
+    ay[i] = setup_.gravity_y_m_s2;
+    alpha[i] = 0.0;
+  }
+  const auto zeta = s.zeta();
+  const double v_floor = setup_.contact.impact_speed_floor_m_s;
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const std::uint32_t i = pairs.i[p], j = pairs.j[p];
+    Geometry g;
+    if (!geometry(s, discs_, setup_, i, j, t_s, g)) {
+      slip[p] = 0.0;
+      continue;
+    }
+    const PairLaw& L = law(pairs, p);
+    double fn = contact::normal_force(L.k_n, Damping ? L.eta_n : 0.0, g.xi, g.vn);
+    if constexpr (Clamp) fn = std::max(fn, 0.0);  // force criterion: no attraction (Schwager & Pöschel 2008)
+    double ft = 0.0;
+    if constexpr (Friction) {
+      // A contact not yet committed gets the k_t its onset will fix (PHYSICS.md §5).
+      const double k_t = h.touching[p] ? h.k_t[p]
+                                       : contact::tangential_stiffness(L.kt_factor, std::max(g.vn, v_floor));
+      ft = contact::tangential_force(k_t, zeta[p], L.mu, fn);
+      slip[p] = g.vs;
+    } else {
+      slip[p] = 0.0;
+    }
+    const double fx = fn * g.nx - ft * g.ny, fy = fn * g.ny + ft * g.nx;
+    ax[i] += fx * discs_.inv_mass[i];
+    ay[i] += fy * discs_.inv_mass[i];
+    alpha[i] -= discs_.radius_m[i] * ft * discs_.inv_inertia[i];
+    if (j < n) {
+      ax[j] -= fx * discs_.inv_mass[j];
+      ay[j] -= fy * discs_.inv_mass[j];
+      alpha[j] -= discs_.radius_m[j] * ft * discs_.inv_inertia[j];
+    }
+  }
+}
+
+CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, ContactHistory& h,
+                                 double t_s, EnergyLedger& ledger) const {
+  const std::size_t n = discs_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(s.x()[i] + s.y()[i] + s.vx()[i] + s.vy()[i] + s.spin()[i])) {
+      std::ostringstream os;
+      os << "t = " << t_s << " s: disc " << i << " has a non-finite position or velocity";
+      throw InstabilityError(os.str());
+    }
+  }
+  const bool clamp = setup_.contact.end == EndCriterion::force;
+  const double v_floor = setup_.contact.impact_speed_floor_m_s;
+  CommitReport report;
+  double damping_power = 0, wall_power = 0;
+  auto zeta = s.zeta();
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const std::uint32_t i = pairs.i[p], j = pairs.j[p];
+    Geometry g;
+    if (!geometry(s, discs_, setup_, i, j, t_s, g)) {  // apart: the history is cleared
+      h.touching[p] = 0;
+      h.k_t[p] = 0;
+      zeta[p] = 0;
+      continue;
+    }
+    const PairLaw& L = law(pairs, p);
+    const double r_min = j < n ? std::min(discs_.radius_m[i], discs_.radius_m[j]) : discs_.radius_m[i];
+    const double fraction = g.xi / r_min;
+    report.max_overlap_fraction = std::max(report.max_overlap_fraction, fraction);
+    if (fraction > setup_.contact.max_overlap_fraction) {
+      std::ostringstream os;
+      os << "t = " << t_s << " s: pair " << p << " (disc " << i << ", "
+         << (j < n ? "disc " + std::to_string(j) : "wall " + std::to_string(j - n)) << ") overlaps by "
+         << fraction << " of the smaller radius, beyond max_overlap_fraction = "
+         << setup_.contact.max_overlap_fraction << ": the time step is too large for this contact";
+      throw InstabilityError(os.str());
+    }
+    if (!h.touching[p]) {  // onset: fix k_t from the impact normal speed (PHYSICS.md §5)
+      h.touching[p] = 1;
+      h.impact_speed_m_s[p] = std::max(g.vn, v_floor);
+      h.k_t[p] = friction_ ? contact::tangential_stiffness(L.kt_factor, h.impact_speed_m_s[p]) : 0.0;
+    }
+    ++report.contacts;
+    double fn = contact::normal_force(L.k_n, L.eta_n, g.xi, g.vn);
+    if (clamp) fn = std::max(fn, 0.0);
+    // dissipated power = (F_n - k_n xi^1.5) V_n: the dashpot, or the released spring when clamped
+    damping_power += (fn - L.k_n * g.xi * std::sqrt(g.xi)) * g.vn;
+    if (friction_) {
+      const double z = contact::truncate_spring(h.k_t[p], zeta[p], L.mu, fn);
+      ledger.friction_J += 0.5 * h.k_t[p] * (zeta[p] * zeta[p] - z * z);
+      zeta[p] = z;
+      wall_power += h.k_t[p] * z * g.wall_speed;  // -F_t R Omega with F_t = -k_t zeta
+    } else {
+      zeta[p] = 0;
+    }
+  }
+  if (ledger.started) {
+    const double dt = t_s - ledger.last_t_s;
+    ledger.damping_J += 0.5 * dt * (ledger.damping_power_W + damping_power);
+    ledger.wall_work_J += 0.5 * dt * (ledger.wall_power_W + wall_power);
+  }
+  ledger.damping_power_W = damping_power;
+  ledger.wall_power_W = wall_power;
+  ledger.last_t_s = t_s;
+  ledger.started = true;
+  return report;
+}
+
+PairKinematics ForceKernel::kinematics(ConstStateView s, const PairList& pairs, std::size_t p,
+                                      double t_s) const {
+  PairKinematics k;
+  Geometry g;
+  if (geometry<false>(s, discs_, setup_, pairs.i[p], pairs.j[p], t_s, g)) {
+    const PairLaw& L = law(pairs, p);
+    k.force_n = contact::normal_force(L.k_n, L.eta_n, g.xi, g.vn);
+    if (setup_.contact.end == EndCriterion::force) k.force_n = std::max(k.force_n, 0.0);
+  }
+  k.xi_m = g.xi;
+  k.xi_dot_m_s = g.vn;
+  k.slip_m_s = g.vs;
+  k.nx = g.nx;
+  k.ny = g.ny;
+  return k;
+}
+
+MechanicalEnergy ForceKernel::energy(ConstStateView s, const PairList& pairs,
+                                     const ContactHistory& h) const {
+  MechanicalEnergy e;
+  for (std::size_t i = 0; i < discs_.size(); ++i) {
+    const double vx = s.vx()[i], vy = s.vy()[i], w = s.spin()[i];
+    e.kinetic_J += 0.5 * discs_.mass_kg[i] * (vx * vx + vy * vy) + 0.5 * discs_.inertia_kg_m2[i] * w * w;
+    e.gravitational_J -= discs_.mass_kg[i] * (setup_.gravity_x_m_s2 * s.x()[i] + setup_.gravity_y_m_s2 * s.y()[i]);
+  }
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    Geometry g;
+    if (!geometry(s, discs_, setup_, pairs.i[p], pairs.j[p], 0.0, g)) continue;
+    e.normal_elastic_J += contact::normal_elastic_energy(law(pairs, p).k_n, g.xi);
+    if (h.touching[p]) e.tangential_elastic_J += 0.5 * h.k_t[p] * s.zeta()[p] * s.zeta()[p];
+  }
+  return e;
+}
+
+}  // namespace drumdem

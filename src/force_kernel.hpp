@@ -1,0 +1,83 @@
+#pragma once
+// The one force kernel: the only place that knows the physics (DESIGN.md "The one force kernel").
+// evaluate() is a pure function of (configuration, velocities, history, time) -> (accelerations,
+// angular accelerations, slip rates d(zeta)/dt). commit() runs after each accepted step: it opens
+// and closes contacts, fixes k_t at onset, applies the Coulomb projection to zeta and books the
+// dissipated energy. No integrator knows what a contact is.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "src/contacts.hpp"
+#include "src/model.hpp"
+#include "src/pair_table.hpp"
+#include "src/state.hpp"
+
+namespace drumdem {
+
+struct KernelSetup {
+  std::vector<Material> materials;
+  std::vector<Species> species;
+  double thickness_m = 1.0e-3;
+  ContactSettings contact;
+  std::vector<FlatWall> flat_walls;
+  std::vector<DrumWall> drums;
+  double gravity_x_m_s2 = 0, gravity_y_m_s2 = 0;
+};
+
+// Static per-disc properties (not integrated), structure of arrays.
+struct DiscProperties {
+  std::vector<double> radius_m, mass_kg, inertia_kg_m2, inv_mass, inv_inertia;
+  std::vector<std::uint32_t> species;
+  std::size_t size() const { return radius_m.size(); }
+};
+
+struct MechanicalEnergy {
+  double kinetic_J = 0, normal_elastic_J = 0, tangential_elastic_J = 0, gravitational_J = 0;
+  double total() const { return kinetic_J + normal_elastic_J + tangential_elastic_J + gravitational_J; }
+};
+
+// Signed contact kinematics of one pair, computed whether or not it touches (for verification and
+// observers, never the hot loop): xi < 0 is a gap; force_n is the law's F_n (0 when apart).
+struct PairKinematics {
+  double xi_m = 0, xi_dot_m_s = 0, slip_m_s = 0, force_n = 0, nx = 0, ny = 0;
+};
+
+struct CommitReport {
+  std::size_t contacts = 0;          // touching pairs after the commit
+  double max_overlap_fraction = 0;   // largest xi / min(r_i, r_j)
+};
+
+class ForceKernel {
+ public:
+  ForceKernel(KernelSetup setup, const std::vector<std::uint32_t>& species_of_disc);
+
+  void evaluate(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s,
+                RatesView out) const;
+  // After an accepted step at time t_s. Mutates zeta (projection) and the history.
+  // Throws InstabilityError on a non-finite state or an overlap beyond the allowed fraction.
+  CommitReport commit(MutableStateView s, const PairList& pairs, ContactHistory& h, double t_s,
+                      EnergyLedger& ledger) const;
+  MechanicalEnergy energy(ConstStateView s, const PairList& pairs, const ContactHistory& h) const;
+
+  PairKinematics kinematics(ConstStateView s, const PairList& pairs, std::size_t p, double t_s) const;
+
+  const DiscProperties& discs() const { return discs_; }
+  const KernelSetup& setup() const { return setup_; }
+  const PairTable& table() const { return table_; }
+  // Law of pair p, for verification and reports.
+  const PairLaw& law(const PairList& pairs, std::size_t p) const;
+
+ private:
+  template <bool Friction, bool Damping, bool Clamp>
+  void evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s,
+                      RatesView out) const;
+
+  KernelSetup setup_;
+  DiscProperties discs_;
+  PairTable table_;
+  bool friction_ = false, damping_ = false;
+};
+
+}  // namespace drumdem

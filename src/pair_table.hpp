@@ -1,0 +1,44 @@
+#pragma once
+// Per-species-pair constants of the contact law, computed once per scene (DESIGN.md: "per-pair
+// constants are precomputed per species pair, not per contact"). Walls are extra columns.
+#include <cstddef>
+#include <vector>
+
+#include "src/model.hpp"
+
+namespace drumdem {
+
+struct PairLaw {
+  double k_n = 0;        // Hertz stiffness [N/m^1.5]
+  double eta_n = 0;      // damping [N s/m^1.5], 1.5 A k_n
+  double m_eff_kg = 0;   // reduced mass (wall: m_i)
+  double kt_factor = 0;  // k_t = kt_factor * v_n0^(2/5)  [N/m per (m/s)^0.4]
+  double mu = 0;         // Coulomb friction coefficient
+  double r_eff_m = 0;
+};
+
+
+class PairTable {
+ public:
+  PairTable() = default;
+  // Disc–disc laws for every species pair, and a column per wall (shape, radius, material).
+  PairTable(const std::vector<Material>& materials, const std::vector<Species>& species,
+            double thickness_m, const ContactSettings& contact,
+            const std::vector<FlatWall>& flat_walls, const std::vector<DrumWall>& drums);
+  const PairLaw& disc(std::size_t si, std::size_t sj) const { return laws_[si * columns_ + sj]; }
+  const PairLaw& wall(std::size_t si, std::size_t w) const { return laws_[si * columns_ + species_ + w]; }
+  std::size_t species() const { return species_; }
+
+ private:
+  std::size_t species_ = 0, columns_ = 0;
+  std::vector<PairLaw> laws_;
+};
+
+// m = rho pi r^2 delta, I = m r^2 / 2: a quasi-2D disc of thickness delta (PHYSICS.md §1).
+double disc_mass(const Species&, double thickness_m);
+double disc_inertia(const Species&, double thickness_m);
+
+// A in the pair: the mean of the two materials' A (one material: that A). Documented in docs/model.md.
+double pair_dissipation(const Material& a, const Material& b);
+
+}  // namespace drumdem

@@ -1,0 +1,54 @@
+#pragma once
+// What an integrator advances: the state, the pair list and its history, the kernel and the time.
+// Integrators see arrays and two calls, evaluate() and commit(); they never see a contact.
+#include <cstdint>
+#include <vector>
+
+#include "src/contacts.hpp"
+#include "src/force_kernel.hpp"
+#include "src/state.hpp"
+
+namespace drumdem {
+
+class System {
+ public:
+  System(ForceKernel kernel, const std::vector<Disc>& discs, PairList pairs, double t0_s = 0.0);
+
+  // Rates at an arbitrary (trial) state: pure, no mutation of history.
+  void evaluate(ConstStateView s, double t_s, RatesView out) const {
+    ++evaluations_;
+    kernel_.evaluate(s, pairs_, history_, t_s, out);
+  }
+  // After an accepted step that left the state at time t_s.
+  CommitReport commit(double t_s);
+
+  // A new candidate-pair list (neighbour rebuild). zeta and history follow pair identity.
+  void replace_pairs(PairList pairs);
+  // Incremented whenever the layout or the history changes outside an integrator, so that an
+  // integrator caching rates or a state length knows to start again.
+  std::uint64_t epoch() const { return epoch_; }
+
+  State& state() { return state_; }
+  const State& state() const { return state_; }
+  const PairList& pairs() const { return pairs_; }
+  const ContactHistory& history() const { return history_; }
+  const ForceKernel& kernel() const { return kernel_; }
+  const EnergyLedger& ledger() const { return ledger_; }
+  double time() const { return t_s_; }
+  std::uint64_t steps() const { return steps_; }
+  std::uint64_t evaluations() const { return evaluations_; }
+  const CommitReport& last_commit() const { return last_commit_; }
+
+ private:
+  ForceKernel kernel_;
+  State state_;
+  PairList pairs_;
+  ContactHistory history_;
+  EnergyLedger ledger_;
+  CommitReport last_commit_;
+  double t_s_ = 0;
+  std::uint64_t steps_ = 0, epoch_ = 0;
+  mutable std::uint64_t evaluations_ = 0;
+};
+
+}  // namespace drumdem

@@ -1,0 +1,14 @@
+# One GoogleTest executable per test_*.cpp file; each TEST becomes its own ctest entry.
+include(GoogleTest)
+file(GLOB DRUMDEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src IN LISTS DRUMDEM_TEST_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE drumdem_verification drumdem_integrators drumdem_core
+                        GTest::gtest_main drumdem_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    DRUMDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    DRUMDEM_EXE="$<TARGET_FILE:drumdem>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()

@@ -1,0 +1,97 @@
+// The public reference cases as real two-body simulations with velocity Verlet at t_c/200.
+// Tolerances are the foundation issue's: head-on t_c and xi_max 5e-4 relative, e_n 3e-4 absolute;
+// oblique e_t and v_s_final/v_s0 1e-2 absolute; elastic energy residual 1e-6 of the initial
+// kinetic energy; linear momentum 1e-12 relative in disc–disc cases.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "src/error.hpp"
+#include "tests/test_helpers.hpp"
+#include "verification/collision_report.hpp"
+#include "verification/collision_run.hpp"
+
+namespace drumdem::verification {
+namespace {
+
+class PublicCase : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PublicCase, VerletMatchesTheReference) {
+  const CollisionCase& c = testing::public_case(GetParam());
+  const CollisionOutcome o = run_collision(c, CollisionOptions{});
+  const auto& m = o.measured;
+  const auto& r = o.reference;
+  EXPECT_LT(relative_error(m.at("t_c"), r.at("t_c")), 5e-4);
+  EXPECT_LT(relative_error(m.at("xi_max"), r.at("xi_max")), 5e-4);
+  EXPECT_LT(std::abs(m.at("e_n") - r.at("e_n")), 3e-4);
+  if (c.end == EndCriterion::force) {
+    EXPECT_GT(m.at("xi_end"), 0);  // delayed recovery leaves the surfaces deformed
+    EXPECT_LT(relative_error(m.at("xi_end"), r.at("xi_end")), 1e-3);
+  } else {
+    EXPECT_EQ(m.at("xi_end"), 0);
+  }
+  if (o.tangential) {
+    EXPECT_LT(std::abs(m.at("e_t") - r.at("e_t")), 1e-2);
+    EXPECT_LT(std::abs(m.at("v_s_final") - r.at("v_s_final")) / std::abs(r.at("v_s0")), 1e-2);
+  }
+  if (c.partner == Partner::disc) {
+    ASSERT_TRUE(o.linear_momentum_error.has_value());
+    EXPECT_LT(*o.linear_momentum_error, 1e-12);
+  }
+  if (c.dissipation_a_s == 0 && c.mu == 0) {
+    EXPECT_LT(std::abs(o.energy.residual_relative), 1e-6);
+  }
+  // Every dissipated joule is booked: the budget closes to the integrator's accuracy.
+  EXPECT_LT(std::abs(o.energy.residual_relative), 1e-3);
+  // Not quantised to dt: the interpolated contact time differs from a whole number of steps.
+  EXPECT_GT(std::abs(m.at("t_c") / o.dt_s - std::round(m.at("t_c") / o.dt_s)), 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Foundation, PublicCase,
+                         ::testing::Values("P1", "P2", "P3", "P4", "P5", "P6", "P7", "P8"));
+
+TEST(Collisions, ElasticHeadOnMatchesClosedForms) {
+  const CollisionCase& c = testing::public_case("P5");
+  const CollisionOutcome o = run_collision(c, CollisionOptions{});
+  EXPECT_LT(relative_error(o.reference.at("t_c"), o.reference.at("t_hertz_elastic")), 1e-12);
+  EXPECT_LT(relative_error(o.reference.at("xi_max"), o.reference.at("xi_max_hertz")), 1e-12);
+  EXPECT_LT(std::abs(o.energy.residual_relative), 1e-6);
+}
+
+TEST(Collisions, RestitutionInputSolvesForA) {
+  // The P1 pair given by e = 0.9 at 1 m/s instead of A: the run then rebounds with e ≈ 0.9.
+  CollisionCase c = testing::public_case("P1");
+  c.dissipation_a_s = dissipation_for_restitution(c, 0.9, 1.0);
+  EXPECT_GT(c.dissipation_a_s, 2e-6);  // more dissipative than P1 (e = 0.916)
+  const CollisionOutcome o = run_collision(c, CollisionOptions{});
+  EXPECT_NEAR(o.reference.at("e_n"), 0.9, 1e-9);
+  EXPECT_NEAR(o.measured.at("e_n"), 0.9, 3e-4);
+}
+
+TEST(Collisions, BadStepIsRejected) {
+  CollisionOptions opt;
+  opt.dt_s = 0.0;
+  EXPECT_THROW(run_collision(testing::public_case("P1"), opt), InputError);
+  opt.dt_s = -1e-7;
+  EXPECT_THROW(run_collision(testing::public_case("P1"), opt), InputError);
+}
+
+TEST(Collisions, HugeStepIsDetectedAsInstability) {
+  // A 10 m/s impact of soft discs (xi_max ~ 25 % of r) with dt ~ t_c: the first step already
+  // drives the discs deep into each other.
+  CollisionCase c = testing::public_case("P1");
+  c.impact_speed_m_s = 10.0;
+  CollisionOptions opt;
+  opt.steps_per_tc = 1.5;
+  try {
+    run_collision(c, opt);
+    FAIL() << "no instability reported";
+  } catch (const InstabilityError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("t_c"), std::string::npos) << what;   // names the step against t_c
+    EXPECT_NE(what.find("disc 0"), std::string::npos) << what;  // and the pair
+  }
+}
+
+}  // namespace
+}  // namespace drumdem::verification

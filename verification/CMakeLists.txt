@@ -1,0 +1,12 @@
+# Analytic and reference checks: independent of the integrators they judge.
+add_library(drumdem_verification
+  reference_solver.cpp
+  collision_case.cpp
+  collision_run.cpp
+  collision_report.cpp
+  convergence.cpp
+)
+target_include_directories(drumdem_verification PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(drumdem_verification
+  PUBLIC drumdem_integrators drumdem_core nlohmann_json::nlohmann_json
+  PRIVATE GSL::gsl drumdem_warnings)

@@ -1,0 +1,38 @@
+#pragma once
+// One binary-collision case in the schema of tests/data/public_cases.json (SI units).
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "src/model.hpp"
+
+namespace drumdem::verification {
+
+enum class Partner { disc, flat_wall, concave_wall };
+const char* to_string(Partner);
+
+struct CollisionCase {
+  std::string id, description;
+  Partner partner = Partner::disc;
+  double youngs_i_pa = 0, poisson_i = 0, youngs_j_pa = 0, poisson_j = 0;
+  double density_i_kg_m3 = 0, density_j_kg_m3 = 0;
+  double radius_i_m = 0, radius_j_m = 0;
+  double thickness_m = 0;
+  double dissipation_a_s = 0;        // given as "A", or solved from "restitution" at "restitution_speed"
+  std::optional<double> restitution_target, restitution_speed_m_s;  // when A was solved for
+  double impact_speed_m_s = 0;
+  double impact_angle_deg = 0;       // from the normal
+  double omega0_rad_s = 0;           // initial spin of disc i, counter-clockwise positive
+  double mu = 0;
+  double c_tn = 3.21;
+  double drum_radius_m = 0.1;
+  EndCriterion end = EndCriterion::overlap;
+  std::map<std::string, double> published;  // the case's "outputs", when the file has them
+};
+
+// Reads and validates every case; throws InputError naming the case, key and value.
+std::vector<CollisionCase> load_cases(const std::string& path);
+std::vector<CollisionCase> parse_cases(const std::string& json_text, const std::string& origin);
+
+}  // namespace drumdem::verification

@@ -1,0 +1,87 @@
+#include "verification/collision_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace drumdem::verification {
+
+double relative_error(double measured, double reference) {
+  return reference == 0 ? std::abs(measured) : std::abs(measured - reference) / std::abs(reference);
+}
+
+namespace {
+const char* const kOrder[] = {"t_c", "xi_max", "t_xi_max", "e_n", "xi_end", "v_t_final",
+                              "omega_final", "v_s0", "v_s_final", "e_t"};
+const char* unit(const std::string& k) {
+  if (k == "t_c" || k == "t_xi_max") return "s";
+  if (k == "xi_max" || k == "xi_end") return "m";
+  if (k == "omega_final") return "rad/s";
+  if (k == "v_t_final" || k == "v_s0" || k == "v_s_final") return "m/s";
+  return "-";
+}
+std::string line(const char* fmt, auto... args) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, args...);
+  return buf;
+}
+}  // namespace
+
+void print_collision_table(std::ostream& os, const CollisionCase& c, const CollisionOutcome& o) {
+  os << "== " << c.id << ": " << c.description << "\n"
+     << "   partner " << to_string(c.partner) << ", end criterion " << to_string(c.end) << ", integrator "
+     << o.integrator.name << ", dt = " << line("%.4g", o.dt_s) << " s ("
+     << line("%.1f", o.reference.at("t_hertz_elastic") / o.dt_s) << " steps per elastic t_c), " << o.steps
+     << " steps, " << o.stats.force_evaluations << " force evaluations\n";
+  os << line("   %-12s %-6s %19s %19s %10s %19s %10s\n", "output", "unit", "drumdem", "reference",
+             "rel.err", "published", "ref-pub");
+  for (const char* k : kOrder) {
+    if (!o.measured.count(k)) continue;
+    const double m = o.measured.at(k), r = o.reference.count(k) ? o.reference.at(k) : NAN;
+    std::string pub = "-", rp = "-";
+    if (o.published.count(k)) {
+      pub = line("%19.12g", o.published.at(k));
+      rp = line("%10.2e", relative_error(r, o.published.at(k)));
+    }
+    os << line("   %-12s %-6s %19.12g %19.12g %10.2e %19s %10s\n", k, unit(k), m, r, relative_error(m, r),
+               pub.c_str(), rp.c_str());
+  }
+  os << line("   closed forms: b = %.6g, e_n series (PHYSICS.md §4) = %.10f (reference - series = %.2e)\n",
+             o.reference.at("b"), o.reference.at("e_n_series"), o.reference.at("e_n") - o.reference.at("e_n_series"));
+  const EnergyBudget& e = o.energy;
+  os << line("   energy [J]: initial kinetic %.6e, final kinetic %.6e, elastic left %.3e, damping %.6e, "
+             "friction %.6e, residual %.3e (%.2e of initial)\n",
+             e.initial_kinetic_J, e.final_kinetic_J, e.final_elastic_J, e.damping_J, e.friction_J, e.residual_J,
+             e.residual_relative);
+  if (o.linear_momentum_error)
+    os << line("   momentum: linear error %.2e (relative), angular error %.2e (of m v (r_i + r_j))\n",
+               *o.linear_momentum_error, *o.angular_momentum_error);
+  else
+    os << "   momentum: not conserved against a wall (external force)\n";
+}
+
+nlohmann::json collision_json(const std::vector<CollisionOutcome>& outcomes) {
+  nlohmann::json all = nlohmann::json::object();
+  for (const CollisionOutcome& o : outcomes) {
+    nlohmann::json j;
+    for (const auto& [k, v] : o.measured) j[k] = v;
+    j["reference"] = o.reference;
+    j["published"] = o.published;
+    nlohmann::json err;
+    for (const auto& [k, v] : o.measured)
+      if (o.reference.count(k)) err[k] = relative_error(v, o.reference.at(k));
+    j["relative_error"] = err;
+    j["energy"] = {{"initial_kinetic_J", o.energy.initial_kinetic_J}, {"final_kinetic_J", o.energy.final_kinetic_J},
+                   {"final_elastic_J", o.energy.final_elastic_J},   {"damping_J", o.energy.damping_J},
+                   {"friction_J", o.energy.friction_J},             {"residual_J", o.energy.residual_J},
+                   {"residual_relative", o.energy.residual_relative}};
+    j["momentum_error"] = {{"linear", o.linear_momentum_error ? nlohmann::json(*o.linear_momentum_error) : nullptr},
+                           {"angular", o.angular_momentum_error ? nlohmann::json(*o.angular_momentum_error) : nullptr}};
+    j["run"] = {{"integrator", o.integrator.name}, {"dt_s", o.dt_s}, {"steps", o.steps},
+                {"force_evaluations", o.stats.force_evaluations}};
+    all[o.id] = j;
+  }
+  return all;
+}
+
+}  // namespace drumdem::verification

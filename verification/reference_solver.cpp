@@ -1,0 +1,630 @@
+// High-accuracy reference solution of one Kuwabara–Kono collision (PHYSICS.md §1–6).
+//
+// Everything is solved on the dimensionless system of PHYSICS.md §3
+//     x'' = -f_n,   f_n = x^(3/2) + b x^(1/2) x',   x(0) = 0, x'(0) = 1,
+// with the scales L = (m_eff v^2/k_n)^(2/5), T = L/v, force scale F0 = k_n L^(3/2) = m_eff v^2/L.
+// Tangential part (PHYSICS.md §5) with z = zeta/L, w = v_s/v:
+//     stick: z' = w,  w' = -kappa z            (kappa    = M_t k_t T^2)
+//     slip:  z  = s q f_n,  w' = -s mu_gamma f_n (mu_gamma = mu M_t m_eff,  q = mu_gamma/kappa)
+//     free:  F_n <= 0 (attractive tail of the overlap criterion): cap = 0, F_t = 0.
+// M_t = tangential_inverse_mass (1/m + r^2/I).
+//
+// The contact is integrated in three phases, each with its own independent variable:
+//   1. u = sqrt(x) increasing from 0 until x' = 1/2 (dt/du = 2u/x' makes the right-hand side
+//      polynomial in u and removes the t^(1/2) non-analyticity of the KK force at contact start);
+//   2. tau (dimensionless time) around maximum compression, until x returns to the phase-1 switch value;
+//   3. u decreasing to 0, so that the overlap-criterion end x = 0 is hit exactly.
+// Events are detected by a sign change of an event function over an accepted gsl_odeiv2 rk8pd step and
+// located by Brent root finding on the length of a single rk8pd step from the last accepted state.
+#include "verification/reference_solver.hpp"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#include <gsl/gsl_roots.h>
+#include <gsl/gsl_sf_gamma.h>
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace drumdem::verification {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Analytic constants (PHYSICS.md §2, §4)
+
+// Elastic Hertz duration constant C = (4/5)^(3/5) B(2/5, 1/2) = 3.2180654597 (PHYSICS.md §2).
+double hertz_duration_constant() { return std::pow(0.8, 0.6) * gsl_sf_beta(0.4, 0.5); }
+
+// First-order restitution coefficient C1 = (4/5)^(2/5) B(3/5, 3/2) = 1.1534488581
+// (PHYSICS.md §4; Ramirez et al. 1999 PRE 60 4465, "gamma_1").
+double restitution_c1() { return std::pow(0.8, 0.4) * gsl_sf_beta(0.6, 1.5); }
+
+// ---------------------------------------------------------------------------------------------
+// Input validation: every message names the field and its value.
+
+[[noreturn]] void throw_invalid(const char* where, const char* field, const char* rule, double value) {
+  std::ostringstream msg;
+  msg.precision(17);
+  msg << where << ": " << field << " must be " << rule << " (got " << value << ")";
+  throw std::invalid_argument(msg.str());
+}
+
+void require_positive(const char* where, const char* field, double value) {
+  if (!(value > 0.0) || !std::isfinite(value)) throw_invalid(where, field, "finite and > 0", value);
+}
+
+void require_non_negative(const char* where, const char* field, double value) {
+  if (!(value >= 0.0) || !std::isfinite(value)) throw_invalid(where, field, "finite and >= 0", value);
+}
+
+void require_finite(const char* where, const char* field, double value) {
+  if (!std::isfinite(value)) throw_invalid(where, field, "finite", value);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Dimensionless problem
+
+enum class Mode { stick, slip, free };
+enum class Variable { u_forward, tau, u_backward };  // independent variable of the current phase
+
+struct Problem {
+  double b = 0;         // dimensionless damping (PHYSICS.md §3)
+  EndCriterion end = EndCriterion::overlap;
+  bool tangential = false;  // false: F_t == 0 throughout (mu, k_t or v_s0 zero)
+  double kappa = 0;     // M_t k_t T^2
+  double mu_gamma = 0;  // mu M_t m_eff
+  double q = 0;         // cap on |z| per unit f_n: mu k_n L^(1/2)/k_t = mu_gamma/kappa
+  double w0 = 0;        // v_s0 / v
+  double rel_tol = 1e-13;
+};
+
+// Values of the physical state at one point, whatever the current independent variable.
+struct State {
+  double tau = 0;
+  double x = 0;
+  double sqrt_x = 0;  // kept separately: in the u phases it is exactly u (no sqrt of a rounded x)
+  double p = 0;       // x' = dx/dtau
+  double z = 0;
+  double w = 0;
+};
+
+// Integrator vector layout: u phases y = {tau, p, z, w}; tau phase y = {x, p, z, w}.
+constexpr std::size_t kDim = 4;
+using Vec = std::array<double, kDim>;
+
+State unpack(Variable var, double t, const double* y) {
+  State st;
+  if (var == Variable::tau) {
+    st.tau = t;
+    st.x = y[0];
+    st.sqrt_x = std::sqrt(std::max(y[0], 0.0));
+  } else {
+    st.tau = y[0];
+    st.x = t * t;
+    st.sqrt_x = t;
+  }
+  st.p = y[1];
+  st.z = y[2];
+  st.w = y[3];
+  return st;
+}
+
+Vec pack(Variable var, const State& st) {
+  const double first = (var == Variable::tau) ? st.x : st.tau;
+  return {first, st.p, st.z, st.w};
+}
+
+// f_n = F_n/F0 = x^(3/2) + b x^(1/2) x'  (PHYSICS.md §1, §3).
+double normal_force(const State& st, double b) { return st.sqrt_x * (st.x + b * st.p); }
+
+// d f_n / d tau = (3/2) x^(1/2) x' + b (x'^2 / (2 x^(1/2)) + x^(1/2) x''), x'' = -f_n.
+// Singular at x = 0 for b > 0 (F_n ~ t^(1/2) at contact start); only evaluated for x > 0.
+double normal_force_rate(const State& st, double b) {
+  const double fn = normal_force(st, b);
+  double rate = 1.5 * st.sqrt_x * st.p;
+  if (b > 0.0) rate += b * (st.p * st.p / (2.0 * st.sqrt_x) - st.sqrt_x * fn);
+  return rate;
+}
+
+struct Params {
+  const Problem* pb = nullptr;
+  Mode mode = Mode::free;
+  double s = 0;  // slip direction = sign(zeta) at the stick->slip transition (PHYSICS.md §5)
+  Variable var = Variable::u_forward;
+};
+
+// Rates with respect to tau of (x, p, z, w) in the current tangential mode.
+Vec tau_rates(const State& st, const Params& prm) {
+  const Problem& pb = *prm.pb;
+  const double fn = normal_force(st, pb.b);
+  double dz = 0;
+  double dw = 0;
+  switch (prm.mode) {
+    case Mode::stick:  // F_t = -k_t zeta, dzeta/dt = v_s, dv_s/dt = M_t F_t (PHYSICS.md §5)
+      dz = st.w;
+      dw = -pb.kappa * st.z;
+      break;
+    case Mode::slip:  // F_t = -s mu F_n; zeta = s mu F_n/k_t is algebraic (set at slip->stick)
+      dw = -prm.s * pb.mu_gamma * fn;
+      break;
+    case Mode::free:
+      break;
+  }
+  return {st.p, -fn, dz, dw};
+}
+
+int rhs(double t, const double y[], double dydt[], void* params) {
+  const auto& prm = *static_cast<const Params*>(params);
+  const State st = unpack(prm.var, t, y);
+  const Vec r = tau_rates(st, prm);
+  if (prm.var == Variable::tau) {
+    for (std::size_t i = 0; i < kDim; ++i) dydt[i] = r[i];
+    return GSL_SUCCESS;
+  }
+  // u = sqrt(x): dtau/du = 2u/x' (PHYSICS.md §6); x' stays away from 0 in the u phases.
+  if (st.p == 0.0) return GSL_EBADFUNC;
+  const double dtau_du = 2.0 * t / st.p;
+  dydt[0] = dtau_du;
+  dydt[1] = dtau_du * r[1];
+  dydt[2] = dtau_du * r[2];
+  dydt[3] = dtau_du * r[3];
+  return GSL_SUCCESS;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Events
+
+enum class Event {
+  to_tau,          // phase 1 -> 2 at x' = 1/2
+  max_overlap,     // x' = 0
+  to_u,            // phase 2 -> 3 when x returns to the phase-1 switch value
+  force_zero,      // x + b x' = 0 (Schwager & Pöschel 2008 PRE 78 051304 end; cap -> 0)
+  stick_to_slip,   // k_t |zeta| = mu F_n
+  slip_to_stick,   // k_t s v_s = mu dF_n/dt (spring would unload faster than the cap)
+};
+
+constexpr double kPSwitch = 0.5;  // x' at which the forward u phase hands over to tau
+
+// ---------------------------------------------------------------------------------------------
+// GSL objects with RAII
+
+struct StepDeleter {
+  void operator()(gsl_odeiv2_step* p) const { gsl_odeiv2_step_free(p); }
+};
+struct ControlDeleter {
+  void operator()(gsl_odeiv2_control* p) const { gsl_odeiv2_control_free(p); }
+};
+struct EvolveDeleter {
+  void operator()(gsl_odeiv2_evolve* p) const { gsl_odeiv2_evolve_free(p); }
+};
+struct RootDeleter {
+  void operator()(gsl_root_fsolver* p) const { gsl_root_fsolver_free(p); }
+};
+
+// GSL's default error handler aborts; during a solve we want status codes (turned into exceptions).
+// Note: the handler is process-global, so concurrent solves from several threads race on it.
+struct GslErrorHandlerOff {
+  gsl_error_handler_t* old = gsl_set_error_handler_off();
+  GslErrorHandlerOff() = default;
+  GslErrorHandlerOff(const GslErrorHandlerOff&) = delete;
+  GslErrorHandlerOff& operator=(const GslErrorHandlerOff&) = delete;
+  ~GslErrorHandlerOff() { gsl_set_error_handler(old); }
+};
+
+struct Outcome {
+  double tau_end = 0, x_end = 0, p_end = 0, w_end = 0;
+  double tau_max = 0, x_max = 0;
+};
+
+// One collision: runs the three phases and handles events.
+class Integrator {
+ public:
+  explicit Integrator(const Problem& pb)
+      : pb_(pb),
+        step_(gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, kDim)),
+        control_(gsl_odeiv2_control_y_new(pb.rel_tol, pb.rel_tol)),
+        evolve_(gsl_odeiv2_evolve_alloc(kDim)),
+        root_(gsl_root_fsolver_alloc(gsl_root_fsolver_brent)) {
+    if (!step_ || !control_ || !evolve_ || !root_) throw std::bad_alloc();
+    prm_.pb = &pb_;
+    sys_ = {rhs, nullptr, kDim, &prm_};
+  }
+  // sys_ points at prm_ and prm_ at pb_: neither copyable nor movable.
+  Integrator(const Integrator&) = delete;
+  Integrator& operator=(const Integrator&) = delete;
+
+  Outcome run();
+
+ private:
+  // Active event functions and their values at a state.
+  std::optional<double> event_value(Event ev, const State& st) const;
+  std::vector<Event> active_events() const;
+  // Single rk8pd step of fraction theta of h from (t0, y0).
+  State single_step(double t0, const Vec& y0, double h, double theta, Vec* y_out) const;
+  double locate(Event ev, double t0, const Vec& y0, double h, double g0) const;
+  void enter_phase(Variable var, const State& st, double h_start);
+  // Applies an event at state st; returns true when the contact has ended.
+  bool apply_event(Event ev, State st);
+
+  Problem pb_;
+  Params prm_;
+  gsl_odeiv2_system sys_{};
+  std::unique_ptr<gsl_odeiv2_step, StepDeleter> step_;
+  std::unique_ptr<gsl_odeiv2_control, ControlDeleter> control_;
+  std::unique_ptr<gsl_odeiv2_evolve, EvolveDeleter> evolve_;
+  std::unique_ptr<gsl_root_fsolver, RootDeleter> root_;
+
+  double t_ = 0;  // current independent variable (u or tau)
+  Vec y_{};
+  double h_ = 0;
+  bool max_found_ = false;
+  double x_switch_ = 0;  // x at the phase 1 -> 2 handover, reused for 2 -> 3
+  Outcome out_;
+};
+
+std::vector<Event> Integrator::active_events() const {
+  std::vector<Event> evs;
+  if (prm_.var == Variable::u_forward) evs.push_back(Event::to_tau);
+  if (prm_.var == Variable::tau && !max_found_) evs.push_back(Event::max_overlap);
+  if (prm_.var == Variable::tau && max_found_) evs.push_back(Event::to_u);
+  // The force zero ends the contact (force criterion) or removes the Coulomb cap (overlap criterion).
+  const bool force_matters = pb_.end == EndCriterion::force || prm_.mode != Mode::free;
+  if (pb_.b > 0.0 && max_found_ && force_matters) evs.push_back(Event::force_zero);
+  if (prm_.mode == Mode::stick) evs.push_back(Event::stick_to_slip);
+  if (prm_.mode == Mode::slip) evs.push_back(Event::slip_to_stick);
+  return evs;
+}
+
+// Event functions, written so that the event is a crossing from >= 0 to < 0.
+std::optional<double> Integrator::event_value(Event ev, const State& st) const {
+  switch (ev) {
+    case Event::to_tau: return st.p - kPSwitch;
+    case Event::max_overlap: return st.p;
+    case Event::to_u: return st.x - x_switch_;
+    case Event::force_zero: return st.x + pb_.b * st.p;  // f_n / sqrt(x), PHYSICS.md §4
+    case Event::stick_to_slip:  // Coulomb cap |k_t zeta| <= mu F_n (PHYSICS.md §5)
+      return pb_.q * normal_force(st, pb_.b) - std::abs(st.z);
+    case Event::slip_to_stick:  // slip persists while k_t s v_s >= mu dF_n/dt (PHYSICS.md §5)
+      if (pb_.b > 0.0 && st.sqrt_x <= 0.0) return std::nullopt;  // F_n ~ t^(1/2): rate undefined
+      return prm_.s * st.w - pb_.q * normal_force_rate(st, pb_.b);
+  }
+  return std::nullopt;
+}
+
+State Integrator::single_step(double t0, const Vec& y0, double h, double theta, Vec* y_out) const {
+  Vec y = y0;
+  Vec yerr{};
+  const double dt = theta * h;
+  if (dt != 0.0) {
+    gsl_odeiv2_step_reset(step_.get());
+    const int status = gsl_odeiv2_step_apply(step_.get(), t0, dt, y.data(), yerr.data(), nullptr,
+                                             nullptr, &sys_);
+    if (status != GSL_SUCCESS) throw std::runtime_error("reference_solver: rk8pd step failed");
+  }
+  if (y_out) *y_out = y;
+  return unpack(prm_.var, t0 + dt, y.data());
+}
+
+// Root of the event function over the step fraction theta in [0, 1] (Brent on single rk8pd steps
+// from the last accepted state; equivalent to the bisection of PHYSICS.md §6, converging faster).
+double Integrator::locate(Event ev, double t0, const Vec& y0, double h, double g0) const {
+  struct Closure {
+    const Integrator* self;
+    Event ev;
+    double t0;
+    const Vec* y0;
+    double h;
+  } cl{this, ev, t0, &y0, h};
+  auto g = [](double theta, void* p) {
+    const auto* c = static_cast<const Closure*>(p);
+    const State st = c->self->single_step(c->t0, *c->y0, c->h, theta, nullptr);
+    return c->self->event_value(c->ev, st).value_or(0.0);
+  };
+  gsl_function fn{g, &cl};
+
+  double lo = 0.0;
+  if (g0 == 0.0) {
+    // Fresh mode (the function starts exactly at 0): find a point inside the step where it is > 0.
+    double theta = 0.5;
+    for (int k = 0; k < 60 && lo == 0.0; ++k, theta *= 0.5)
+      if (g(theta, &cl) > 0.0) lo = theta;
+    if (lo == 0.0) return 0.0;  // leaves immediately
+  }
+  if (!(g(1.0, &cl) < 0.0)) return 1.0;  // sign change only by rounding of the accepted step
+
+  gsl_root_fsolver_set(root_.get(), &fn, lo, 1.0);
+  double root = 1.0;
+  for (int iter = 0; iter < 200; ++iter) {
+    if (gsl_root_fsolver_iterate(root_.get()) != GSL_SUCCESS) break;
+    root = gsl_root_fsolver_root(root_.get());
+    const double a = gsl_root_fsolver_x_lower(root_.get());
+    const double c = gsl_root_fsolver_x_upper(root_.get());
+    if (gsl_root_test_interval(a, c, 1e-16, 1e-15) == GSL_SUCCESS) {
+      root = c;  // upper end: the event function has (just) changed sign
+      break;
+    }
+  }
+  return root;
+}
+
+void Integrator::enter_phase(Variable var, const State& st, double h_start) {
+  prm_.var = var;
+  t_ = (var == Variable::tau) ? st.tau : st.sqrt_x;
+  y_ = pack(var, st);
+  h_ = h_start;
+  gsl_odeiv2_step_reset(step_.get());
+  gsl_odeiv2_evolve_reset(evolve_.get());
+}
+
+bool Integrator::apply_event(Event ev, State st) {
+  switch (ev) {
+    case Event::to_tau:
+      x_switch_ = st.x;
+      enter_phase(Variable::tau, st, 1e-3);
+      return false;
+    case Event::max_overlap:
+      max_found_ = true;
+      out_.tau_max = st.tau;
+      out_.x_max = st.x;
+      enter_phase(Variable::tau, st, h_);
+      return false;
+    case Event::to_u:
+      enter_phase(Variable::u_backward, st, -1e-3);
+      return false;
+    case Event::force_zero:
+      if (pb_.end == EndCriterion::force) {
+        out_.tau_end = st.tau;
+        out_.x_end = st.x;
+        out_.p_end = st.p;
+        out_.w_end = st.w;
+        return true;
+      }
+      prm_.mode = Mode::free;  // cap mu max(F_n, 0) = 0 from here on: spring fully released
+      st.z = 0.0;
+      enter_phase(prm_.var, st, h_);
+      return false;
+    case Event::stick_to_slip:
+      prm_.mode = Mode::slip;
+      prm_.s = (st.z >= 0.0) ? 1.0 : -1.0;
+      st.z = prm_.s * pb_.q * normal_force(st, pb_.b);  // zeta = s mu F_n / k_t
+      enter_phase(prm_.var, st, h_);
+      return false;
+    case Event::slip_to_stick:
+      prm_.mode = Mode::stick;
+      st.z = prm_.s * pb_.q * normal_force(st, pb_.b);  // spring starts from the truncated value
+      enter_phase(prm_.var, st, h_);
+      return false;
+  }
+  return false;
+}
+
+Outcome Integrator::run() {
+  // Initial tangential mode (PHYSICS.md §5): with b > 0 the cap grows like t^(1/2) and beats the
+  // spring (~t): stick. With b = 0 it grows like t^(3/2): any v_s0 != 0 starts in slip.
+  if (!pb_.tangential) {
+    prm_.mode = Mode::free;
+  } else if (pb_.b > 0.0) {
+    prm_.mode = Mode::stick;
+  } else {
+    prm_.mode = Mode::slip;
+    prm_.s = (pb_.w0 > 0.0) ? 1.0 : -1.0;
+  }
+  State st;
+  st.p = 1.0;
+  st.w = pb_.w0;
+  enter_phase(Variable::u_forward, st, 1e-4);
+
+  constexpr long kMaxSteps = 2'000'000;
+  constexpr int kMaxEvents = 10'000;
+  int n_events = 0;
+  for (long n = 0; n < kMaxSteps; ++n) {
+    const double t0 = t_;
+    const Vec y0 = y_;
+    const State s0 = unpack(prm_.var, t0, y0.data());
+    // Far bound: the u phases end at u = 0 (backward) or by the x' = 1/2 event (forward).
+    const double t_bound = (prm_.var == Variable::u_backward) ? 0.0 : t0 + 1e3;
+    const int status = gsl_odeiv2_evolve_apply(evolve_.get(), control_.get(), step_.get(), &sys_,
+                                               &t_, t_bound, &h_, y_.data());
+    if (status != GSL_SUCCESS)
+      throw std::runtime_error("reference_solver: gsl_odeiv2_evolve_apply failed, status " +
+                               std::to_string(status));
+    const double h_taken = t_ - t0;
+    const State s1 = unpack(prm_.var, t_, y_.data());
+
+    // Earliest event with a sign change over this step.
+    std::optional<Event> first;
+    double first_theta = 2.0;
+    for (const Event ev : active_events()) {
+      const auto g0 = event_value(ev, s0);
+      const auto g1 = event_value(ev, s1);
+      if (!g0 || !g1 || !(*g0 >= 0.0 && *g1 < 0.0)) continue;
+      const double theta = locate(ev, t0, y0, h_taken, *g0);
+      if (theta < first_theta) {
+        first_theta = theta;
+        first = ev;
+      }
+    }
+    if (first) {
+      if (++n_events > kMaxEvents)
+        throw std::runtime_error("reference_solver: too many events (stick/slip chattering?)");
+      const State se = single_step(t0, y0, h_taken, first_theta, nullptr);
+      if (apply_event(*first, se)) return out_;
+      continue;
+    }
+    if (prm_.var == Variable::u_backward && t_ == 0.0) {  // overlap returned to 0 (PHYSICS.md §4)
+      out_.tau_end = s1.tau;
+      out_.x_end = 0.0;
+      out_.p_end = s1.p;
+      out_.w_end = s1.w;
+      return out_;
+    }
+  }
+  throw std::runtime_error("reference_solver: step limit reached (contact does not end?)");
+}
+
+// ---------------------------------------------------------------------------------------------
+
+struct Scales {
+  double L_m;    // (m_eff v^2 / k_n)^(2/5)
+  double T_s;    // L / v
+};
+
+Scales scales(double m_eff_kg, double k_n, double v_n0_m_s) {
+  const double L = std::pow(m_eff_kg * v_n0_m_s * v_n0_m_s / k_n, 0.4);  // PHYSICS.md §3
+  return {L, L / v_n0_m_s};
+}
+
+Outcome solve_dimensionless(const Problem& pb) {
+  const GslErrorHandlerOff guard;
+  Integrator integ(pb);
+  return integ.run();
+}
+
+Problem dimensionless_normal_problem(double b, EndCriterion end, double rel_tol) {
+  Problem pb;
+  pb.b = b;
+  pb.end = end;
+  pb.rel_tol = rel_tol;
+  return pb;
+}
+
+void validate(const ReferenceInputs& in) {
+  constexpr const char* where = "solve_reference_collision";
+  require_positive(where, "m_eff_kg", in.m_eff_kg);
+  require_positive(where, "k_n", in.k_n);
+  require_non_negative(where, "eta_n", in.eta_n);
+  require_positive(where, "v_n0_m_s", in.v_n0_m_s);
+  require_non_negative(where, "k_t", in.k_t);
+  require_non_negative(where, "mu", in.mu);
+  require_finite(where, "v_s0_m_s", in.v_s0_m_s);
+  require_non_negative(where, "tangential_inverse_mass_per_kg", in.tangential_inverse_mass_per_kg);
+  if (!(in.rel_tol > 0.0 && in.rel_tol <= 1e-3)) throw_invalid(where, "rel_tol", "in (0, 1e-3]", in.rel_tol);
+  if (in.end != EndCriterion::overlap && in.end != EndCriterion::force)
+    throw_invalid(where, "end", "overlap or force", static_cast<double>(static_cast<int>(in.end)));
+  const bool tangential = in.mu > 0.0 && in.k_t > 0.0 && in.v_s0_m_s != 0.0;
+  if (tangential && !(in.tangential_inverse_mass_per_kg > 0.0))
+    throw_invalid(where, "tangential_inverse_mass_per_kg", "> 0 when mu, k_t and v_s0 are non-zero",
+                  in.tangential_inverse_mass_per_kg);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Public interface
+
+double dimensionless_damping(double m_eff_kg, double k_n, double eta_n, double v_n0_m_s) {
+  constexpr const char* where = "dimensionless_damping";
+  require_positive(where, "m_eff_kg", m_eff_kg);
+  require_positive(where, "k_n", k_n);
+  require_non_negative(where, "eta_n", eta_n);
+  require_positive(where, "v_n0_m_s", v_n0_m_s);
+  // b = (eta_n/k_n) (k_n/m_eff)^(2/5) v^(1/5)  (PHYSICS.md §3)
+  return (eta_n / k_n) * std::pow(k_n / m_eff_kg, 0.4) * std::pow(v_n0_m_s, 0.2);
+}
+
+double restitution_series(double b, EndCriterion end) {
+  require_non_negative("restitution_series", "b", b);
+  // PHYSICS.md §4: C1 exact (Ramirez et al. 1999 PRE 60 4465); C2, h6, h8 fits to the exact ODE.
+  constexpr double kC2 = 0.7982666;
+  constexpr double kH6 = -0.522883;
+  constexpr double kH8 = 0.34874;
+  const double b2 = b * b;
+  double e = 1.0 - restitution_c1() * b + kC2 * b2 + kH6 * b2 * b + kH8 * b2 * b2;
+  if (end == EndCriterion::force) {
+    // Delayed recovery (Schwager & Pöschel 2008 PRE 78 051304): no attractive phase; its missing
+    // impulse int_0^b x^(1/2)(b-x) dx = (4/15) b^(5/2) at leading order; h7 = -0.46145 (fit).
+    const double sb = std::sqrt(b);
+    e += (4.0 / 15.0) * b2 * sb - 0.46145 * b2 * b * sb;
+  }
+  return e;
+}
+
+ReferenceResult solve_reference_collision(const ReferenceInputs& in) {
+  validate(in);
+  const Scales sc = scales(in.m_eff_kg, in.k_n, in.v_n0_m_s);
+  const double v = in.v_n0_m_s;
+
+  Problem pb = dimensionless_normal_problem(
+      dimensionless_damping(in.m_eff_kg, in.k_n, in.eta_n, v), in.end, in.rel_tol);
+  pb.tangential = in.mu > 0.0 && in.k_t > 0.0 && in.v_s0_m_s != 0.0;
+  pb.w0 = in.v_s0_m_s / v;
+  if (pb.tangential) {
+    const double M_t = in.tangential_inverse_mass_per_kg;
+    pb.kappa = M_t * in.k_t * sc.T_s * sc.T_s;  // stick: w'' = -kappa w
+    pb.mu_gamma = in.mu * M_t * in.m_eff_kg;    // slip: w' = -s mu_gamma f_n  (M_t F0 T / v)
+    pb.q = pb.mu_gamma / pb.kappa;              // = mu k_n L^(1/2) / k_t
+  }
+
+  const Outcome o = solve_dimensionless(pb);
+
+  ReferenceResult r;
+  r.t_c_s = sc.T_s * o.tau_end;
+  r.xi_max_m = sc.L_m * o.x_max;
+  r.t_xi_max_s = sc.T_s * o.tau_max;
+  r.e_n = -o.p_end;  // e_n = -V_n(end)/v (PHYSICS.md §4)
+  r.xi_end_m = sc.L_m * o.x_end;
+  r.v_s_final_m_s = v * o.w_end;
+  // dv_s/dt = M_t F_t  =>  P_t = Delta v_s / M_t (exact for the model; no separate quadrature needed).
+  r.tangential_impulse_Ns =
+      pb.tangential ? (r.v_s_final_m_s - in.v_s0_m_s) / in.tangential_inverse_mass_per_kg : 0.0;
+  // t_c = C (m_eff/k_n)^(2/5) v^(-1/5), C = (4/5)^(3/5) B(2/5,1/2)  (PHYSICS.md §2)
+  r.elastic_duration_s =
+      hertz_duration_constant() * std::pow(in.m_eff_kg / in.k_n, 0.4) * std::pow(v, -0.2);
+  return r;
+}
+
+double solve_dissipation_for_restitution(double m_eff_kg, double k_n, double v_n0_m_s,
+                                         double target_e, EndCriterion end) {
+  constexpr const char* where = "solve_dissipation_for_restitution";
+  require_positive(where, "m_eff_kg", m_eff_kg);
+  require_positive(where, "k_n", k_n);
+  require_positive(where, "v_n0_m_s", v_n0_m_s);
+  if (!(target_e > 0.0 && target_e <= 1.0)) throw_invalid(where, "target_e", "in (0, 1]", target_e);
+  if (end != EndCriterion::overlap && end != EndCriterion::force)
+    throw_invalid(where, "end", "overlap or force", static_cast<double>(static_cast<int>(end)));
+
+  // A = b / ((3/2) (k_n/m_eff)^(2/5) v^(1/5))  (PHYSICS.md §3)
+  const double A_per_b = 1.0 / (1.5 * std::pow(k_n / m_eff_kg, 0.4) * std::pow(v_n0_m_s, 0.2));
+  if (target_e == 1.0) return 0.0;
+
+  struct Closure {
+    EndCriterion end;
+    double target;
+  } cl{end, target_e};
+  auto residual = [](double b, void* p) {
+    const auto* c = static_cast<const Closure*>(p);
+    return -solve_dimensionless(dimensionless_normal_problem(b, c->end, 1e-13)).p_end - c->target;
+  };
+
+  // e(b) decreases monotonically from 1; bracket [0, b_hi] starting from the first-order series.
+  constexpr double kMaxB = 20.0;
+  double b_hi = std::min(kMaxB, 1.5 * (1.0 - target_e) / restitution_c1());
+  while (residual(b_hi, &cl) > 0.0) {
+    if (b_hi >= kMaxB)
+      throw_invalid(where, "target_e", "reachable with dimensionless damping b <= 20", target_e);
+    b_hi = std::min(kMaxB, 2.0 * b_hi);
+  }
+
+  const GslErrorHandlerOff guard;
+  std::unique_ptr<gsl_root_fsolver, RootDeleter> solver(gsl_root_fsolver_alloc(gsl_root_fsolver_brent));
+  gsl_function fn{residual, &cl};
+  gsl_root_fsolver_set(solver.get(), &fn, 0.0, b_hi);
+  double b = 0.5 * b_hi;
+  for (int iter = 0; iter < 200; ++iter) {
+    if (gsl_root_fsolver_iterate(solver.get()) != GSL_SUCCESS)
+      throw std::runtime_error(std::string(where) + ": Brent iteration failed");
+    b = gsl_root_fsolver_root(solver.get());
+    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(solver.get()),
+                               gsl_root_fsolver_x_upper(solver.get()), 1e-300, 1e-15) == GSL_SUCCESS)
+      break;
+  }
+  return b * A_per_b;
+}
+
+}  // namespace drumdem::verification
