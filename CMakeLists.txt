@@ -31,8 +31,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_subdirectory(src)
+add_subdirectory(src/output)
 add_subdirectory(integrators)
 add_subdirectory(verification)
+add_subdirectory(src/drum)
 add_subdirectory(src/cli)
 
 if(DRUMDEM_BUILD_TESTS)

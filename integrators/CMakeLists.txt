@@ -2,6 +2,11 @@
 add_library(drumdem_integrators
   registry.cpp
   velocity_verlet.cpp
+  gear.cpp
+  arkode_erk.cpp
+  odeint_steppers.cpp
 )
 target_include_directories(drumdem_integrators PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(drumdem_integrators PUBLIC drumdem_core PRIVATE drumdem_warnings)
+target_link_libraries(drumdem_integrators
+  PUBLIC drumdem_core
+  PRIVATE SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared Boost::headers drumdem_warnings)

@@ -37,8 +37,16 @@ class Integrator {
   virtual IntegratorStats stats() const = 0;
 };
 
+// Tolerances of the adaptive integrators. The state mixes units (m, m/s, rad/s); each adaptive
+// integrator documents how it scales abs_tol per component.
+struct IntegratorOptions {
+  double rel_tol = 1e-6;
+  double abs_tol = 1e-10;
+  bool fixed_step = false;  // adaptive integrators: take exactly one step of dt per advance()
+};
+
 // The registry: names accepted by --integrator and by scene files.
-std::unique_ptr<Integrator> make_integrator(const std::string& name);
+std::unique_ptr<Integrator> make_integrator(const std::string& name, const IntegratorOptions& options = {});
 std::vector<IntegratorInfo> available_integrators();
 
 }  // namespace drumdem

@@ -3,27 +3,38 @@
 #include <functional>
 
 #include "integrators/integrator.hpp"
-#include "integrators/velocity_verlet.hpp"
+#include "integrators/factories.hpp"
 #include "src/error.hpp"
 
 namespace drumdem {
 namespace {
 struct Entry {
   const char* name;
-  std::function<std::unique_ptr<Integrator>()> make;
+  std::function<std::unique_ptr<Integrator>(const IntegratorOptions&)> make;
 };
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> table = {
-      {"verlet", [] { return std::make_unique<VelocityVerlet>(); }},
+      {"verlet", [](const IntegratorOptions&) { return make_velocity_verlet(); }},
+      {"gear5", [](const IntegratorOptions&) { return make_gear(5); }},
+      {"gear6", [](const IntegratorOptions&) { return make_gear(6); }},
+      {"arkode", [](const IntegratorOptions& o) { return make_arkode_erk(o); }},
+      {"arkode-fixed",
+       [](const IntegratorOptions& o) {
+         IntegratorOptions f = o;
+         f.fixed_step = true;
+         return make_arkode_erk(f);
+       }},
+      {"odeint-rkn", [](const IntegratorOptions&) { return make_odeint_rkn(); }},
+      {"odeint-adaptive", [](const IntegratorOptions& o) { return make_odeint_adaptive(o); }},
   };
   return table;
 }
 }  // namespace
 
-std::unique_ptr<Integrator> make_integrator(const std::string& name) {
+std::unique_ptr<Integrator> make_integrator(const std::string& name, const IntegratorOptions& options) {
   std::string names;
   for (const Entry& e : entries()) {
-    if (name == e.name) return e.make();
+    if (name == e.name) return e.make(options);
     names += names.empty() ? "" : ", ";
     names += e.name;
   }
@@ -32,7 +43,7 @@ std::unique_ptr<Integrator> make_integrator(const std::string& name) {
 
 std::vector<IntegratorInfo> available_integrators() {
   std::vector<IntegratorInfo> out;
-  for (const Entry& e : entries()) out.push_back(e.make()->info());
+  for (const Entry& e : entries()) out.push_back(e.make(IntegratorOptions{})->info());
   return out;
 }
 

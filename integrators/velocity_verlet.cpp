@@ -1,6 +1,10 @@
 #include "integrators/velocity_verlet.hpp"
 
+#include "integrators/factories.hpp"
+
 namespace drumdem {
+
+std::unique_ptr<Integrator> make_velocity_verlet() { return std::make_unique<VelocityVerlet>(); }
 
 IntegratorInfo VelocityVerlet::info() const {
   return {"verlet", 2, false,

@@ -1,9 +1,11 @@
-# The model: contact law, state, force kernel, system.
+# The model: contact law, state, force kernel, system, neighbour search, initial packings.
 add_library(drumdem_core
   model.cpp
   pair_table.cpp
   force_kernel.cpp
   system.cpp
+  neighbours.cpp
+  packing.cpp
 )
 target_include_directories(drumdem_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumdem_core PUBLIC Eigen3::Eigen PRIVATE drumdem_warnings)

@@ -115,6 +115,13 @@ ForceKernel::ForceKernel(KernelSetup setup, const std::vector<std::uint32_t>& sp
   for (const Material& m : setup_.materials) damping_ = damping_ || m.dissipation_a_s > 0;
 }
 
+void ForceKernel::set_drum_motion(std::size_t drum, double omega_rad_s, double start_s, double duration_s) {
+  DrumWall& d = setup_.drums.at(drum);
+  d.omega_rad_s = omega_rad_s;
+  d.spin_up_start_s = start_s;
+  d.spin_up_duration_s = duration_s;
+}
+
 const PairLaw& ForceKernel::law(const PairList& pairs, std::size_t p) const {
   const std::uint32_t i = pairs.i[p], j = pairs.j[p];
   const std::size_t n = discs_.size();
@@ -181,6 +188,19 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
       alpha[j] -= discs_.radius_m[j] * ft * discs_.inv_inertia[j];
     }
   }
+}
+
+double ForceKernel::max_overlap_fraction(ConstStateView s, const PairList& pairs, double t_s) const {
+  const std::size_t n = discs_.size();
+  double worst = 0;
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const std::uint32_t i = pairs.i[p], j = pairs.j[p];
+    Geometry g;
+    if (!geometry(s, discs_, setup_, i, j, t_s, g)) continue;
+    const double r_min = j < n ? std::min(discs_.radius_m[i], discs_.radius_m[j]) : discs_.radius_m[i];
+    worst = std::max(worst, g.xi / r_min);
+  }
+  return worst;
 }
 
 CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, ContactHistory& h,

@@ -62,6 +62,12 @@ class ForceKernel {
   MechanicalEnergy energy(ConstStateView s, const PairList& pairs, const ContactHistory& h) const;
 
   PairKinematics kinematics(ConstStateView s, const PairList& pairs, std::size_t p, double t_s) const;
+  // Largest xi / min(r_i, r_j) over the touching pairs at an arbitrary (trial) state, 0 when none
+  // touch. Pure; lets an integrator reject a trial stage before commit() would throw.
+  double max_overlap_fraction(ConstStateView s, const PairList& pairs, double t_s) const;
+
+  // Changes the drum wall's rotation schedule (e.g. start the spin-up after settling).
+  void set_drum_motion(std::size_t drum, double omega_rad_s, double spin_up_start_s, double spin_up_duration_s);
 
   const DiscProperties& discs() const { return discs_; }
   const KernelSetup& setup() const { return setup_; }

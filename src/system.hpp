@@ -19,11 +19,20 @@ class System {
     ++evaluations_;
     kernel_.evaluate(s, pairs_, history_, t_s, out);
   }
+  // Largest overlap / smaller radius at a (trial) state; pure (see ForceKernel).
+  double max_overlap_fraction(ConstStateView s, double t_s) const {
+    return kernel_.max_overlap_fraction(s, pairs_, t_s);
+  }
   // After an accepted step that left the state at time t_s.
   CommitReport commit(double t_s);
 
   // A new candidate-pair list (neighbour rebuild). zeta and history follow pair identity.
   void replace_pairs(PairList pairs);
+  // A new rotation schedule of a drum wall; integrators start afresh (new epoch).
+  void set_drum_motion(std::size_t drum, double omega_rad_s, double spin_up_start_s, double spin_up_duration_s) {
+    kernel_.set_drum_motion(drum, omega_rad_s, spin_up_start_s, spin_up_duration_s);
+    ++epoch_;
+  }
   // Incremented whenever the layout or the history changes outside an integrator, so that an
   // integrator caching rates or a state length knows to start again.
   std::uint64_t epoch() const { return epoch_; }

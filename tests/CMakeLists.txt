@@ -4,11 +4,12 @@ file(GLOB DRUMDEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 foreach(src IN LISTS DRUMDEM_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE drumdem_verification drumdem_integrators drumdem_core
+  target_link_libraries(${name} PRIVATE drumdem_drum drumdem_verification drumdem_integrators drumdem_output drumdem_core
                         GTest::gtest_main drumdem_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     DRUMDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    DRUMDEM_SCENES="${PROJECT_SOURCE_DIR}/scenes"
     DRUMDEM_EXE="$<TARGET_FILE:drumdem>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -5,6 +5,8 @@ add_library(drumdem_verification
   collision_run.cpp
   collision_report.cpp
   convergence.cpp
+  convergence_study.cpp
+  many_disc.cpp
 )
 target_include_directories(drumdem_verification PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumdem_verification

@@ -157,7 +157,7 @@ CollisionOutcome run_collision(const CollisionCase& c, const CollisionOptions& o
     pairs.add(0, 1);  // wall 0 (index = number of discs + 0)
   }
   System sys(ForceKernel(collision_setup(c), case_species(c)), discs, pairs);
-  auto integrator = make_integrator(opt.integrator);
+  auto integrator = make_integrator(opt.integrator, opt.integrator_options);
 
   const auto& props = sys.kernel().discs();
   const MechanicalEnergy e0 = sys.kernel().energy(sys.state().view(), sys.pairs(), sys.history());

@@ -17,6 +17,7 @@ struct CollisionOptions {
   std::string integrator = "verlet";
   double steps_per_tc = 200;      // dt = t_c / steps_per_tc, t_c the case's elastic Hertz duration
   std::optional<double> dt_s;     // overrides steps_per_tc
+  IntegratorOptions integrator_options;  // tolerances of adaptive integrators
 };
 
 struct EnergyBudget {

@@ -1,11 +1,14 @@
 // drumdem collide: the public (or any) binary-collision cases as real two-body simulations.
+#include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <memory>
 
 #include "src/cli/atomic_file.hpp"
 #include "src/cli/commands.hpp"
 #include "src/error.hpp"
 #include "verification/collision_report.hpp"
+#include "verification/convergence_study.hpp"
 
 namespace drumdem::cli {
 
@@ -15,7 +18,38 @@ struct CollideArgs {
   std::vector<std::string> ids;
   double steps_per_tc = 200;
   double dt_s = 0;
+  bool convergence = false;
 };
+
+// The dt (or tolerance) ladder of one integrator on each case, with the fitted orders.
+void run_convergence(const std::vector<verification::CollisionCase>& cases, const std::string& integrator,
+                     const std::string& json_out) {
+  using namespace verification;
+  nlohmann::json all = nlohmann::json::object();
+  for (const CollisionCase& c : cases) {
+    const ConvergenceResult r = run_ladder(c, integrator);
+    std::printf("== %s, %s: %s ladder\n   %-12s %-11s %10s %10s %10s %10s %10s %8s\n", c.id.c_str(), integrator.c_str(),
+                r.adaptive ? "tolerance" : "dt", r.adaptive ? "rel_tol" : "steps/t_c", "dt [s]", "e_n", "t_c", "xi_max",
+                "energy", "f-evals", "cpu [s]");
+    nlohmann::json points = nlohmann::json::array();
+    for (const LadderPoint& p : r.points) {
+      std::printf("   %-12.4g %-11.4g %10.2e %10.2e %10.2e %10.2e %10llu %8.4f\n", p.control, p.dt_s, p.errors.at("e_n"),
+                  p.errors.at("t_c"), p.errors.at("xi_max"), p.errors.at("energy"),
+                  static_cast<unsigned long long>(p.force_evaluations), p.cpu_s);
+      points.push_back({{"control", p.control}, {"dt_s", p.dt_s}, {"cpu_s", p.cpu_s},
+                        {"force_evaluations", p.force_evaluations}, {"errors", p.errors}});
+    }
+    nlohmann::json orders;
+    std::printf("   measured order (least-squares slope vs %s):", r.adaptive ? "rel_tol" : "dt");
+    for (const auto& [name, f] : r.orders) {
+      std::printf(" %s %.2f (r^2 %.2f);", name.c_str(), f.order, f.r_squared);
+      orders[name] = {{"order", f.order}, {"r_squared", f.r_squared}};
+    }
+    std::printf("\n");
+    all[c.id] = {{"integrator", integrator}, {"adaptive", r.adaptive}, {"points", points}, {"orders", orders}};
+  }
+  if (!json_out.empty()) write_file_atomically(json_out, all.dump(1) + "\n");
+}
 }  // namespace
 
 void add_collide(CLI::App& app) {
@@ -28,6 +62,8 @@ void add_collide(CLI::App& app) {
   auto* dt = sub->add_option("--dt", args->dt_s, "time step [s], instead of --steps-per-tc");
   spt->excludes(dt);
   sub->add_option("--json", args->json_out, "also write the results as one JSON object to this file");
+  sub->add_flag("--convergence", args->convergence,
+                "run a dt ladder (tolerance ladder for adaptive integrators) and fit the observed order");
   sub->callback([args, dt] {
     using namespace verification;
     const std::vector<CollisionCase> all = load_cases(args->cases_path);
@@ -45,6 +81,7 @@ void add_collide(CLI::App& app) {
     opt.steps_per_tc = args->steps_per_tc;
     if (dt->count()) opt.dt_s = args->dt_s;
     make_integrator(opt.integrator);  // an unknown name fails before any work
+    if (args->convergence) return run_convergence(chosen, opt.integrator, args->json_out);
     std::vector<CollisionOutcome> outcomes;
     for (const CollisionCase& c : chosen) {
       outcomes.push_back(run_collision(c, opt));

@@ -5,4 +5,7 @@
 namespace drumdem::cli {
 void add_collide(CLI::App& app);
 void add_integrators(CLI::App& app);
+void add_run(CLI::App& app);
+void add_workprecision(CLI::App& app);
+void add_stress(CLI::App& app);
 }  // namespace drumdem::cli

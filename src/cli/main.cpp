@@ -11,6 +11,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   drumdem::cli::add_collide(app);
   drumdem::cli::add_integrators(app);
+  drumdem::cli::add_run(app);
+  drumdem::cli::add_workprecision(app);
+  drumdem::cli::add_stress(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

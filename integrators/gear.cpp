@@ -1,0 +1,233 @@
+#include "integrators/gear.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "integrators/factories.hpp"
+#include "src/error.hpp"
+
+namespace drumdem {
+namespace {
+
+// Second-order corrector, velocity-dependent forces (PHYSICS.md §7; Gear 1971; A&T 1987 App. E).
+constexpr double kSecond5[5] = {19.0 / 90.0, 3.0 / 4.0, 1.0, 1.0 / 2.0, 1.0 / 12.0};
+constexpr double kSecond6[6] = {3.0 / 20.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0};
+// First-order corrector (Gear 1971; A&T 1987 App. E).
+constexpr double kFirst5[5] = {251.0 / 720.0, 1.0, 11.0 / 12.0, 1.0 / 3.0, 1.0 / 24.0};
+constexpr double kFirst6[6] = {95.0 / 288.0, 1.0, 25.0 / 24.0, 35.0 / 72.0, 5.0 / 48.0, 1.0 / 120.0};
+
+// Nordsieck predictor on `values` blocks of length m: r_j <- sum_{k>=j} C(k,j) r_k, by repeated
+// summation (the Pascal triangle; A&T 1987 program F.2).
+void predict(double* r, int values, std::size_t m) {
+  for (int j = 0; j < values - 1; ++j)
+    for (int k = values - 1; k > j; --k) {
+      double* lo = r + (k - 1) * m;
+      const double* hi = r + k * m;
+      for (std::size_t i = 0; i < m; ++i) lo[i] += hi[i];
+    }
+}
+
+}  // namespace
+
+std::unique_ptr<Integrator> make_gear(int values) { return std::make_unique<Gear>(values); }
+
+Gear::Gear(int values) : values_(values) {
+  if (values != 5 && values != 6) reject("gear values", values, "allowed: 5 or 6");
+  c_ = values == 5 ? kSecond5 : kSecond6;
+  d_ = values == 5 ? kFirst5 : kFirst6;
+}
+
+IntegratorInfo Gear::info() const {
+  if (values_ == 5)
+    return {"gear5", 4, false,
+            "Gear predictor-corrector, 5 Nordsieck values, velocity-dependent c0 = 19/90; zeta by the "
+            "first-order Gear corrector"};
+  return {"gear6", 5, false,
+          "Gear predictor-corrector, 6 Nordsieck values, velocity-dependent c0 = 3/20; zeta by the "
+          "first-order Gear corrector"};
+}
+
+void Gear::prime(System& sys, double dt) {
+  const Layout l = sys.state().layout();
+  n_ = l.discs;
+  p_ = l.pairs;
+  const std::size_t m = 3 * n_;
+  r_.assign(values_ * m, 0.0);
+  z_.assign(values_ * p_, 0.0);
+  rates_.resize(l);
+  trial_ = State(l);
+  side_[0].resize(l);
+  side_[1].resize(l);
+  const auto s = sys.state().view();
+  const double t = sys.time();
+  sys.evaluate(s, t, rates_.view());
+  // The rates at t - dt and t + dt along the Taylor trajectory (x +- dt v + dt^2/2 a, v +- dt a,
+  // zeta +- dt slip): central differences give a', a'' (and slip', slip'') to O(dt^2).
+  const RatesView a0 = rates_.view();
+  const double half_dt2 = 0.5 * dt * dt;
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? -1.0 : 1.0;
+    const auto tr = trial_.view();
+    for (std::size_t i = 0; i < 2 * n_; ++i)
+      tr.x().data()[i] = s.x().data()[i] + sign * dt * s.vx().data()[i] + half_dt2 * a0.ax().data()[i];
+    for (std::size_t i = 0; i < m; ++i) tr.vx().data()[i] = s.vx().data()[i] + sign * dt * a0.ax().data()[i];
+    for (std::size_t q = 0; q < p_; ++q) tr.zeta()[q] = s.zeta()[q] + sign * dt * a0.slip()[q];
+    sys.evaluate(tr, t + sign * dt, side_[side].view());
+  }
+  stats_.force_evaluations += 3;
+  // Disc part: r0 = [x | y | theta = 0], r1 = dt [vx | vy | spin], r2 = dt^2/2 [ax | ay | alpha],
+  // r3 = dt^3/6 a', r4 = dt^4/24 a'' (r5 = 0 for 6 values).
+  const double* v = s.vx().data();  // [vx | vy | spin] are contiguous in the State
+  const double* acc = a0.ax().data();  // [ax | ay | alpha] are contiguous in the rates
+  const double* am = side_[0].view().ax().data();
+  const double* ap = side_[1].view().ax().data();
+  std::copy_n(s.x().data(), 2 * n_, r_.data());
+  for (std::size_t i = 0; i < m; ++i) {
+    r_[m + i] = dt * v[i];
+    r_[2 * m + i] = half_dt2 * acc[i];
+    r_[3 * m + i] = dt * dt / 12.0 * (ap[i] - am[i]);
+    r_[4 * m + i] = dt * dt / 24.0 * (ap[i] - 2.0 * acc[i] + am[i]);
+  }
+  // Pair part: z0 = zeta, z1 = dt slip, z2 = dt^2/2 slip', z3 = dt^3/6 slip''. A pair at rest (zeta =
+  // slip = 0) stays at rest: its onset is the corrector's switch-on rule.
+  const auto zeta = s.zeta();
+  const auto slip = a0.slip(), sm = side_[0].view().slip(), sp = side_[1].view().slip();
+  for (std::size_t q = 0; q < p_; ++q) {
+    z_[q] = zeta[q];
+    if (zeta[q] == 0.0 && slip[q] == 0.0) continue;
+    z_[p_ + q] = dt * slip[q];
+    z_[2 * p_ + q] = dt / 4.0 * (sp[q] - sm[q]);
+    z_[3 * p_ + q] = dt / 6.0 * (sp[q] - 2.0 * slip[q] + sm[q]);
+  }
+  dt_ = dt;
+  primed_ = true;
+  epoch_ = sys.epoch();
+  primed_for_ = &sys;
+}
+
+void Gear::restart_pairs(System& sys, double dt) {
+  const Layout l = sys.state().layout();
+  p_ = l.pairs;
+  rates_.resize(l);
+  const auto s = sys.state().view();
+  sys.evaluate(s, sys.time(), rates_.view());
+  ++stats_.force_evaluations;
+  z_.assign(values_ * p_, 0.0);
+  const auto zeta = s.zeta();
+  const auto slip = rates_.view().slip();
+  for (std::size_t q = 0; q < p_; ++q) {
+    z_[q] = zeta[q];
+    z_[p_ + q] = dt * slip[q];
+  }
+  epoch_ = sys.epoch();
+}
+
+void Gear::rescale(double dt) {
+  const double ratio = dt / dt_;
+  double f = 1.0;
+  const std::size_t m = 3 * n_;
+  for (int k = 1; k < values_; ++k) {
+    f *= ratio;
+    for (std::size_t i = 0; i < m; ++i) r_[k * m + i] *= f;
+    for (std::size_t q = 0; q < p_; ++q) z_[k * p_ + q] *= f;
+  }
+  dt_ = dt;
+}
+
+// Does the State still hold what the last step wrote? Bitwise: v was written as r1 * (1/dt), the
+// same expression as here.
+bool Gear::discs_in_sync(const System& sys) const {
+  const auto s = sys.state().view();
+  if (s.layout.discs != n_) return false;
+  const std::size_t m = 3 * n_;
+  const double inv_dt = 1.0 / dt_;
+  const double* x = s.x().data();
+  for (std::size_t i = 0; i < 2 * n_; ++i)
+    if (x[i] != r_[i]) return false;
+  const double* v = s.vx().data();
+  for (std::size_t i = 0; i < m; ++i)
+    if (v[i] != r_[m + i] * inv_dt) return false;
+  return true;
+}
+
+bool Gear::pairs_in_sync(const System& sys) const {
+  const auto zeta = sys.state().view().zeta();
+  if (zeta.size() != p_) return false;
+  for (std::size_t q = 0; q < p_; ++q)
+    if (zeta[q] != z_[q]) return false;
+  return true;
+}
+
+StepReport Gear::advance(System& sys, double dt) {
+  if (!(dt > 0) || !std::isfinite(dt)) reject("dt_s", dt, "must be finite and > 0 [s]");
+  if (!primed_ || primed_for_ != &sys || !discs_in_sync(sys)) {
+    prime(sys, dt);
+  } else {
+    if (dt != dt_) rescale(dt);
+    if (epoch_ != sys.epoch()) {
+      restart_pairs(sys, dt);
+    } else if (!pairs_in_sync(sys)) {
+      prime(sys, dt);
+    }
+  }
+
+  const std::size_t n = n_, p = p_, m = 3 * n;
+  const int K = values_;
+  predict(r_.data(), K, m);
+  predict(z_.data(), K, p);
+
+  // The predicted state is the trial state of the one force evaluation.
+  const auto s = sys.state().view();
+  double* x = s.x().data();  // [x | y]
+  double* v = s.vx().data();  // [vx | vy | spin]
+  double* zeta = s.zeta().data();
+  const double inv_dt = 1.0 / dt;
+  std::copy_n(r_.data(), 2 * n, x);
+  for (std::size_t i = 0; i < m; ++i) v[i] = r_[m + i] * inv_dt;
+  std::copy_n(z_.data(), p, zeta);
+  const double t1 = sys.time() + dt;
+  const RatesView rates = rates_.view();
+  sys.evaluate(s, t1, rates);
+  ++stats_.force_evaluations;
+
+  // Corrector, second order: D = dt^2/2 a - r2 (A&T 1987 program F.2).
+  const double* acc = rates.ax().data();  // [ax | ay | alpha]
+  const double half_dt2 = 0.5 * dt * dt;
+  for (std::size_t i = 0; i < m; ++i) {
+    const double delta = half_dt2 * acc[i] - r_[2 * m + i];
+    for (int k = 0; k < K; ++k) r_[k * m + i] += c_[k] * delta;
+  }
+  // Corrector, first order: D = dt slip - z1; a pair at rest whose slip switches on starts with
+  // the trapezoid (see gear.hpp).
+  const double* slip = rates.slip().data();
+  for (std::size_t q = 0; q < p; ++q) {
+    const double rate = dt * slip[q];
+    bool at_rest = true;
+    for (int k = 0; k < K && at_rest; ++k) at_rest = z_[k * p + q] == 0.0;
+    if (at_rest) {
+      if (rate == 0.0) continue;
+      z_[q] = 0.5 * rate;
+      z_[p + q] = rate;
+      continue;
+    }
+    const double delta = rate - z_[p + q];
+    for (int k = 0; k < K; ++k) z_[k * p + q] += d_[k] * delta;
+  }
+
+  std::copy_n(r_.data(), 2 * n, x);
+  for (std::size_t i = 0; i < m; ++i) v[i] = r_[m + i] * inv_dt;
+  std::copy_n(z_.data(), p, zeta);
+  sys.commit(t1);
+
+  // Reflect the kernel's history rules (projection, clearing) into the Nordsieck values.
+  for (std::size_t q = 0; q < p; ++q) {
+    if (zeta[q] == z_[q]) continue;
+    z_[q] = zeta[q];
+    for (int k = 2; k < K; ++k) z_[k * p + q] = 0.0;
+    if (zeta[q] == 0.0) z_[p + q] = 0.0;
+  }
+  ++stats_.steps;
+  return {t1, 1};
+}
+
+}  // namespace drumdem

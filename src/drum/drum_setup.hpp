@@ -1,0 +1,34 @@
+#pragma once
+// From a validated Scene to what the run needs: the kernel set-up (materials with A resolved),
+// the disc counts of the fill, the initial overlap-free mixed placement, and the time step.
+#include <cstddef>
+#include <vector>
+
+#include "src/force_kernel.hpp"
+#include "src/drum/scene.hpp"
+
+namespace drumdem::drum {
+
+// Wall angular velocity [rad/s], counter-clockwise positive (PHYSICS.md §11: the study turns clockwise).
+double drum_omega_rad_s(const Scene& s);
+double drum_radius_m(const Scene& s);
+
+// Materials with A solved from the restitution where given (reference solution, two equal
+// discs of the smallest species using that material, head-on at restitution_speed_m_s).
+KernelSetup kernel_setup(const Scene& s);
+
+// Disc counts per species: fill area (circular segment of height fraction * D) times the
+// packing fraction, shared by volume fraction (PHYSICS.md §11: equal volumes).
+std::vector<std::size_t> disc_counts(const Scene& s);
+double fill_area_m2(const Scene& s);
+
+// Overlap-free, randomly mixed placement in rows from the top of the drum down, the drum at
+// rest; the discs then fall and settle under gravity. Throws InputError when the fill cannot fit.
+std::vector<Disc> initial_placement(const Scene& s, const std::vector<std::size_t>& counts);
+
+// Smallest contact duration over all pairs (disc–disc and disc–wall) at the scene's impact speed,
+// and the step that follows from the scene (explicit dt_s, or fraction_of_tc of that t_c).
+double smallest_contact_time_s(const Scene& s, const KernelSetup& k);
+double time_step_s(const Scene& s, const KernelSetup& k);
+
+}  // namespace drumdem::drum

@@ -1,0 +1,37 @@
+#pragma once
+// The study's observables of one moment (DESIGN.md "Observables", PHYSICS.md §11):
+// per species h_p = mean distance of the disc centres from the drum wall, omega_p = mean spin,
+// the mean orbital angular velocity about the drum centre and the kinetic energy; the
+// segregation index chi = 2 (h_b - h_s)/(h_b + h_s) with species[0] as b and species[1] as s;
+// and health figures: the largest overlap, the torque the discs exert on the wall, the number of
+// discs in free flight (touching nothing).
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "src/system.hpp"
+
+namespace drumdem::drum {
+
+struct SpeciesObservables {
+  std::size_t count = 0;
+  double h_m = 0, spin_rad_s = 0, orbital_rad_s = 0, kinetic_J = 0;
+};
+
+struct Observables {
+  double t_s = 0, rotations = 0;
+  std::vector<SpeciesObservables> species;
+  double chi = 0;
+  double max_overlap_fraction = 0;
+  double wall_torque_N_m = 0;   // about the drum axis, counter-clockwise positive, on the wall
+  std::size_t free_flight = 0, contacts = 0;
+};
+
+Observables observe(const System& sys, double rotations);
+double segregation_index(double h_b_m, double h_s_m);
+
+// CSV: one row a sample, a header with units; columns located by name by the plot.
+void write_csv_header(std::ostream& os, const std::vector<std::string>& species_names);
+void write_csv_row(std::ostream& os, const Observables& o);
+
+}  // namespace drumdem::drum

@@ -1,0 +1,154 @@
+#include "src/neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "src/error.hpp"
+#include "src/system.hpp"
+
+namespace drumdem {
+namespace {
+
+// A grid much finer than the discs are many would cost more to clear than to search: a disc that
+// flew far from the rest would otherwise stretch the bounding box into millions of empty cells.
+// Beyond this many cells per disc the cells are made larger (still correct, only less selective).
+constexpr double max_cells_per_disc = 4.0;
+constexpr double min_cell_budget = 64.0;
+
+}  // namespace
+
+NeighbourList::NeighbourList(double skin_m) : skin_m_(skin_m) {
+  if (!(skin_m > 0) || !std::isfinite(skin_m))
+    reject("neighbour.skin_m", skin_m, "must be > 0 and finite [m]: the Verlet skin around each disc");
+}
+
+PairList NeighbourList::build(ConstStateView s, const DiscProperties& d, const KernelSetup& k) {
+  PairList out;
+  build_into(s, d, k, out);
+  return out;
+}
+
+void NeighbourList::build_into(ConstStateView s, const DiscProperties& d, const KernelSetup& k,
+                               PairList& out) {
+  const std::size_t n = s.layout.discs;
+  if (d.size() != n)
+    throw std::invalid_argument("NeighbourList::build: " + std::to_string(d.size()) +
+                                " disc properties for a state of " + std::to_string(n) + " discs");
+  const std::size_t walls = k.flat_walls.size() + k.drums.size();
+  if (n + walls > std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("NeighbourList::build: too many discs and walls for 32-bit pair indices");
+  const auto x = s.x(), y = s.y();
+  // Room for the last build's count and some growth, so a fresh list is allocated once.
+  out.clear();
+  out.i.reserve(last_pairs_ + last_pairs_ / 8 + 16);
+  out.j.reserve(last_pairs_ + last_pairs_ / 8 + 16);
+  ++builds_;
+  x_at_build_.assign(x.begin(), x.end());
+  y_at_build_.assign(y.begin(), y.end());
+  if (n == 0) return;
+
+  // Bounding box of the centres: no fixed domain, so discs that leave a wall are still found.
+  double x_lo = x[0], x_hi = x[0], y_lo = y[0], y_hi = y[0], r_max = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) {
+      std::ostringstream os;
+      os << "neighbour build: disc " << i << " has a non-finite position (" << x[i] << ", " << y[i] << ")";
+      throw InstabilityError(os.str());
+    }
+    x_lo = std::min(x_lo, x[i]);
+    x_hi = std::max(x_hi, x[i]);
+    y_lo = std::min(y_lo, y[i]);
+    y_hi = std::max(y_hi, y[i]);
+    r_max = std::max(r_max, d.radius_m[i]);
+  }
+  // A cell at least as wide as the longest reach r_i + r_j + skin, so every candidate of a disc
+  // is in its own cell or one of the 8 around it (Allen & Tildesley 1987 §5.3.2).
+  double cell = 2 * r_max + skin_m_;
+  const double ex = x_hi - x_lo, ey = y_hi - y_lo;
+  const double budget = std::max(min_cell_budget, max_cells_per_disc * static_cast<double>(n));
+  auto cells_along = [](double extent, double c) { return std::floor(extent / c) + 1; };
+  while (cells_along(ex, cell) * cells_along(ey, cell) > budget) cell *= 1.25;
+  cell_m_ = cell;
+  cells_x_ = static_cast<std::size_t>(cells_along(ex, cell));
+  cells_y_ = static_cast<std::size_t>(cells_along(ey, cell));
+  const std::size_t cells = cells_x_ * cells_y_;
+  const double inv_cell = 1.0 / cell;
+
+  // Counting sort of the discs by cell; filling in increasing i keeps each cell sorted by index.
+  cell_of_disc_.resize(n);
+  sorted_.resize(n);
+  cell_start_.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto cx = std::min(cells_x_ - 1, static_cast<std::size_t>((x[i] - x_lo) * inv_cell));
+    const auto cy = std::min(cells_y_ - 1, static_cast<std::size_t>((y[i] - y_lo) * inv_cell));
+    const auto c = static_cast<std::uint32_t>(cy * cells_x_ + cx);
+    cell_of_disc_[i] = c;
+    ++cell_start_[c + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  for (std::size_t i = 0; i < n; ++i) sorted_[cell_start_[cell_of_disc_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t c = cells; c > 0; --c) cell_start_[c] = cell_start_[c - 1];  // ends back to starts
+  cell_start_[0] = 0;
+
+  const auto n32 = static_cast<std::uint32_t>(n);
+  for (std::uint32_t i = 0; i < n32; ++i) {
+    const double xi = x[i], yi = y[i], ri = d.radius_m[i];
+    const std::size_t cx = cell_of_disc_[i] % cells_x_, cy = cell_of_disc_[i] / cells_x_;
+    // Full 3x3 stencil with j > i (not the half stencil): each disc's partners then come out
+    // together, so the list is sorted by i without a global sort.
+    partners_.clear();
+    for (std::size_t gy = cy > 0 ? cy - 1 : 0; gy <= std::min(cy + 1, cells_y_ - 1); ++gy) {
+      for (std::size_t gx = cx > 0 ? cx - 1 : 0; gx <= std::min(cx + 1, cells_x_ - 1); ++gx) {
+        const std::size_t c = gy * cells_x_ + gx;
+        for (std::uint32_t q = cell_start_[c]; q < cell_start_[c + 1]; ++q) {
+          const std::uint32_t j = sorted_[q];
+          if (j <= i) continue;
+          const double dx = xi - x[j], dy = yi - y[j];
+          const double reach = ri + d.radius_m[j] + skin_m_;
+          if (dx * dx + dy * dy < reach * reach) partners_.push_back(j);
+        }
+      }
+    }
+    std::sort(partners_.begin(), partners_.end());  // a handful of entries
+    for (const std::uint32_t j : partners_) out.add(i, j);
+    // Walls, flat first then drums: their partner indices n + w are above every disc's.
+    for (std::size_t w = 0; w < k.flat_walls.size(); ++w) {
+      const FlatWall& f = k.flat_walls[w];
+      const double distance = (xi - f.x_m) * f.nx + (yi - f.y_m) * f.ny;
+      if (distance < ri + skin_m_) out.add(i, static_cast<std::uint32_t>(n + w));
+    }
+    for (std::size_t w = 0; w < k.drums.size(); ++w) {
+      const DrumWall& dr = k.drums[w];
+      const double rx = xi - dr.cx_m, ry = yi - dr.cy_m;
+      if (dr.radius_m - std::sqrt(rx * rx + ry * ry) < ri + skin_m_)
+        out.add(i, static_cast<std::uint32_t>(n + k.flat_walls.size() + w));
+    }
+  }
+  last_pairs_ = out.size();
+}
+
+bool NeighbourList::needs_rebuild(ConstStateView s) const {
+  const std::size_t n = s.layout.discs;
+  if (builds_ == 0 || x_at_build_.size() != n) return true;
+  // Largest displacement > skin/2: the criterion that keeps the list complete (see the header).
+  const double limit2 = 0.25 * skin_m_ * skin_m_;
+  const auto x = s.x(), y = s.y();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = x[i] - x_at_build_[i], dy = y[i] - y_at_build_[i];
+    if (!(dx * dx + dy * dy <= limit2)) return true;  // a NaN position also asks for a rebuild
+  }
+  return false;
+}
+
+void maintain_neighbours(System& sys, NeighbourList& nl) {
+  const ConstStateView s = std::as_const(sys).state().view();
+  if (!nl.needs_rebuild(s)) return;
+  sys.replace_pairs(nl.build(s, sys.kernel().discs(), sys.kernel().setup()));
+}
+
+}  // namespace drumdem

@@ -1,0 +1,64 @@
+#pragma once
+// Candidate pairs by a cell list with a Verlet skin (DESIGN.md "Neighbours"; Allen & Tildesley 1987,
+// Computer Simulation of Liquids, §5.3.1 Verlet list and §5.3.2 cell (link) list).
+//
+// A pair is a candidate when its surface gap is below the skin: discs i < j with centre distance
+// < r_i + r_j + skin; a disc and a flat wall with distance to the plane < r_i + skin; a disc and a
+// drum with R - |x - c| < r_i + skin. The list stays complete while no disc has moved more than
+// skin/2 since the build: two discs closing by at most skin together cannot touch unless listed,
+// and the walls do not move (a rotating drum turns in place). needs_rebuild() tests exactly that.
+//
+// The output is sorted by (i, j). A disc's wall pairs follow its disc pairs because wall partners
+// are numbered from n (flat walls first, then drums, as in KernelSetup); System::replace_pairs
+// relies on the order for its linear merge of old and new pairs.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "src/contacts.hpp"
+#include "src/force_kernel.hpp"
+#include "src/state.hpp"
+
+namespace drumdem {
+
+class System;
+
+class NeighbourList {
+ public:
+  explicit NeighbourList(double skin_m);
+
+  // All candidate pairs of the configuration s. Cell arrays are kept between builds and only grow.
+  PairList build(ConstStateView s, const DiscProperties& d, const KernelSetup& k);
+  // The same, into a caller's list whose capacity is reused.
+  void build_into(ConstStateView s, const DiscProperties& d, const KernelSetup& k, PairList& out);
+
+  // True before the first build, when the disc count has changed, or when some disc has moved
+  // more than skin/2 from where it was at the last build.
+  bool needs_rebuild(ConstStateView s) const;
+
+  std::uint64_t builds() const { return builds_; }
+  double skin_m() const { return skin_m_; }
+  // Grid of the last build, for reports and benchmarks.
+  std::size_t cells_x() const { return cells_x_; }
+  std::size_t cells_y() const { return cells_y_; }
+  double cell_size_m() const { return cell_m_; }
+
+ private:
+  double skin_m_;
+  std::uint64_t builds_ = 0;
+  std::size_t last_pairs_ = 0;  // size of the last list, to reserve the next
+  // positions at the last build, for needs_rebuild()
+  std::vector<double> x_at_build_, y_at_build_;
+  // Cell list as a counting sort: discs of cell c are sorted_[cell_start_[c] .. cell_start_[c+1]),
+  // in increasing disc index.
+  std::size_t cells_x_ = 0, cells_y_ = 0;
+  double cell_m_ = 0;
+  std::vector<std::uint32_t> cell_of_disc_, cell_start_, sorted_;
+  std::vector<std::uint32_t> partners_;  // scratch: the partners j > i of one disc
+};
+
+// Rebuild the pair list of sys when nl says so (and on its first use); zeta and the contact history
+// of the pairs that persist follow them (System::replace_pairs). Call once per accepted step.
+void maintain_neighbours(System& sys, NeighbourList& nl);
+
+}  // namespace drumdem

@@ -1,0 +1,35 @@
+#pragma once
+// Random overlap-free initial placements for test and benchmark scenes, by random sequential
+// addition (RSA): each disc is tried at uniformly random centres until it overlaps no placed disc.
+// RSA of equal discs jams at an area fraction of about 0.547 (Hinrichsen, Feder & Jøssang 1986,
+// J. Stat. Phys. 44, 793), so fills well below that are placed quickly; denser ones are refused
+// with an InputError after a bounded number of attempts.
+//
+// Deterministic for a seed on every platform: std::mt19937_64's output sequence is fixed by the
+// standard, and uniforms and shuffles are derived here from its raw 64-bit words (the standard
+// distributions and std::shuffle are implementation-defined).
+//
+// Every disc keeps at least min_gap_m of clearance from every other disc and from the region's
+// boundary, so a scene starts without contacts even against walls placed on that boundary.
+// Discs start at rest; Disc::species indexes `species`. The species of the discs are shuffled, so
+// disc indices and positions carry no trace of the species order.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "src/model.hpp"
+
+namespace drumdem {
+
+// counts[s] discs of species[s] inside the box [x0, x1] x [y0, y1].
+std::vector<Disc> random_discs_in_box(const std::vector<Species>& species, const std::vector<std::size_t>& counts,
+                                      double x0_m, double y0_m, double x1_m, double y1_m, std::uint64_t seed,
+                                      double min_gap_m);
+
+// counts[s] discs of species[s] inside the circle of centre (cx, cy) and radius `radius_m`, each
+// disc wholly above the height y_min_m (pass cy - radius or lower for the whole circle).
+std::vector<Disc> random_discs_in_circle(const std::vector<Species>& species,
+                                         const std::vector<std::size_t>& counts, double cx_m, double cy_m,
+                                         double radius_m, double y_min_m, std::uint64_t seed, double min_gap_m);
+
+}  // namespace drumdem
