@@ -230,4 +230,40 @@ StepReport Gear::advance(System& sys, double dt) {
   return {t1, 1};
 }
 
+// Layout of the saved state (all numbers as doubles, integers exact below 2^53):
+//   [2 (tag), values, primed, n, p, dt, epoch, steps, rejected, force evaluations, r (values * 3n), z (values * p)]
+void Gear::save_state(std::vector<double>& out) const {
+  out.insert(out.end(), {2.0, static_cast<double>(values_), primed_ ? 1.0 : 0.0, static_cast<double>(n_),
+                         static_cast<double>(p_), dt_, static_cast<double>(epoch_), static_cast<double>(stats_.steps),
+                         static_cast<double>(stats_.rejected_steps), static_cast<double>(stats_.force_evaluations)});
+  out.insert(out.end(), r_.begin(), r_.end());
+  out.insert(out.end(), z_.begin(), z_.end());
+}
+
+bool Gear::restore_state(System& sys, const std::vector<double>& in) {
+  constexpr std::size_t head = 10;
+  if (in.size() < head || in[0] != 2.0 || in[1] != static_cast<double>(values_) || in[3] < 0 || in[4] < 0) return false;
+  const auto n = static_cast<std::size_t>(in[3]), p = static_cast<std::size_t>(in[4]);
+  const std::size_t r_size = static_cast<std::size_t>(values_) * 3 * n, z_size = static_cast<std::size_t>(values_) * p;
+  if (in.size() != head + r_size + z_size) return false;
+  primed_ = in[2] != 0.0;
+  n_ = n;
+  p_ = p;
+  dt_ = in[5];
+  epoch_ = static_cast<std::uint64_t>(in[6]);
+  stats_.steps = static_cast<std::uint64_t>(in[7]);
+  stats_.rejected_steps = static_cast<std::uint64_t>(in[8]);
+  stats_.force_evaluations = static_cast<std::uint64_t>(in[9]);
+  const auto begin = in.begin() + static_cast<std::ptrdiff_t>(head);
+  r_.assign(begin, begin + static_cast<std::ptrdiff_t>(r_size));
+  z_.assign(begin + static_cast<std::ptrdiff_t>(r_size), in.end());
+  // The rates buffer is overwritten by every evaluation; it only needs the size it had.
+  rates_.resize(Layout{n_, p_});
+  trial_ = State();
+  side_[0].resize(Layout{});
+  side_[1].resize(Layout{});
+  primed_for_ = primed_ ? &sys : nullptr;
+  return true;
+}
+
 }  // namespace drumdem

@@ -70,6 +70,10 @@ class Gear final : public Integrator {
   StepReport advance(System& system, double dt_s) override;
   IntegratorInfo info() const override;
   IntegratorStats stats() const override { return stats_; }
+  // Exact: the Nordsieck values of discs and pairs, dt, the priming epoch and the counters (the
+  // start-only buffers are scratch, refilled by every start).
+  void save_state(std::vector<double>& out) const override;
+  bool restore_state(System& system, const std::vector<double>& in) override;
 
  private:
   void prime(System& system, double dt);          // restart everything (three evaluations)

@@ -35,6 +35,19 @@ class Integrator {
   virtual StepReport advance(System& system, double dt_s) = 0;
   virtual IntegratorInfo info() const = 0;
   virtual IntegratorStats stats() const = 0;
+
+  // Checkpoints (docs/checkpoint.md). save_state appends whatever the integrator carries between
+  // steps (cached rates, Nordsieck values, counters) to `out`; restore_state, given the System
+  // already restored to the same moment, puts it back and returns true when the next advance() is
+  // then bit-identical to that of the integrator that saved it. The defaults save nothing and
+  // return false: the integrator starts afresh from the restored state (a resumed run is then
+  // correct but not bit-identical to an uninterrupted one).
+  virtual void save_state(std::vector<double>& out) const { (void)out; }
+  virtual bool restore_state(System& system, const std::vector<double>& in) {
+    (void)system;
+    (void)in;
+    return false;
+  }
 };
 
 // Tolerances of the adaptive integrators. The state mixes units (m, m/s, rad/s); each adaptive

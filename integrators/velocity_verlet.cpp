@@ -1,5 +1,8 @@
 #include "integrators/velocity_verlet.hpp"
 
+#include <algorithm>
+#include <utility>
+
 #include "integrators/factories.hpp"
 
 namespace drumdem {
@@ -15,6 +18,7 @@ void VelocityVerlet::prime(System& sys) {
   const Layout l = sys.state().layout();
   rates_[0].resize(l);
   rates_[1].resize(l);
+  sample_.resize(l.pairs);
   current_ = 0;
   sys.evaluate(sys.state().view(), sys.time(), rates_[0].view());
   ++stats_.force_evaluations;
@@ -28,8 +32,17 @@ StepReport VelocityVerlet::advance(System& sys, double dt) {
   const auto s = sys.state().view();
   const RatesView a = rates_[current_].view(), b = rates_[1 - current_].view();
   const std::size_t n = s.layout.discs, p = s.layout.pairs;
-  const auto x = s.x(), y = s.y(), vx = s.vx(), vy = s.vy(), w = s.spin(), zeta = s.zeta();
-  const auto ax = a.ax(), ay = a.ay(), al = a.alpha(), sl = a.slip();
+  // Raw restrict pointers: the arrays never alias, and saying so lets the loops vectorise.
+  double* __restrict x = s.x().data();
+  double* __restrict y = s.y().data();
+  double* __restrict vx = s.vx().data();
+  double* __restrict vy = s.vy().data();
+  double* __restrict w = s.spin().data();
+  double* __restrict zeta = s.zeta().data();
+  const double* __restrict ax = a.ax().data();
+  const double* __restrict ay = a.ay().data();
+  const double* __restrict al = a.alpha().data();
+  const double* __restrict sl = a.slip().data();
   const double half_dt2 = 0.5 * dt * dt;
   for (std::size_t i = 0; i < n; ++i) {
     x[i] += dt * vx[i] + half_dt2 * ax[i];
@@ -40,10 +53,13 @@ StepReport VelocityVerlet::advance(System& sys, double dt) {
   }
   for (std::size_t q = 0; q < p; ++q) zeta[q] += dt * sl[q];
   const double t1 = sys.time() + dt;
-  sys.evaluate(s, t1, b);
+  sys.evaluate(s, t1, b, &sample_);
   ++stats_.force_evaluations;
   const double half_dt = 0.5 * dt;
-  const auto bx = b.ax(), by = b.ay(), bl = b.alpha(), bs = b.slip();
+  const double* __restrict bx = b.ax().data();
+  const double* __restrict by = b.ay().data();
+  const double* __restrict bl = b.alpha().data();
+  const double* __restrict bs = b.slip().data();
   for (std::size_t i = 0; i < n; ++i) {  // v_{n+1} = v* + dt/2 (a_{n+1} - a_n)
     vx[i] += half_dt * (bx[i] - ax[i]);
     vy[i] += half_dt * (by[i] - ay[i]);
@@ -51,9 +67,59 @@ StepReport VelocityVerlet::advance(System& sys, double dt) {
   }
   for (std::size_t q = 0; q < p; ++q) zeta[q] += half_dt * (bs[q] - sl[q]);
   current_ = 1 - current_;
-  sys.commit(t1);
+  sys.commit(t1, &sample_);  // the evaluation above was at the committed positions
   ++stats_.steps;
   return {t1, 1};
+}
+
+// Layout of the saved state (all numbers as doubles, integers exact below 2^53):
+//   [1 (tag), primed, current, epoch, steps, rejected, force evaluations,
+//    then per rates buffer k = 0, 1: discs, pairs, buffer (3 discs + pairs values)]
+void VelocityVerlet::save_state(std::vector<double>& out) const {
+  out.insert(out.end(), {1.0, primed_ ? 1.0 : 0.0, static_cast<double>(current_), static_cast<double>(epoch_),
+                         static_cast<double>(stats_.steps), static_cast<double>(stats_.rejected_steps),
+                         static_cast<double>(stats_.force_evaluations)});
+  for (const Rates& r : rates_) {
+    out.push_back(static_cast<double>(r.layout().discs));
+    out.push_back(static_cast<double>(r.layout().pairs));
+    out.insert(out.end(), r.buffer().begin(), r.buffer().end());
+  }
+}
+
+bool VelocityVerlet::restore_state(System& sys, const std::vector<double>& in) {
+  std::size_t at = 0;
+  auto next = [&](double& v) {
+    if (at >= in.size()) return false;
+    v = in[at++];
+    return true;
+  };
+  double tag = 0, primed = 0, current = 0, epoch = 0, steps = 0, rejected = 0, evals = 0;
+  if (!next(tag) || tag != 1.0 || !next(primed) || !next(current) || !next(epoch) || !next(steps) ||
+      !next(rejected) || !next(evals) || (current != 0.0 && current != 1.0))
+    return false;
+  Rates restored[2];
+  for (Rates& r : restored) {
+    double discs = 0, pairs = 0;
+    if (!next(discs) || !next(pairs) || discs < 0 || pairs < 0) return false;
+    const Layout l{static_cast<std::size_t>(discs), static_cast<std::size_t>(pairs)};
+    const std::size_t size = RatesView::size(l);
+    if (in.size() - at < size) return false;
+    r.resize(l);
+    std::copy_n(in.begin() + static_cast<std::ptrdiff_t>(at), size, r.buffer().begin());
+    at += size;
+  }
+  if (at != in.size()) return false;
+  rates_[0] = std::move(restored[0]);
+  rates_[1] = std::move(restored[1]);
+  primed_ = primed != 0.0;
+  current_ = static_cast<int>(current);
+  epoch_ = static_cast<std::uint64_t>(epoch);
+  primed_for_ = primed_ ? &sys : nullptr;
+  sample_.resize(rates_[current_].layout().pairs);  // scratch, refilled by every evaluation
+  stats_.steps = static_cast<std::uint64_t>(steps);
+  stats_.rejected_steps = static_cast<std::uint64_t>(rejected);
+  stats_.force_evaluations = static_cast<std::uint64_t>(evals);
+  return true;
 }
 
 }  // namespace drumdem

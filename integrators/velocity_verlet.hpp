@@ -11,6 +11,8 @@ namespace drumdem {
 //   a_{n+1}, s_{n+1} = kernel(x_{n+1}, v*, zeta*, t_{n+1})
 //   v_{n+1}   = v_n + dt/2 (a_n + a_{n+1})
 //   zeta_{n+1} = zeta_n + dt/2 (s_n + s_{n+1})        (trapezoid), then commit (Coulomb projection)
+// The commit reuses the contact results of the evaluation at x_{n+1} (same positions): the
+// Coulomb cap and the onset speed then use F_n and V_n at v*, an O(dt^2) difference.
 // One force evaluation per step; the rates are cached between steps and recomputed when the
 // System's epoch changes (new pair list).
 class VelocityVerlet final : public Integrator {
@@ -18,10 +20,14 @@ class VelocityVerlet final : public Integrator {
   StepReport advance(System& system, double dt_s) override;
   IntegratorInfo info() const override;
   IntegratorStats stats() const override { return stats_; }
+  // Exact: both cached rates buffers, the current index, the priming epoch and the counters.
+  void save_state(std::vector<double>& out) const override;
+  bool restore_state(System& system, const std::vector<double>& in) override;
 
  private:
   void prime(System& system);
   Rates rates_[2];
+  ContactSample sample_;  // contact results of the last evaluation, reused by the commit
   int current_ = 0;
   bool primed_ = false;
   std::uint64_t epoch_ = 0;

@@ -8,4 +8,4 @@ add_library(drumdem_core
   packing.cpp
 )
 target_include_directories(drumdem_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(drumdem_core PUBLIC Eigen3::Eigen PRIVATE drumdem_warnings)
+target_link_libraries(drumdem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE drumdem_warnings)

@@ -79,8 +79,9 @@ inline double tangential_force(double k_t, double zeta_m, double mu, double f_n)
 // Cundall–Strack truncation after an accepted step: the spring length that the cap allows.
 inline double truncate_spring(double k_t, double zeta_m, double mu, double f_n) {
   if (k_t <= 0.0) return 0.0;
-  const double limit = mu * std::max(f_n, 0.0) / k_t;
-  return std::clamp(zeta_m, -limit, limit);
+  const double cap = mu * std::max(f_n, 0.0);
+  if (k_t * std::abs(zeta_m) <= cap) return zeta_m;  // stick: no division on the common path
+  return std::copysign(cap / k_t, zeta_m);
 }
 
 }  // namespace drumdem::contact

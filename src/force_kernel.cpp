@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <omp.h>
+
 #include "src/contact_law.hpp"
 #include "src/error.hpp"
 
@@ -23,7 +25,7 @@ struct Geometry {
 
 // Disc–disc. Lever arm of each disc = its undeformed radius (the reference cases' convention).
 template <bool EarlyOut>
-inline bool disc_geometry(ConstStateView s, const DiscProperties& d, std::uint32_t i, std::uint32_t j,
+[[gnu::always_inline]] inline bool disc_geometry(ConstStateView s, const DiscProperties& d, std::uint32_t i, std::uint32_t j,
                           Geometry& g) {
   const double dx = s.x()[i] - s.x()[j], dy = s.y()[i] - s.y()[j];
   const double rs = d.radius_m[i] + d.radius_m[j];
@@ -42,7 +44,7 @@ inline bool disc_geometry(ConstStateView s, const DiscProperties& d, std::uint32
 }
 
 template <bool EarlyOut>
-inline bool flat_wall_geometry(ConstStateView s, const DiscProperties& d, std::uint32_t i,
+[[gnu::always_inline]] inline bool flat_wall_geometry(ConstStateView s, const DiscProperties& d, std::uint32_t i,
                                const FlatWall& w, Geometry& g) {
   const double r = d.radius_m[i];
   g.xi = r - ((s.x()[i] - w.x_m) * w.nx + (s.y()[i] - w.y_m) * w.ny);
@@ -57,7 +59,7 @@ inline bool flat_wall_geometry(ConstStateView s, const DiscProperties& d, std::u
 
 // Concave drum wall: the wall point at the contact moves with velocity -R Omega t.
 template <bool EarlyOut>
-inline bool drum_geometry(ConstStateView s, const DiscProperties& d, std::uint32_t i,
+[[gnu::always_inline]] inline bool drum_geometry(ConstStateView s, const DiscProperties& d, std::uint32_t i,
                           const DrumWall& w, double t_s, Geometry& g) {
   const double r = d.radius_m[i];
   const double rx = s.x()[i] - w.cx_m, ry = s.y()[i] - w.cy_m;
@@ -75,7 +77,7 @@ inline bool drum_geometry(ConstStateView s, const DiscProperties& d, std::uint32
 }
 
 template <bool EarlyOut = true>
-inline bool geometry(ConstStateView s, const DiscProperties& d, const KernelSetup& k, std::uint32_t i,
+[[gnu::always_inline]] inline bool geometry(ConstStateView s, const DiscProperties& d, const KernelSetup& k, std::uint32_t i,
                      std::uint32_t j, double t_s, Geometry& g) {
   const std::size_t n = d.size();
   if (j < n) return disc_geometry<EarlyOut>(s, d, i, j, g);
@@ -129,28 +131,41 @@ const PairLaw& ForceKernel::law(const PairList& pairs, std::size_t p) const {
                : table_.wall(discs_.species[i], j - n);
 }
 
+double ForceKernel::wall_speed(std::size_t w, double t_s) const {
+  if (w < setup_.flat_walls.size()) return 0.0;
+  const DrumWall& d = setup_.drums[w - setup_.flat_walls.size()];
+  return d.radius_m * d.omega_at(t_s);
+}
+
 void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const ContactHistory& h,
-                           double t_s, RatesView out) const {
+                           double t_s, RatesView out, ContactSample* sample) const {
   const bool clamp = setup_.contact.end == EndCriterion::force;
   // Compile-time specialisation on what the scene needs (DESIGN.md "Capabilities").
   const int caps = (friction_ ? 4 : 0) | (damping_ ? 2 : 0) | (clamp ? 1 : 0);
+  auto run = [&]<bool F, bool D, bool C>() {
+    if (sample) return evaluate_pairs<F, D, C, true>(s, pairs, h, t_s, out, sample);
+    return evaluate_pairs<F, D, C, false>(s, pairs, h, t_s, out, nullptr);
+  };
   switch (caps) {
-    case 0: return evaluate_pairs<false, false, false>(s, pairs, h, t_s, out);
-    case 1: return evaluate_pairs<false, false, true>(s, pairs, h, t_s, out);
-    case 2: return evaluate_pairs<false, true, false>(s, pairs, h, t_s, out);
-    case 3: return evaluate_pairs<false, true, true>(s, pairs, h, t_s, out);
-    case 4: return evaluate_pairs<true, false, false>(s, pairs, h, t_s, out);
-    case 5: return evaluate_pairs<true, false, true>(s, pairs, h, t_s, out);
-    case 6: return evaluate_pairs<true, true, false>(s, pairs, h, t_s, out);
-    default: return evaluate_pairs<true, true, true>(s, pairs, h, t_s, out);
+    case 0: return run.template operator()<false, false, false>();
+    case 1: return run.template operator()<false, false, true>();
+    case 2: return run.template operator()<false, true, false>();
+    case 3: return run.template operator()<false, true, true>();
+    case 4: return run.template operator()<true, false, false>();
+    case 5: return run.template operator()<true, false, true>();
+    case 6: return run.template operator()<true, true, false>();
+    default: return run.template operator()<true, true, true>();
   }
 }
 
-template <bool Friction, bool Damping, bool Clamp>
+template <bool Friction, bool Damping, bool Clamp, bool Sample>
 void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h,
-                                 double t_s, RatesView out) const {
-  const std::size_t n = discs_.size();
-  auto ax = out.ax(), ay = out.ay(), alpha = out.alpha(), slip = out.slip();
+                                 double t_s, RatesView out, ContactSample* sample) const {
+  const std::size_t n = discs_.size(), np = pairs.size();
+  double* const ax = out.ax().data();
+  double* const ay = out.ay().data();
+  double* const alpha = out.alpha().data();
+  double* const slip = out.slip().data();
   for (std::size_t i = 0; i < n; ++i) {
     ax[i] = setup_.gravity_x_m_s2;
     ay[i] = setup_.gravity_y_m_s2;
@@ -158,35 +173,71 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
   }
   const auto zeta = s.zeta();
   const double v_floor = setup_.contact.impact_speed_floor_m_s;
-  for (std::size_t p = 0; p < pairs.size(); ++p) {
-    const std::uint32_t i = pairs.i[p], j = pairs.j[p];
-    Geometry g;
-    if (!geometry(s, discs_, setup_, i, j, t_s, g)) {
-      slip[p] = 0.0;
-      continue;
+  // Pairs [p0, p1) add their forces into (fx, fy, tq); a disc index counts into those arrays.
+  auto pair_range = [&](std::size_t p0, std::size_t p1, double* fx_out, double* fy_out, double* tq_out) {
+    for (std::size_t p = p0; p < p1; ++p) {
+      const std::uint32_t i = pairs.i[p], j = pairs.j[p];
+      Geometry g;
+      if (!geometry(s, discs_, setup_, i, j, t_s, g)) {
+        slip[p] = 0.0;
+        if constexpr (Sample) sample->overlap_fraction[p] = -1.0;
+        continue;
+      }
+      const PairLaw& L = law(pairs, p);
+      double fn = contact::normal_force(L.k_n, Damping ? L.eta_n : 0.0, g.xi, g.vn);
+      if constexpr (Clamp) fn = std::max(fn, 0.0);  // force criterion: no attraction (Schwager & Pöschel 2008)
+      if constexpr (Sample) {
+        const double r_min = j < n ? std::min(discs_.radius_m[i], discs_.radius_m[j]) : discs_.radius_m[i];
+        sample->overlap_fraction[p] = g.xi / r_min;
+        sample->force_n[p] = fn;
+        sample->elastic_n[p] = L.k_n * g.xi * std::sqrt(g.xi);
+        sample->xi_dot_m_s[p] = g.vn;
+      }
+      double ft = 0.0;
+      if constexpr (Friction) {
+        // A contact not yet committed gets the k_t its onset will fix (PHYSICS.md §5).
+        const double k_t = h.touching[p] ? h.k_t[p]
+                                         : contact::tangential_stiffness(L.kt_factor, std::max(g.vn, v_floor));
+        ft = contact::tangential_force(k_t, zeta[p], L.mu, fn);
+        slip[p] = g.vs;
+      } else {
+        slip[p] = 0.0;
+      }
+      const double fx = fn * g.nx - ft * g.ny, fy = fn * g.ny + ft * g.nx;
+      fx_out[i] += fx * discs_.inv_mass[i];
+      fy_out[i] += fy * discs_.inv_mass[i];
+      tq_out[i] -= discs_.radius_m[i] * ft * discs_.inv_inertia[i];
+      if (j < n) {
+        fx_out[j] -= fx * discs_.inv_mass[j];
+        fy_out[j] -= fy * discs_.inv_mass[j];
+        tq_out[j] -= discs_.radius_m[j] * ft * discs_.inv_inertia[j];
+      }
     }
-    const PairLaw& L = law(pairs, p);
-    double fn = contact::normal_force(L.k_n, Damping ? L.eta_n : 0.0, g.xi, g.vn);
-    if constexpr (Clamp) fn = std::max(fn, 0.0);  // force criterion: no attraction (Schwager & Pöschel 2008)
-    double ft = 0.0;
-    if constexpr (Friction) {
-      // A contact not yet committed gets the k_t its onset will fix (PHYSICS.md §5).
-      const double k_t = h.touching[p] ? h.k_t[p]
-                                       : contact::tangential_stiffness(L.kt_factor, std::max(g.vn, v_floor));
-      ft = contact::tangential_force(k_t, zeta[p], L.mu, fn);
-      slip[p] = g.vs;
-    } else {
-      slip[p] = 0.0;
-    }
-    const double fx = fn * g.nx - ft * g.ny, fy = fn * g.ny + ft * g.nx;
-    ax[i] += fx * discs_.inv_mass[i];
-    ay[i] += fy * discs_.inv_mass[i];
-    alpha[i] -= discs_.radius_m[i] * ft * discs_.inv_inertia[i];
-    if (j < n) {
-      ax[j] -= fx * discs_.inv_mass[j];
-      ay[j] -= fy * discs_.inv_mass[j];
-      alpha[j] -= discs_.radius_m[j] * ft * discs_.inv_inertia[j];
-    }
+  };
+  const int threads = np >= kParallelPairs ? omp_get_max_threads() : 1;
+  if (threads <= 1) return pair_range(0, np, ax, ay, alpha);
+  // OpenMP: each thread takes a contiguous share of the pairs; thread 0 adds into the output,
+  // the others into their own buffers (padded to 64-byte lines), summed in thread order after
+  // a barrier. Results are deterministic for a given thread count (not across counts).
+  const std::size_t stride = (n + 7) / 8 * 8;
+  if (scratch_.size() < static_cast<std::size_t>(threads - 1) * 3 * stride)
+    scratch_.assign(static_cast<std::size_t>(threads - 1) * 3 * stride, 0.0);
+#pragma omp parallel num_threads(threads)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto tn = static_cast<std::size_t>(omp_get_num_threads());
+    double* own = t == 0 ? nullptr : scratch_.data() + (t - 1) * 3 * stride;
+    if (own) std::fill(own, own + 3 * stride, 0.0);
+    pair_range(np * t / tn, np * (t + 1) / tn, own ? own : ax, own ? own + stride : ay, own ? own + 2 * stride : alpha);
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k + 1 < tn; ++k) {
+        const double* b = scratch_.data() + k * 3 * stride;
+        ax[i] += b[i];
+        ay[i] += b[stride + i];
+        alpha[i] += b[2 * stride + i];
+      }
   }
 }
 
@@ -203,8 +254,42 @@ double ForceKernel::max_overlap_fraction(ConstStateView s, const PairList& pairs
   return worst;
 }
 
+[[gnu::always_inline]] inline void ForceKernel::commit_pair(std::size_t p, const PairList& pairs, double fraction, double xi_dot,
+                              double force_n, double elastic_n, double t_s, MutableStateView s,
+                              ContactHistory& h, CommitReport& report, CommitSums& sums) const {
+  const std::size_t n = discs_.size();
+  const std::uint32_t i = pairs.i[p], j = pairs.j[p];
+  report.max_overlap_fraction = std::max(report.max_overlap_fraction, fraction);
+  if (fraction > setup_.contact.max_overlap_fraction) {
+    std::ostringstream os;
+    os << "t = " << t_s << " s: pair " << p << " (disc " << i << ", "
+       << (j < n ? "disc " + std::to_string(j) : "wall " + std::to_string(j - n)) << ") overlaps by " << fraction
+       << " of the smaller radius, beyond max_overlap_fraction = " << setup_.contact.max_overlap_fraction
+       << (j >= n && fraction >= 1 ? ": the disc has left the drum" : "")
+       << ": the time step is too large for this contact";
+    throw InstabilityError(os.str());
+  }
+  if (!h.touching[p]) {  // onset: fix k_t from the impact normal speed (PHYSICS.md §5)
+    h.touching[p] = 1;
+    h.impact_speed_m_s[p] = std::max(xi_dot, setup_.contact.impact_speed_floor_m_s);
+    h.k_t[p] = friction_ ? contact::tangential_stiffness(law(pairs, p).kt_factor, h.impact_speed_m_s[p]) : 0.0;
+  }
+  ++report.contacts;
+  // dissipated power = (F_n - k_n xi^1.5) V_n: the dashpot, or the released spring when clamped
+  sums.damping_power_W += (force_n - elastic_n) * xi_dot;
+  auto zeta = s.zeta();
+  if (friction_) {
+    const double z = contact::truncate_spring(h.k_t[p], zeta[p], setup_.contact.friction_mu, force_n);
+    sums.friction_J += 0.5 * h.k_t[p] * (zeta[p] * zeta[p] - z * z);
+    zeta[p] = z;
+    if (j >= n) sums.wall_power_W += h.k_t[p] * z * wall_speed(j - n, t_s);  // -F_t R Omega, F_t = -k_t zeta
+  } else {
+    zeta[p] = 0;
+  }
+}
+
 CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, ContactHistory& h,
-                                 double t_s, EnergyLedger& ledger) const {
+                                 double t_s, EnergyLedger& ledger, const ContactSample* sample) const {
   const std::size_t n = discs_.size();
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(s.x()[i] + s.y()[i] + s.vx()[i] + s.vy()[i] + s.spin()[i])) {
@@ -214,57 +299,46 @@ CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, Cont
     }
   }
   const bool clamp = setup_.contact.end == EndCriterion::force;
-  const double v_floor = setup_.contact.impact_speed_floor_m_s;
   CommitReport report;
-  double damping_power = 0, wall_power = 0;
+  CommitSums sums;
   auto zeta = s.zeta();
-  for (std::size_t p = 0; p < pairs.size(); ++p) {
-    const std::uint32_t i = pairs.i[p], j = pairs.j[p];
-    Geometry g;
-    if (!geometry(s, discs_, setup_, i, j, t_s, g)) {  // apart: the history is cleared
-      h.touching[p] = 0;
-      h.k_t[p] = 0;
-      zeta[p] = 0;
-      continue;
+  auto apart = [&](std::size_t p) {  // the history of a pair found apart is cleared
+    h.touching[p] = 0;
+    h.k_t[p] = 0;
+    zeta[p] = 0;
+  };
+  if (sample) {
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      if (!(sample->overlap_fraction[p] > 0)) {
+        apart(p);
+        continue;
+      }
+      commit_pair(p, pairs, sample->overlap_fraction[p], sample->xi_dot_m_s[p], sample->force_n[p],
+                  sample->elastic_n[p], t_s, s, h, report, sums);
     }
-    const PairLaw& L = law(pairs, p);
-    const double r_min = j < n ? std::min(discs_.radius_m[i], discs_.radius_m[j]) : discs_.radius_m[i];
-    const double fraction = g.xi / r_min;
-    report.max_overlap_fraction = std::max(report.max_overlap_fraction, fraction);
-    if (fraction > setup_.contact.max_overlap_fraction) {
-      std::ostringstream os;
-      os << "t = " << t_s << " s: pair " << p << " (disc " << i << ", "
-         << (j < n ? "disc " + std::to_string(j) : "wall " + std::to_string(j - n)) << ") overlaps by "
-         << fraction << " of the smaller radius, beyond max_overlap_fraction = "
-         << setup_.contact.max_overlap_fraction << ": the time step is too large for this contact";
-      throw InstabilityError(os.str());
-    }
-    if (!h.touching[p]) {  // onset: fix k_t from the impact normal speed (PHYSICS.md §5)
-      h.touching[p] = 1;
-      h.impact_speed_m_s[p] = std::max(g.vn, v_floor);
-      h.k_t[p] = friction_ ? contact::tangential_stiffness(L.kt_factor, h.impact_speed_m_s[p]) : 0.0;
-    }
-    ++report.contacts;
-    double fn = contact::normal_force(L.k_n, L.eta_n, g.xi, g.vn);
-    if (clamp) fn = std::max(fn, 0.0);
-    // dissipated power = (F_n - k_n xi^1.5) V_n: the dashpot, or the released spring when clamped
-    damping_power += (fn - L.k_n * g.xi * std::sqrt(g.xi)) * g.vn;
-    if (friction_) {
-      const double z = contact::truncate_spring(h.k_t[p], zeta[p], L.mu, fn);
-      ledger.friction_J += 0.5 * h.k_t[p] * (zeta[p] * zeta[p] - z * z);
-      zeta[p] = z;
-      wall_power += h.k_t[p] * z * g.wall_speed;  // -F_t R Omega with F_t = -k_t zeta
-    } else {
-      zeta[p] = 0;
+  } else {
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const std::uint32_t i = pairs.i[p], j = pairs.j[p];
+      Geometry g;
+      if (!geometry(s, discs_, setup_, i, j, t_s, g)) {
+        apart(p);
+        continue;
+      }
+      const PairLaw& L = law(pairs, p);
+      const double r_min = j < n ? std::min(discs_.radius_m[i], discs_.radius_m[j]) : discs_.radius_m[i];
+      double fn = contact::normal_force(L.k_n, L.eta_n, g.xi, g.vn);
+      if (clamp) fn = std::max(fn, 0.0);
+      commit_pair(p, pairs, g.xi / r_min, g.vn, fn, L.k_n * g.xi * std::sqrt(g.xi), t_s, s, h, report, sums);
     }
   }
+  ledger.friction_J += sums.friction_J;
   if (ledger.started) {
     const double dt = t_s - ledger.last_t_s;
-    ledger.damping_J += 0.5 * dt * (ledger.damping_power_W + damping_power);
-    ledger.wall_work_J += 0.5 * dt * (ledger.wall_power_W + wall_power);
+    ledger.damping_J += 0.5 * dt * (ledger.damping_power_W + sums.damping_power_W);
+    ledger.wall_work_J += 0.5 * dt * (ledger.wall_power_W + sums.wall_power_W);
   }
-  ledger.damping_power_W = damping_power;
-  ledger.wall_power_W = wall_power;
+  ledger.damping_power_W = sums.damping_power_W;
+  ledger.wall_power_W = sums.wall_power_W;
   ledger.last_t_s = t_s;
   ledger.started = true;
   return report;

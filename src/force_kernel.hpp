@@ -44,6 +44,20 @@ struct PairKinematics {
   double xi_m = 0, xi_dot_m_s = 0, slip_m_s = 0, force_n = 0, nx = 0, ny = 0;
 };
 
+// Per-pair results of one evaluation that commit() can reuse when the step's last evaluation
+// was at the committed positions (velocity Verlet): commit then streams over arrays instead of
+// recomputing every contact's geometry. Values are those of the evaluated (trial) velocities.
+struct ContactSample {
+  std::vector<double> overlap_fraction;  // xi / min(r_i, r_j); <= 0 when apart
+  std::vector<double> force_n;           // F_n as applied (clamped under the force criterion)
+  std::vector<double> elastic_n;         // k_n xi^(3/2)
+  std::vector<double> xi_dot_m_s;        // V_n
+  void resize(std::size_t pairs) {
+    for (auto* v : {&overlap_fraction, &force_n, &elastic_n, &xi_dot_m_s}) v->assign(pairs, 0.0);
+  }
+  std::size_t size() const { return force_n.size(); }
+};
+
 struct CommitReport {
   std::size_t contacts = 0;          // touching pairs after the commit
   double max_overlap_fraction = 0;   // largest xi / min(r_i, r_j)
@@ -53,12 +67,14 @@ class ForceKernel {
  public:
   ForceKernel(KernelSetup setup, const std::vector<std::uint32_t>& species_of_disc);
 
+  // With a sample, also fills it for every pair (sized by the caller to the pair count).
   void evaluate(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s,
-                RatesView out) const;
+                RatesView out, ContactSample* sample = nullptr) const;
   // After an accepted step at time t_s. Mutates zeta (projection) and the history.
   // Throws InstabilityError on a non-finite state or an overlap beyond the allowed fraction.
+  // With a sample from an evaluation at these positions, the contact geometry is not recomputed.
   CommitReport commit(MutableStateView s, const PairList& pairs, ContactHistory& h, double t_s,
-                      EnergyLedger& ledger) const;
+                      EnergyLedger& ledger, const ContactSample* sample = nullptr) const;
   MechanicalEnergy energy(ConstStateView s, const PairList& pairs, const ContactHistory& h) const;
 
   PairKinematics kinematics(ConstStateView s, const PairList& pairs, std::size_t p, double t_s) const;
@@ -76,12 +92,23 @@ class ForceKernel {
   const PairLaw& law(const PairList& pairs, std::size_t p) const;
 
  private:
-  template <bool Friction, bool Damping, bool Clamp>
+  template <bool Friction, bool Damping, bool Clamp, bool Sample>
   void evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s,
-                      RatesView out) const;
+                      RatesView out, ContactSample* sample) const;
+  // The commit rules of one touching pair (onset, projection, energy), shared by both paths.
+  struct CommitSums {
+    double damping_power_W = 0, wall_power_W = 0, friction_J = 0;
+  };
+  void commit_pair(std::size_t p, const PairList& pairs, double fraction, double xi_dot, double force_n,
+                   double elastic_n, double t_s, MutableStateView s, ContactHistory& h, CommitReport& report,
+                   CommitSums& sums) const;
+  double wall_speed(std::size_t wall, double t_s) const;  // R Omega of a drum wall, 0 for a flat one
 
+  // Pair lists shorter than this are evaluated on one thread (a parallel region costs microseconds).
+  static constexpr std::size_t kParallelPairs = 4096;
   KernelSetup setup_;
   DiscProperties discs_;
+  mutable std::vector<double> scratch_;  // per-thread force buffers of the OpenMP pair loop
   PairTable table_;
   bool friction_ = false, damping_ = false;
 };

@@ -43,6 +43,22 @@ class NeighbourList {
   std::size_t cells_y() const { return cells_y_; }
   double cell_size_m() const { return cell_m_; }
 
+  // Checkpoints: what decides the next rebuild (positions at the last build, the build count), so
+  // that a restored list rebuilds at the same steps as one that never stopped. The cell arrays are
+  // scratch, refilled by every build.
+  struct Snapshot {
+    std::uint64_t builds = 0;
+    std::size_t last_pairs = 0;
+    std::vector<double> x_at_build, y_at_build;
+  };
+  Snapshot snapshot() const { return {builds_, last_pairs_, x_at_build_, y_at_build_}; }
+  void restore(const Snapshot& s) {
+    builds_ = s.builds;
+    last_pairs_ = s.last_pairs;
+    x_at_build_ = s.x_at_build;
+    y_at_build_ = s.y_at_build;
+  }
+
  private:
   double skin_m_;
   std::uint64_t builds_ = 0;

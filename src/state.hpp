@@ -77,6 +77,9 @@ class Rates {
   void resize(Layout l) { layout_ = l; data_.assign(RatesView::size(l), 0.0); }
   RatesView view() { return {layout_, data_.data()}; }
   const Layout& layout() const { return layout_; }
+  // The raw buffer, for an integrator saving its cached rates to a checkpoint.
+  std::vector<double>& buffer() { return data_; }
+  const std::vector<double>& buffer() const { return data_; }
 
  private:
   Layout layout_;

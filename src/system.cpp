@@ -1,6 +1,8 @@
 #include "src/system.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace drumdem {
@@ -22,10 +24,10 @@ System::System(ForceKernel kernel, const std::vector<Disc>& discs, PairList pair
   last_commit_ = kernel_.commit(state_.view(), pairs_, history_, t_s_, ledger_);  // contacts present at t0
 }
 
-CommitReport System::commit(double t_s) {
+CommitReport System::commit(double t_s, const ContactSample* sample) {
   t_s_ = t_s;
   ++steps_;
-  last_commit_ = kernel_.commit(state_.view(), pairs_, history_, t_s_, ledger_);
+  last_commit_ = kernel_.commit(state_.view(), pairs_, history_, t_s_, ledger_, sample);
   return last_commit_;
 }
 
@@ -82,6 +84,50 @@ void System::replace_pairs(PairList pairs) {
   pairs_ = std::move(pairs);
   history_ = std::move(h);
   ++epoch_;
+}
+
+SystemSnapshot System::snapshot() const {
+  SystemSnapshot s;
+  s.state = state_;
+  s.pairs = pairs_;
+  s.history = history_;
+  s.ledger = ledger_;
+  s.last_commit = last_commit_;
+  s.t_s = t_s_;
+  s.steps = steps_;
+  s.evaluations = evaluations_;
+  s.epoch = epoch_;
+  s.drums = kernel_.setup().drums;
+  return s;
+}
+
+void System::restore(const SystemSnapshot& s) {
+  const Layout l = s.state.layout();
+  auto mismatch = [](const std::string& what) { throw std::invalid_argument("System::restore: " + what); };
+  if (l.discs != state_.layout().discs)
+    mismatch(std::to_string(l.discs) + " discs in the snapshot, " + std::to_string(state_.layout().discs) +
+             " in the System");
+  if (s.state.buffer().size() != l.size()) mismatch("state buffer size does not match its layout");
+  if (s.pairs.i.size() != l.pairs || s.pairs.j.size() != l.pairs) mismatch("pair list size does not match the layout");
+  if (s.history.k_t.size() != l.pairs || s.history.impact_speed_m_s.size() != l.pairs ||
+      s.history.touching.size() != l.pairs)
+    mismatch("contact history size does not match the layout");
+  if (s.drums.size() != kernel_.setup().drums.size()) mismatch("drum count differs");
+  const std::size_t partners = l.discs + kernel_.setup().flat_walls.size() + kernel_.setup().drums.size();
+  for (std::size_t p = 0; p < l.pairs; ++p)
+    if (s.pairs.i[p] >= l.discs || s.pairs.j[p] >= partners || s.pairs.j[p] == s.pairs.i[p])
+      mismatch("pair " + std::to_string(p) + " names a disc or wall that does not exist");
+  state_ = s.state;
+  pairs_ = s.pairs;
+  history_ = s.history;
+  ledger_ = s.ledger;
+  last_commit_ = s.last_commit;
+  t_s_ = s.t_s;
+  steps_ = s.steps;
+  evaluations_ = s.evaluations;
+  epoch_ = s.epoch;
+  for (std::size_t k = 0; k < s.drums.size(); ++k)
+    kernel_.set_drum_motion(k, s.drums[k].omega_rad_s, s.drums[k].spin_up_start_s, s.drums[k].spin_up_duration_s);
 }
 
 }  // namespace drumdem

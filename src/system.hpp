@@ -10,21 +10,35 @@
 
 namespace drumdem {
 
+// Everything that evolves in a System, for checkpoints (src/drum/checkpoint.*): restoring it into
+// a System built from the same scene puts it back bit for bit.
+struct SystemSnapshot {
+  State state;
+  PairList pairs;
+  ContactHistory history;
+  EnergyLedger ledger;
+  CommitReport last_commit;
+  double t_s = 0;
+  std::uint64_t steps = 0, evaluations = 0, epoch = 0;
+  std::vector<DrumWall> drums;  // the kernel's drum walls (their motion: omega, spin-up start, duration)
+};
+
 class System {
  public:
   System(ForceKernel kernel, const std::vector<Disc>& discs, PairList pairs, double t0_s = 0.0);
 
   // Rates at an arbitrary (trial) state: pure, no mutation of history.
-  void evaluate(ConstStateView s, double t_s, RatesView out) const {
+  void evaluate(ConstStateView s, double t_s, RatesView out, ContactSample* sample = nullptr) const {
     ++evaluations_;
-    kernel_.evaluate(s, pairs_, history_, t_s, out);
+    kernel_.evaluate(s, pairs_, history_, t_s, out, sample);
   }
   // Largest overlap / smaller radius at a (trial) state; pure (see ForceKernel).
   double max_overlap_fraction(ConstStateView s, double t_s) const {
     return kernel_.max_overlap_fraction(s, pairs_, t_s);
   }
-  // After an accepted step that left the state at time t_s.
-  CommitReport commit(double t_s);
+  // After an accepted step that left the state at time t_s. A sample from an evaluation at
+  // exactly these positions lets the commit skip the contact geometry.
+  CommitReport commit(double t_s, const ContactSample* sample = nullptr);
 
   // A new candidate-pair list (neighbour rebuild). zeta and history follow pair identity.
   void replace_pairs(PairList pairs);
@@ -47,6 +61,13 @@ class System {
   std::uint64_t steps() const { return steps_; }
   std::uint64_t evaluations() const { return evaluations_; }
   const CommitReport& last_commit() const { return last_commit_; }
+
+  // Checkpoints: a copy of everything that evolves, and its exact restoration into a System of the
+  // same discs and drums (std::invalid_argument on a mismatch). restore() sets the epoch to the
+  // snapshot's, so an integrator restored with its own state (Integrator::restore_state) goes on
+  // exactly as it would have.
+  SystemSnapshot snapshot() const;
+  void restore(const SystemSnapshot& snapshot);
 
  private:
   ForceKernel kernel_;

@@ -231,7 +231,7 @@ TEST(SceneIo, BadValuesNameTheKeyAndTheValue) {
       {{"output.sample_every_rotations=0"}, "output.sample_every_rotations", "0"},
       {{"output.fine_sample_s=-1"}, "output.fine_sample_s", "-1"},
       {{"output.snapshot_rotations=[1, 4]"}, "output.snapshot_rotations[1]", "4"},
-      {{"output.checkpoint_every_rotations=0"}, "output.checkpoint_every_rotations", "0"},
+      {{"output.checkpoint_every_rotations=-1"}, "output.checkpoint_every_rotations", "-1"},
       {{"output.summary_last_rotations=5"}, "output.summary_last_rotations", "5"},
       {{"drum.rotation_rmp=100"}, "drum.rotation_rmp", "100"},
       {{"species[0].radius=1e-3"}, "species[0].radius", "0.001"},

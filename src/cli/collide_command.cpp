@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <memory>
 
-#include "src/cli/atomic_file.hpp"
+#include "src/output/atomic_output.hpp"
 #include "src/cli/commands.hpp"
 #include "src/error.hpp"
 #include "verification/collision_report.hpp"
@@ -48,7 +48,7 @@ void run_convergence(const std::vector<verification::CollisionCase>& cases, cons
     std::printf("\n");
     all[c.id] = {{"integrator", integrator}, {"adaptive", r.adaptive}, {"points", points}, {"orders", orders}};
   }
-  if (!json_out.empty()) write_file_atomically(json_out, all.dump(1) + "\n");
+  if (!json_out.empty()) output::write_text_atomically(json_out, all.dump(1) + "\n");
 }
 }  // namespace
 
@@ -87,7 +87,7 @@ void add_collide(CLI::App& app) {
       outcomes.push_back(run_collision(c, opt));
       print_collision_table(std::cout, c, outcomes.back());
     }
-    if (!args->json_out.empty()) write_file_atomically(args->json_out, collision_json(outcomes).dump(1) + "\n");
+    if (!args->json_out.empty()) output::write_text_atomically(args->json_out, collision_json(outcomes).dump(1) + "\n");
   });
 }
 

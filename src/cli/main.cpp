@@ -1,9 +1,11 @@
 // drumdem: the command line. Exit status: 0 success, 2 bad input (nothing written),
-// 3 numerical breakdown during a run, 1 anything else.
+// 3 numerical breakdown during a run, 128 + signal (130 SIGINT, 143 SIGTERM) for a run stopped by
+// that signal after writing its checkpoint (docs/checkpoint.md), 1 anything else.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "src/cli/commands.hpp"
+#include "src/drum/drum_run.hpp"
 #include "src/error.hpp"
 
 int main(int argc, char** argv) {
@@ -19,6 +21,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const drumdem::drum::RunInterrupted& e) {
+    std::cerr << "drumdem: " << e.what() << "\n";
+    return e.exit_status();
   } catch (const drumdem::InputError& e) {
     std::cerr << "drumdem: error: " << e.what() << "\n";
     return 2;

@@ -1,7 +1,8 @@
-// drumdem run: the drum itself.
+// drumdem run: the drum itself; `--resume DIR` continues a checkpointed run (docs/checkpoint.md).
 #include <memory>
 
 #include "src/cli/commands.hpp"
+#include "src/drum/checkpoint.hpp"
 #include "src/drum/drum_run.hpp"
 #include "src/drum/scene_io.hpp"
 
@@ -21,11 +22,20 @@ void add_run(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("run", "run a drum scene (no scene: the built-in S-type scene)");
   sub->add_option("scene", args->scene_path, "scene file (TOML); see docs/scenes.md");
   sub->add_option("--set", args->overrides, "override a scene key, e.g. --set output.rotations=10 (repeatable)");
-  sub->add_option("--out", args->options.out_dir, "output folder (default drumdem-out)");
+  CLI::Option* out = sub->add_option("--out", args->options.out_dir, "output folder (default drumdem-out; with --resume, DIR)");
+  sub->add_option("--resume", args->options.resume_dir,
+                  "continue the run whose checkpoint.bin is in DIR (the scene comes from the checkpoint; a scene "
+                  "file or --set given as well must agree with it); see docs/checkpoint.md");
   sub->add_flag("--quiet", args->quiet, "no progress bar");
-  sub->callback([args] {
-    const drum::Scene scene = drum::load_scene(args->scene_path, args->overrides);
+  sub->callback([args, out] {
     args->options.progress = !args->quiet;
+    if (!args->options.resume_dir.empty()) {
+      if (out->count() == 0) args->options.out_dir = args->options.resume_dir;
+      const drum::Scene scene = drum::resume_scene(args->options.resume_dir, args->scene_path, args->overrides);
+      drum::run_drum(scene, args->options);
+      return;
+    }
+    const drum::Scene scene = drum::load_scene(args->scene_path, args->overrides);
     drum::run_drum(scene, args->options);
   });
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -10,9 +11,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "integrators/integrator.hpp"
+#include "src/drum/checkpoint.hpp"
 #include "src/drum/drum_setup.hpp"
 #include "src/drum/observables.hpp"
 #include "src/drum/scene_io.hpp"
@@ -94,11 +97,103 @@ MeanSe mean_se(const std::vector<double>& v) {
   return m;
 }
 
+// SIGINT and SIGTERM, while a run is in progress, only set a flag; the step loop looks at it after
+// every step, writes a checkpoint and stops (docs/checkpoint.md). The previous handlers come back
+// when the run ends.
+volatile std::sig_atomic_t stop_signal = 0;
+void on_stop_signal(int sig) { stop_signal = sig; }
+
+class StopSignals {
+ public:
+  StopSignals() {
+    stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;  // writes in progress go on
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  static int pending() { return stop_signal; }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+bool same_folder(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return fs::equivalent(a, b, ec);
+}
+
+// The resume folder's timeseries.csv must hold at least the `bytes` the checkpoint records (the
+// rows written up to it); more is fine (rows written after it, dropped on resume).
+void check_timeseries(const RunOptions& opt, std::uint64_t bytes, const std::string& checkpoint_path) {
+  const std::string source = (fs::path(opt.resume_dir) / "timeseries.csv").string();
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(source, ec);
+  if (ec || size < bytes)
+    throw InputError("checkpoint " + checkpoint_path + ": " + source +
+                     (ec ? " is missing" : " has " + std::to_string(size) + " bytes") + ", the checkpoint records " +
+                     std::to_string(bytes) + "; allowed: the output folder the checkpoint was written in");
+}
+
+// Reopens OUT/timeseries.csv for appending with exactly the rows written up to the checkpoint
+// (`bytes` long): truncated in place, or copied from the resume folder when --out is another one.
+void reopen_timeseries(std::ofstream& csv, const std::string& csv_path, const RunOptions& opt, std::uint64_t bytes,
+                       const std::string& checkpoint_path) {
+  check_timeseries(opt, bytes, checkpoint_path);
+  const std::string source = (fs::path(opt.resume_dir) / "timeseries.csv").string();
+  if (same_folder(opt.resume_dir, opt.out_dir)) {
+    fs::resize_file(csv_path, bytes);
+  } else {
+    std::ifstream in(source, std::ios::binary);
+    std::string head(bytes, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(bytes));
+    if (!in) throw std::runtime_error("cannot read " + source);
+    output::write_text_atomically(csv_path, head);
+  }
+  csv.open(csv_path, std::ios::binary | std::ios::app);
+  if (!csv) reject("--out", opt.out_dir, "the output folder cannot be written");
+}
+
+// A resume into another folder takes the VTK frames written so far along.
+void copy_vtk_frames(const RunOptions& opt, const std::vector<PvdEntry>& entries, bool vtk) {
+  if (!vtk || same_folder(opt.resume_dir, opt.out_dir)) return;
+  fs::create_directories(fs::path(opt.out_dir) / "vtk");
+  for (const PvdEntry& e : entries) {
+    const fs::path from = fs::path(opt.resume_dir) / "vtk" / e.file;
+    std::error_code ec;
+    fs::copy_file(from, fs::path(opt.out_dir) / "vtk" / e.file, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw InputError("--resume " + opt.resume_dir + ": cannot copy VTK frame " + from.string() + ": " + ec.message());
+  }
+}
+
 }  // namespace
 
 RunResult run_drum(const Scene& scene, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   validate(scene);
+  const std::string resolved = to_toml(scene);
+  std::optional<Checkpoint> resumed;
+  std::string resume_path;
+  if (!opt.resume_dir.empty()) {
+    resume_path = (fs::path(opt.resume_dir) / checkpoint_file_name).string();
+    resumed = read_checkpoint(resume_path);
+    if (resumed->scene_toml != resolved) {
+      const SceneDifference d = first_scene_difference(resumed->scene_toml, resolved);
+      throw InputError("--resume " + opt.resume_dir + ": the scene differs from the checkpoint's at " +
+                       (d.key.empty() ? std::string("(formatting)") : d.key) + " (checkpoint " + d.checkpoint_value +
+                       ", given " + d.given_value +
+                       "); allowed: the checkpoint's own scene (resume without a scene file or --set)");
+    }
+    if (resumed->run.phase != RunPhase::settling) check_timeseries(opt, resumed->run.csv_bytes, resume_path);
+  }
   const KernelSetup setup = kernel_setup(scene);
   const double dt = time_step_s(scene, setup);
   check_time_step(scene, dt, smallest_contact_time_s(scene, setup));
@@ -109,7 +204,6 @@ RunResult run_drum(const Scene& scene, const RunOptions& opt) {
   auto integrator = make_integrator(scene.integrator);
 
   fs::create_directories(opt.out_dir);
-  const std::string resolved = to_toml(scene);
   output::write_text_atomically((fs::path(opt.out_dir) / "scene.toml").string(), resolved);
   std::cerr << "drumdem run: scene \"" << scene.name << "\", " << discs.size() << " discs (";
   for (std::size_t k = 0; k < counts.size(); ++k) std::cerr << (k ? ", " : "") << counts[k] << " " << scene.species[k].name;
@@ -118,102 +212,210 @@ RunResult run_drum(const Scene& scene, const RunOptions& opt) {
 
   System sys(ForceKernel(setup, species), discs, PairList{});
   NeighbourList nl(scene.neighbour_skin_m);
-  maintain_neighbours(sys, nl);
   const double radius = drum_radius_m(scene), omega = drum_omega_rad_s(scene);
   std::vector<std::string> names;
   for (const SpeciesSpec& sp : scene.species) names.push_back(sp.name);
   RunResult result;
   result.discs = discs.size();
   result.dt_s = dt;
+  const double every = scene.output.checkpoint_every_rotations;
+  RunCounters rc;
+  rc.rotations_target = scene.output.rotations;
+
+  if (resumed) {
+    auto refuse = [&](const std::string& what) {
+      throw InputError("checkpoint " + resume_path + ": " + what + "; allowed: a checkpoint of this scene");
+    };
+    if (resumed->system.state.layout().discs != discs.size())
+      refuse("it holds " + std::to_string(resumed->system.state.layout().discs) + " discs, the scene places " +
+             std::to_string(discs.size()));
+    if (resumed->integrator != scene.integrator) refuse("integrator \"" + resumed->integrator + "\", the scene's is \"" + scene.integrator + "\"");
+    if (resumed->neighbour_skin_m != scene.neighbour_skin_m) refuse("a different neighbour skin");
+    try {
+      sys.restore(resumed->system);
+    } catch (const std::invalid_argument& e) {
+      refuse(e.what());
+    }
+    nl.restore(resumed->neighbours);
+    result.resumed_exactly = integrator->restore_state(sys, resumed->integrator_state);
+    rc = resumed->run;
+    std::cerr << "drumdem run: resuming from " << resume_path << " at t = " << sys.time() << " s ("
+              << (rc.phase == RunPhase::settling ? "settling" : "rotation " + std::to_string(rc.rotations)) << ", "
+              << rc.steps << " steps)\n";
+    if (!result.resumed_exactly)
+      std::cerr << "drumdem run: note: integrator " << scene.integrator
+                << " cannot restore its internal state exactly; it restarts from the checkpointed state, so this "
+                   "resumed run is not bit-identical to an uninterrupted one\n";
+    resumed->system = {};  // the large arrays are in sys now
+  } else {
+    maintain_neighbours(sys, nl);
+  }
 
   auto step = [&] {
     integrator->advance(sys, dt);
     maintain_neighbours(sys, nl);
-    ++result.steps;
+    ++rc.steps;
   };
 
-  // 1. Settling with the drum at rest (PHYSICS.md §11: the discs fall under gravity).
+  const std::string checkpoint_path = (fs::path(opt.out_dir) / checkpoint_file_name).string();
+  auto save_checkpoint = [&](RunPhase phase) {
+    rc.phase = phase;
+    Checkpoint c;
+    c.scene_toml = resolved;
+    c.run = rc;
+    c.system = sys.snapshot();
+    c.neighbour_skin_m = scene.neighbour_skin_m;
+    c.neighbours = nl.snapshot();
+    c.integrator = scene.integrator;
+    integrator->save_state(c.integrator_state);
+    write_checkpoint(checkpoint_path, c);
+  };
+  std::optional<StopSignals> signals(std::in_place);
+  auto interrupted = [&](RunPhase phase) {
+    const int sig = StopSignals::pending();
+    save_checkpoint(phase);
+    const std::string name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "signal " + std::to_string(sig);
+    std::ostringstream os;
+    os << "interrupted by " << name << " at t = " << sys.time() << " s after " << rc.steps << " steps; checkpoint "
+       << checkpoint_path << " written; continue with: drumdem run --resume " << opt.out_dir;
+    return RunInterrupted(sig, os.str());
+  };
+
+  // 1. Settling with the drum at rest (PHYSICS.md §11: the discs fall under gravity), in chunks of
+  // 500 steps, each begun only while t < fill.settle_max_s and ended by the speed test.
   const double min_settle_s = 0.05;
-  while (sys.time() < scene.fill.settle_max_s) {
-    for (int k = 0; k < 500; ++k) step();
-    if (sys.time() > min_settle_s && rms_speed(sys) < scene.fill.settle_speed_m_s) break;
+  constexpr std::uint64_t settle_chunk = 500;
+  if (rc.phase == RunPhase::settling) {
+    while (rc.settle_chunk_steps != 0 || sys.time() < scene.fill.settle_max_s) {
+      step();
+      if (++rc.settle_chunk_steps == settle_chunk) {
+        rc.settle_chunk_steps = 0;
+        if (sys.time() > min_settle_s && rms_speed(sys) < scene.fill.settle_speed_m_s) break;
+      }
+      if (StopSignals::pending()) throw interrupted(RunPhase::settling);
+    }
+    rc.settle_speed_m_s = rms_speed(sys);
+    rc.settled_fill_height_m = fill_height_m(sys, radius);
   }
-  const double settle_speed = rms_speed(sys);
-  result.settled_fill_height_m = fill_height_m(sys, radius);
-  const Observables settled = observe(sys, 0.0);
-  result.chi_baseline = settled.chi;
-  std::cerr << "drumdem run: settled at t = " << sys.time() << " s (rms speed " << settle_speed
-            << " m/s), fill height " << 1e3 * result.settled_fill_height_m << " mm = "
-            << result.settled_fill_height_m / scene.drum.diameter_m << " D, chi of the mixed fill " << settled.chi
-            << "\n";
-  if (settle_speed >= scene.fill.settle_speed_m_s)
-    std::cerr << "drumdem run: warning: not settled within fill.settle_max_s = " << scene.fill.settle_max_s << " s\n";
+  result.settled_fill_height_m = rc.settled_fill_height_m;
+  std::cerr << "drumdem run: settled" << (resumed && rc.phase != RunPhase::settling ? " (before the checkpoint)" : "")
+            << " at t = " << (rc.phase == RunPhase::settling ? sys.time() : rc.t0_s) << " s (rms speed "
+            << rc.settle_speed_m_s << " m/s), fill height " << 1e3 * rc.settled_fill_height_m
+            << " mm = " << rc.settled_fill_height_m / scene.drum.diameter_m << " D";
+  if (rc.settle_speed_m_s >= scene.fill.settle_speed_m_s)
+    std::cerr << "\ndrumdem run: warning: not settled within fill.settle_max_s = " << scene.fill.settle_max_s << " s";
 
   // 2. Spin-up and rotation.
-  const double t0 = sys.time();
-  sys.set_drum_motion(0, omega, t0, scene.drum.spin_up_s);
   const std::string csv_path = (fs::path(opt.out_dir) / "timeseries.csv").string();
-  std::ofstream csv(csv_path);
-  if (!csv) reject("--out", opt.out_dir, "the output folder cannot be written");
-  write_csv_header(csv, names);
-  std::vector<Observables> samples;
+  std::ofstream csv;
   std::unique_ptr<output::PvdIndex> pvd;
-  if (scene.output.vtk) {
+  auto open_pvd = [&] {
+    if (!scene.output.vtk) return;
     fs::create_directories(fs::path(opt.out_dir) / "vtk");
     pvd = std::make_unique<output::PvdIndex>((fs::path(opt.out_dir) / "vtk" / "frames.pvd").string());
-  }
+    for (const PvdEntry& e : rc.pvd) pvd->add(e.t_s, e.file);
+  };
   auto write_frame = [&](const Observables& o) {  // a CSV row, and a VTK frame when asked
-    write_csv_row(csv, o);
+    std::ostringstream row;
+    write_csv_row(row, o);
+    const std::string text = row.str();
+    csv.write(text.data(), static_cast<std::streamsize>(text.size()));
     csv.flush();
-    samples.push_back(o);
+    if (!csv) throw std::runtime_error("error while writing " + csv_path);
+    rc.csv_bytes += text.size();
+    rc.samples.push_back(o);
     if (!pvd) return;
     const std::string name = output::vtu_frame_name(pvd->size());
     output::write_vtu((fs::path(opt.out_dir) / "vtk" / name).string(),
-                      frame_of(sys, scene, o.rotations, omega * (sys.time() - t0)));
+                      frame_of(sys, scene, o.rotations, omega * (sys.time() - rc.t0_s)));
     pvd->add(sys.time(), name);
+    rc.pvd.push_back({sys.time(), name});
   };
-  write_frame(settled);
+
+  std::vector<double> snaps = scene.output.snapshot_rotations;
+  std::sort(snaps.begin(), snaps.end());
+  if (rc.phase == RunPhase::settling) {
+    const Observables settled = observe(sys, 0.0);
+    rc.chi_baseline = settled.chi;
+    std::cerr << ", chi of the mixed fill " << settled.chi << "\n";
+    rc.t0_s = sys.time();
+    sys.set_drum_motion(0, omega, rc.t0_s, scene.drum.spin_up_s);
+    csv.open(csv_path, std::ios::binary | std::ios::trunc);
+    if (!csv) reject("--out", opt.out_dir, "the output folder cannot be written");
+    std::ostringstream header;
+    write_csv_header(header, names);
+    csv << header.str();
+    rc.csv_bytes = header.str().size();
+    rc.pvd.clear();
+    rc.samples.clear();
+    open_pvd();
+    write_frame(settled);
+    rc.rotations = 0;
+    rc.next_sample_rotations = scene.output.sample_every_rotations;
+    rc.next_fine_sample_s = scene.output.fine_sample_s > 0 ? rc.t0_s + scene.output.fine_sample_s : INFINITY;
+    rc.next_snapshot = 0;
+    rc.next_checkpoint_rotations = every > 0 ? every : INFINITY;
+    save_checkpoint(RunPhase::rotating);  // a restart point after settling
+  } else {
+    std::cerr << ", chi of the mixed fill " << rc.chi_baseline << "\n";
+    reopen_timeseries(csv, csv_path, opt, rc.csv_bytes, resume_path);
+    copy_vtk_frames(opt, rc.pvd, scene.output.vtk);
+    open_pvd();
+  }
+  result.chi_baseline = rc.chi_baseline;
+  const double t0 = rc.t0_s;
 
   const double omega_abs = std::abs(omega), total = scene.output.rotations;
   output::Progress progress(total, "rotations", !opt.progress);
-  double next_sample = scene.output.sample_every_rotations;
-  double next_fine = scene.output.fine_sample_s > 0 ? t0 + scene.output.fine_sample_s : INFINITY;
-  std::vector<double> snaps = scene.output.snapshot_rotations;
-  std::sort(snaps.begin(), snaps.end());
-  std::size_t next_snap = 0;
   const auto loop_start = std::chrono::steady_clock::now();
   std::uint64_t loop_steps = 0;
-  double rot = 0;
+  double& rot = rc.rotations;
   while (rot < total) {
     step();
     ++loop_steps;
     rot = rotations_since(sys.time(), t0, scene.drum.spin_up_s, omega_abs);
-    const bool rotation_sample = rot >= next_sample - 1e-12 || rot >= total;
-    if (rotation_sample || sys.time() >= next_fine) {
+    const bool rotation_sample = rot >= rc.next_sample_rotations - 1e-12 || rot >= total;
+    if (rotation_sample || sys.time() >= rc.next_fine_sample_s) {
       write_frame(observe(sys, rot));
-      if (rotation_sample) next_sample += scene.output.sample_every_rotations;
-      if (sys.time() >= next_fine) next_fine += scene.output.fine_sample_s;
+      if (rotation_sample) rc.next_sample_rotations += scene.output.sample_every_rotations;
+      if (sys.time() >= rc.next_fine_sample_s) rc.next_fine_sample_s += scene.output.fine_sample_s;
     }
-    while (next_snap < snaps.size() && rot >= snaps[next_snap]) {
+    while (rc.next_snapshot < snaps.size() && rot >= snaps[rc.next_snapshot]) {
       std::ostringstream name;
-      name << "snapshot_rot" << std::fixed << std::setprecision(2) << snaps[next_snap] << ".png";
+      name << "snapshot_rot" << std::fixed << std::setprecision(2) << snaps[rc.next_snapshot] << ".png";
       output::write_snapshot_png((fs::path(opt.out_dir) / name.str()).string(),
                                  frame_of(sys, scene, rot, omega * (sys.time() - t0)));
-      ++next_snap;
+      ++rc.next_snapshot;
     }
     if (loop_steps % 2000 == 0 || rot >= total) {
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
       progress.update(std::min(rot, total), sys.time(), secs > 0 ? static_cast<double>(loop_steps) / secs : 0);
     }
-    if (opt.stop_after_steps && loop_steps >= opt.stop_after_steps) break;
+    if (rot >= rc.next_checkpoint_rotations - 1e-12 && rot < total) {
+      while (rc.next_checkpoint_rotations <= rot + 1e-12) rc.next_checkpoint_rotations += every;
+      save_checkpoint(RunPhase::rotating);
+    }
+    if (opt.stop_after_steps && loop_steps >= opt.stop_after_steps && rot < total) {
+      save_checkpoint(RunPhase::rotating);
+      break;
+    }
+    if (StopSignals::pending()) {
+      progress.finish();
+      throw interrupted(rot >= total ? RunPhase::finished : RunPhase::rotating);
+    }
   }
   progress.finish();
   result.finished = rot >= total;
+  if (result.finished) save_checkpoint(RunPhase::finished);
+  signals.reset();  // nothing left to save: a signal from here on has its usual effect
+  result.steps = rc.steps;
+  const std::vector<Observables>& samples = rc.samples;
 
   // 3. What a person looks at, and the summary.
   output::write_snapshot_png((fs::path(opt.out_dir) / "final.png").string(),
                              frame_of(sys, scene, rot, omega * (sys.time() - t0)));
   csv.close();
+  if (!csv) throw std::runtime_error("error while writing " + csv_path);
   try {
     output::plot_timeseries(csv_path, (fs::path(opt.out_dir) / "timeseries.png").string(), names);
   } catch (const std::exception& e) {

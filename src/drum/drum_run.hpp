@@ -3,20 +3,43 @@
 // drum spun up to its rotation rate and run for the requested rotations, sampled every rotation
 // (and at a finer interval if asked), with snapshots, a time-series plot, summary.json and
 // periodic checkpoints in the output folder.
+#include <cstdint>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "src/drum/scene.hpp"
 
 namespace drumdem::drum {
 
+// Checkpoints (docs/checkpoint.md): OUT/checkpoint.bin is written at the start of the rotation,
+// every output.checkpoint_every_rotations (0 = only these other occasions), at the end, when
+// stop_after_steps stops the run, and on SIGINT/SIGTERM. A SIGINT or SIGTERM during the run (settling
+// included) writes the checkpoint, leaves timeseries.csv complete to that moment and throws
+// RunInterrupted; the drumdem executable then exits with status 128 + signal (130, 143).
 struct RunOptions {
   std::string out_dir = "drumdem-out";
   bool progress = true;        // progress bar on stderr
-  std::string resume_dir;      // non-empty: continue the run whose checkpoint is in this folder
-  // Stop after this many steps of the rotating phase (tests of restart); 0 = run to the end.
+  // Non-empty: continue the run whose checkpoint.bin is in this folder. The scene passed to
+  // run_drum must equal the checkpoint's (else InputError naming the first differing key); with
+  // the same thread count the continued run is bit-identical to one that never stopped.
+  std::string resume_dir;
+  // Stop after this many steps of the rotating phase of this invocation, writing a checkpoint
+  // (tests of restart); 0 = run to the end.
   std::uint64_t stop_after_steps = 0;
+};
+
+// A run stopped by SIGINT or SIGTERM after writing its checkpoint.
+class RunInterrupted : public std::runtime_error {
+ public:
+  RunInterrupted(int signal_number, const std::string& message)
+      : std::runtime_error(message), signal_(signal_number) {}
+  int signal_number() const { return signal_; }
+  int exit_status() const { return 128 + signal_; }  // the shell's convention: 130 SIGINT, 143 SIGTERM
+
+ private:
+  int signal_;
 };
 
 struct RunResult {
@@ -25,6 +48,7 @@ struct RunResult {
   std::uint64_t steps = 0;
   double wall_seconds = 0;
   bool finished = false;       // reached the requested rotations
+  bool resumed_exactly = true; // a resumed run whose integrator restored its state exactly
 };
 
 RunResult run_drum(const Scene& scene, const RunOptions& options);

@@ -631,7 +631,7 @@ void validate_output(const Scene& s) {
       reject("output.snapshot_rotations[" + std::to_string(i) + "]", r,
              "must lie in [0, output.rotations = " + number_text(o.rotations) + "]");
   }
-  finite_positive("output.checkpoint_every_rotations", o.checkpoint_every_rotations, "rotations");
+  finite_non_negative("output.checkpoint_every_rotations", o.checkpoint_every_rotations, "rotations");  // 0: off
   if (!(o.summary_last_rotations > 0 && o.summary_last_rotations <= o.rotations))
     reject("output.summary_last_rotations", o.summary_last_rotations,
            "must lie in (0, output.rotations = " + number_text(o.rotations) + "]");

@@ -1,5 +1,6 @@
 #include "src/output/atomic_output.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -19,6 +20,15 @@ AtomicTarget::~AtomicTarget() {
 }
 
 void AtomicTarget::commit() {
+  // fsync before the rename, so that after a crash the new name never points at lost data
+  const int fd = ::open(tmp_.c_str(), O_RDONLY);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const std::string why = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
+    std::remove(tmp_.c_str());
+    throw std::runtime_error("cannot sync " + tmp_ + ": " + why);
+  }
+  ::close(fd);
   if (std::rename(tmp_.c_str(), final_.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp_.c_str());

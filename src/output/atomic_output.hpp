@@ -2,9 +2,6 @@
 // Every file a writer produces appears whole or not at all: it is written under a temporary name
 // beside its final path and renamed over it (rename is atomic within one file system). A reader
 // (ParaView polling a .pvd, a browser, a sweep that resumes) sees the old file or the new one.
-//
-// (src/cli/atomic_file.* does the same for the executable's text outputs; it lives in the CLI
-// target, which libraries cannot link, hence this small twin for the output library.)
 #include <string>
 
 namespace drumdem::output {
@@ -27,7 +24,7 @@ class AtomicTarget {
   bool committed_ = false;
 };
 
-// Writes `text` to `path` atomically (temporary file, flush, rename).
+// Writes `text` to `path` atomically (temporary file, flush, fsync, rename).
 void write_text_atomically(const std::string& path, const std::string& text);
 
 }  // namespace drumdem::output

@@ -1,0 +1,509 @@
+#include "src/drum/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <bit>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+#include <utility>
+
+#include "src/drum/scene_io.hpp"
+#include "src/error.hpp"
+#include "src/output/atomic_output.hpp"
+
+namespace drumdem::drum {
+namespace {
+
+static_assert(std::endian::native == std::endian::little,
+              "checkpoint files are little-endian; a big-endian build would need byte swapping");
+
+constexpr char kMagic[] = "DRUMDEMCKPT";  // 11 bytes in the file, no terminator
+constexpr std::size_t kMagicSize = sizeof kMagic - 1;
+constexpr std::uint32_t kByteOrderMark = 0x01020304u;
+constexpr std::size_t kHeaderSize = kMagicSize + 4 + 4 + 8;
+constexpr std::size_t kChecksumSize = 8;
+constexpr const char* kAllowed = "allowed: a checkpoint written by this drumdem version (format version 1)";
+
+std::string hex(std::uint64_t v) {
+  std::ostringstream os;
+  os << "0x" << std::hex << v;
+  return os.str();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing: raw little-endian bytes.
+
+class Writer {
+ public:
+  template <class T>
+    requires std::is_arithmetic_v<T>
+  void put(T v) {
+    char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    out_.append(b, sizeof(T));
+  }
+  void put_bytes(const void* p, std::size_t n) { out_.append(static_cast<const char*>(p), n); }
+  void put_string(const std::string& s) {
+    put<std::uint64_t>(s.size());
+    out_.append(s);
+  }
+  template <class T>
+  void put_vector(const std::vector<T>& v) {
+    put<std::uint64_t>(v.size());
+    if (!v.empty()) put_bytes(v.data(), v.size() * sizeof(T));
+  }
+  // A section: tag, length, payload.
+  void section(const char (&tag)[5], const Writer& payload) {
+    put_bytes(tag, 4);
+    put<std::uint64_t>(payload.out_.size());
+    out_.append(payload.out_);
+  }
+  std::string& bytes() { return out_; }
+
+ private:
+  std::string out_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Reading: every read is bounds-checked; a short read is a corrupt file.
+
+class Reader {
+ public:
+  Reader(const char* data, std::size_t size, std::string origin, std::string where)
+      : p_(data), end_(data + size), origin_(std::move(origin)), where_(std::move(where)) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError("checkpoint " + origin_ + ": " + where_ + what + "; " + kAllowed);
+  }
+  template <class T>
+    requires std::is_arithmetic_v<T>
+  T get() {
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, p_, sizeof(T));
+    p_ += sizeof(T);
+    return v;
+  }
+  std::size_t get_size() {
+    const auto n = get<std::uint64_t>();
+    if (n > remaining()) fail("a length of " + std::to_string(n) + " runs past the end of its section");
+    return static_cast<std::size_t>(n);
+  }
+  std::string get_string() {
+    const std::size_t n = get_size();
+    std::string s(p_, n);
+    p_ += n;
+    return s;
+  }
+  template <class T>
+  std::vector<T> get_vector() {
+    const std::size_t n = get_size();
+    if (n > remaining() / sizeof(T)) fail("an array of " + std::to_string(n) + " values runs past the end of its section");
+    std::vector<T> v(n);
+    if (n) std::memcpy(v.data(), p_, n * sizeof(T));
+    p_ += n * sizeof(T);
+    return v;
+  }
+  const char* take(std::size_t n) {
+    need(n);
+    const char* at = p_;
+    p_ += n;
+    return at;
+  }
+  std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }
+  void expect_end() const {
+    if (p_ != end_) fail(std::to_string(remaining()) + " unread bytes at the end of the section");
+  }
+  const std::string& origin() const { return origin_; }
+
+ private:
+  void need(std::size_t n) const {
+    if (remaining() < n) fail("ends early (" + std::to_string(n) + " bytes needed, " + std::to_string(remaining()) + " left)");
+  }
+  const char* p_;
+  const char* end_;
+  std::string origin_, where_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Sections.
+
+void put_observables(Writer& w, const Observables& o) {
+  w.put(o.t_s);
+  w.put(o.rotations);
+  w.put(o.chi);
+  w.put(o.max_overlap_fraction);
+  w.put(o.wall_torque_N_m);
+  w.put<std::uint64_t>(o.free_flight);
+  w.put<std::uint64_t>(o.contacts);
+  w.put<std::uint64_t>(o.species.size());
+  for (const SpeciesObservables& s : o.species) {
+    w.put<std::uint64_t>(s.count);
+    w.put(s.h_m);
+    w.put(s.spin_rad_s);
+    w.put(s.orbital_rad_s);
+    w.put(s.kinetic_J);
+  }
+}
+
+Observables get_observables(Reader& r) {
+  Observables o;
+  o.t_s = r.get<double>();
+  o.rotations = r.get<double>();
+  o.chi = r.get<double>();
+  o.max_overlap_fraction = r.get<double>();
+  o.wall_torque_N_m = r.get<double>();
+  o.free_flight = static_cast<std::size_t>(r.get<std::uint64_t>());
+  o.contacts = static_cast<std::size_t>(r.get<std::uint64_t>());
+  const auto species = r.get<std::uint64_t>();
+  if (species > r.remaining()) r.fail("a sample with " + std::to_string(species) + " species");
+  o.species.resize(static_cast<std::size_t>(species));
+  for (SpeciesObservables& s : o.species) {
+    s.count = static_cast<std::size_t>(r.get<std::uint64_t>());
+    s.h_m = r.get<double>();
+    s.spin_rad_s = r.get<double>();
+    s.orbital_rad_s = r.get<double>();
+    s.kinetic_J = r.get<double>();
+  }
+  return o;
+}
+
+Writer run_section(const RunCounters& c) {
+  Writer w;
+  w.put(static_cast<std::uint32_t>(c.phase));
+  w.put(c.steps);
+  w.put(c.settle_chunk_steps);
+  w.put(c.t0_s);
+  w.put(c.rotations);
+  w.put(c.rotations_target);
+  w.put(c.next_sample_rotations);
+  w.put(c.next_fine_sample_s);
+  w.put(c.next_checkpoint_rotations);
+  w.put(c.next_snapshot);
+  w.put(c.settle_speed_m_s);
+  w.put(c.settled_fill_height_m);
+  w.put(c.chi_baseline);
+  w.put(c.csv_bytes);
+  w.put<std::uint64_t>(c.pvd.size());
+  for (const PvdEntry& e : c.pvd) {
+    w.put(e.t_s);
+    w.put_string(e.file);
+  }
+  w.put<std::uint64_t>(c.samples.size());
+  for (const Observables& o : c.samples) put_observables(w, o);
+  return w;
+}
+
+RunCounters get_run(Reader& r) {
+  RunCounters c;
+  const auto phase = r.get<std::uint32_t>();
+  if (phase > static_cast<std::uint32_t>(RunPhase::finished)) r.fail("run phase " + std::to_string(phase) + " is unknown");
+  c.phase = static_cast<RunPhase>(phase);
+  c.steps = r.get<std::uint64_t>();
+  c.settle_chunk_steps = r.get<std::uint64_t>();
+  c.t0_s = r.get<double>();
+  c.rotations = r.get<double>();
+  c.rotations_target = r.get<double>();
+  c.next_sample_rotations = r.get<double>();
+  c.next_fine_sample_s = r.get<double>();
+  c.next_checkpoint_rotations = r.get<double>();
+  c.next_snapshot = r.get<std::uint64_t>();
+  c.settle_speed_m_s = r.get<double>();
+  c.settled_fill_height_m = r.get<double>();
+  c.chi_baseline = r.get<double>();
+  c.csv_bytes = r.get<std::uint64_t>();
+  const auto entries = r.get<std::uint64_t>();
+  if (entries > r.remaining()) r.fail(std::to_string(entries) + " VTK entries cannot fit");
+  for (std::uint64_t k = 0; k < entries; ++k) {
+    PvdEntry e;
+    e.t_s = r.get<double>();
+    e.file = r.get_string();
+    c.pvd.push_back(std::move(e));
+  }
+  const auto samples = r.get<std::uint64_t>();
+  if (samples > r.remaining()) r.fail(std::to_string(samples) + " samples cannot fit");
+  for (std::uint64_t k = 0; k < samples; ++k) c.samples.push_back(get_observables(r));
+  r.expect_end();
+  return c;
+}
+
+Writer system_section(const SystemSnapshot& s) {
+  Writer w;
+  w.put<std::uint64_t>(s.state.layout().discs);
+  w.put<std::uint64_t>(s.state.layout().pairs);
+  w.put_vector(s.state.buffer());
+  w.put_vector(s.pairs.i);
+  w.put_vector(s.pairs.j);
+  w.put_vector(s.history.k_t);
+  w.put_vector(s.history.impact_speed_m_s);
+  w.put_vector(s.history.touching);
+  const EnergyLedger& l = s.ledger;
+  for (double v : {l.damping_J, l.friction_J, l.wall_work_J, l.damping_power_W, l.wall_power_W, l.last_t_s}) w.put(v);
+  w.put<std::uint8_t>(l.started ? 1 : 0);
+  w.put<std::uint64_t>(s.last_commit.contacts);
+  w.put(s.last_commit.max_overlap_fraction);
+  w.put(s.t_s);
+  w.put(s.steps);
+  w.put(s.evaluations);
+  w.put(s.epoch);
+  w.put<std::uint64_t>(s.drums.size());
+  for (const DrumWall& d : s.drums) {
+    w.put(d.omega_rad_s);
+    w.put(d.spin_up_start_s);
+    w.put(d.spin_up_duration_s);
+  }
+  return w;
+}
+
+SystemSnapshot get_system(Reader& r) {
+  SystemSnapshot s;
+  const auto discs = r.get<std::uint64_t>(), pairs = r.get<std::uint64_t>();
+  if (discs > r.remaining() || pairs > r.remaining()) r.fail("a layout of " + std::to_string(discs) + " discs and " + std::to_string(pairs) + " pairs cannot fit");
+  const Layout layout{static_cast<std::size_t>(discs), static_cast<std::size_t>(pairs)};
+  std::vector<double> buffer = r.get_vector<double>();
+  if (buffer.size() != layout.size())
+    r.fail("state buffer of " + std::to_string(buffer.size()) + " values for a layout of " + std::to_string(layout.size()));
+  s.state = State(layout);
+  s.state.buffer() = std::move(buffer);
+  s.pairs.i = r.get_vector<std::uint32_t>();
+  s.pairs.j = r.get_vector<std::uint32_t>();
+  s.history.k_t = r.get_vector<double>();
+  s.history.impact_speed_m_s = r.get_vector<double>();
+  s.history.touching = r.get_vector<std::uint8_t>();
+  for (std::size_t size : {s.pairs.i.size(), s.pairs.j.size(), s.history.k_t.size(), s.history.impact_speed_m_s.size(),
+                           s.history.touching.size()})
+    if (size != layout.pairs)
+      r.fail("pair arrays of " + std::to_string(size) + " entries for " + std::to_string(layout.pairs) + " pairs");
+  EnergyLedger& l = s.ledger;
+  for (double* v : {&l.damping_J, &l.friction_J, &l.wall_work_J, &l.damping_power_W, &l.wall_power_W, &l.last_t_s})
+    *v = r.get<double>();
+  l.started = r.get<std::uint8_t>() != 0;
+  s.last_commit.contacts = static_cast<std::size_t>(r.get<std::uint64_t>());
+  s.last_commit.max_overlap_fraction = r.get<double>();
+  s.t_s = r.get<double>();
+  s.steps = r.get<std::uint64_t>();
+  s.evaluations = r.get<std::uint64_t>();
+  s.epoch = r.get<std::uint64_t>();
+  const auto drums = r.get<std::uint64_t>();
+  if (drums > r.remaining()) r.fail(std::to_string(drums) + " drums cannot fit");
+  s.drums.resize(static_cast<std::size_t>(drums));
+  for (DrumWall& d : s.drums) {
+    d.omega_rad_s = r.get<double>();
+    d.spin_up_start_s = r.get<double>();
+    d.spin_up_duration_s = r.get<double>();
+  }
+  r.expect_end();
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scene comparison: the resolved scene as (dotted key, value) in file order.
+
+std::vector<std::pair<std::string, std::string>> flatten_toml(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::map<std::string, int> array_count;
+  std::string prefix;
+  std::istringstream in(text);
+  std::string line;
+  auto trim = [](std::string s) {
+    const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+  };
+  while (std::getline(in, line)) {
+    line = trim(line);
+    if (line.empty() || line[0] == '#') continue;
+    if (line.rfind("[[", 0) == 0) {
+      const std::string name = trim(line.substr(2, line.find("]]") - 2));
+      prefix = name + "[" + std::to_string(array_count[name]++) + "].";
+    } else if (line[0] == '[') {
+      prefix = trim(line.substr(1, line.find(']') - 1)) + ".";
+    } else if (const auto eq = line.find('='); eq != std::string::npos) {
+      out.emplace_back(prefix + trim(line.substr(0, eq)), trim(line.substr(eq + 1)));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t h) {
+  // FNV-1a: for each byte, h ^= byte; h *= FNV prime (Fowler–Noll–Vo, 64-bit parameters).
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < size; ++k) {
+    h ^= p[k];
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string encode_checkpoint(const Checkpoint& c) {
+  Writer w;
+  w.put_bytes(kMagic, kMagicSize);
+  w.put(checkpoint_format_version);
+  w.put(kByteOrderMark);
+  w.put<std::uint64_t>(0);  // total length, filled in below
+  Writer scene;
+  scene.put_string(c.scene_toml);
+  w.section("SCEN", scene);
+  w.section("RUN_", run_section(c.run));
+  w.section("SYST", system_section(c.system));
+  Writer nbrs;
+  nbrs.put(c.neighbour_skin_m);
+  nbrs.put(c.neighbours.builds);
+  nbrs.put<std::uint64_t>(c.neighbours.last_pairs);
+  nbrs.put_vector(c.neighbours.x_at_build);
+  nbrs.put_vector(c.neighbours.y_at_build);
+  w.section("NBRS", nbrs);
+  Writer intg;
+  intg.put_string(c.integrator);
+  intg.put_vector(c.integrator_state);
+  w.section("INTG", intg);
+  std::string& bytes = w.bytes();
+  const std::uint64_t total = bytes.size() + kChecksumSize;
+  std::memcpy(bytes.data() + kMagicSize + 8, &total, sizeof total);
+  const std::uint64_t sum = fnv1a64(bytes.data(), bytes.size());
+  w.put(sum);
+  return std::move(w.bytes());
+}
+
+Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin) {
+  Reader whole(bytes.data(), bytes.size(), origin, "");
+  if (bytes.size() < kMagicSize || std::memcmp(bytes.data(), kMagic, kMagicSize) != 0)
+    whole.fail("not a drumdem checkpoint (it does not begin with \"DRUMDEMCKPT\")");
+  if (bytes.size() < kHeaderSize + kChecksumSize)
+    whole.fail("truncated: " + std::to_string(bytes.size()) + " bytes, shorter than any checkpoint");
+  whole.take(kMagicSize);
+  const auto version = whole.get<std::uint32_t>();
+  if (version != checkpoint_format_version)
+    whole.fail("format version " + std::to_string(version) + ", this drumdem reads version " +
+               std::to_string(checkpoint_format_version));
+  const auto bom = whole.get<std::uint32_t>();
+  if (bom != kByteOrderMark) whole.fail("byte-order mark " + hex(bom) + " (written on a machine of another byte order?)");
+  const auto total = whole.get<std::uint64_t>();
+  if (total != bytes.size())
+    whole.fail(total > bytes.size() ? "truncated: " + std::to_string(bytes.size()) + " bytes of the " + std::to_string(total) +
+                                          " its header records"
+                                    : std::to_string(bytes.size() - total) + " bytes beyond the " + std::to_string(total) +
+                                          " its header records");
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - kChecksumSize, sizeof stored);
+  const std::uint64_t computed = fnv1a64(bytes.data(), bytes.size() - kChecksumSize);
+  if (stored != computed)
+    whole.fail("checksum mismatch (stored " + hex(stored) + ", computed " + hex(computed) + "): the file is corrupt");
+
+  Checkpoint c;
+  Reader body(bytes.data() + kHeaderSize, bytes.size() - kHeaderSize - kChecksumSize, origin, "");
+  std::map<std::string, bool> seen;
+  while (body.remaining() > 0) {
+    const std::string tag(body.take(4), 4);
+    const std::size_t length = body.get_size();
+    Reader r(body.take(length), length, origin, "section " + tag + ": ");
+    if (seen[tag]) body.fail("section " + tag + " appears twice");
+    seen[tag] = true;
+    if (tag == "SCEN") {
+      c.scene_toml = r.get_string();
+      r.expect_end();
+    } else if (tag == "RUN_") {
+      c.run = get_run(r);
+    } else if (tag == "SYST") {
+      c.system = get_system(r);
+    } else if (tag == "NBRS") {
+      c.neighbour_skin_m = r.get<double>();
+      c.neighbours.builds = r.get<std::uint64_t>();
+      c.neighbours.last_pairs = static_cast<std::size_t>(r.get<std::uint64_t>());
+      c.neighbours.x_at_build = r.get_vector<double>();
+      c.neighbours.y_at_build = r.get_vector<double>();
+      r.expect_end();
+    } else if (tag == "INTG") {
+      c.integrator = r.get_string();
+      c.integrator_state = r.get_vector<double>();
+      r.expect_end();
+    } else {
+      body.fail("unknown section \"" + tag + "\"");
+    }
+  }
+  for (const char* tag : {"SCEN", "RUN_", "SYST", "NBRS", "INTG"})
+    if (!seen[tag]) body.fail("section " + std::string(tag) + " is missing");
+  return c;
+}
+
+void write_checkpoint(const std::string& path, const Checkpoint& c) {
+  const std::string bytes = encode_checkpoint(c);
+  output::AtomicTarget target(path);
+  auto fail = [&](const std::string& what) {
+    throw std::runtime_error("cannot write checkpoint " + target.temporary_path() + ": " + what + ": " + std::strerror(errno));
+  };
+  const int fd = ::open(target.temporary_path().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("open");
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      fail("write");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    ::close(fd);
+    fail("fsync");
+  }
+  if (::close(fd) != 0) fail("close");
+  target.commit();
+  // The rename itself is durable once the folder is synced (best effort: not every file system allows it).
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("checkpoint " + path + ": cannot be read (" + std::strerror(errno) + "); " + kAllowed);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return decode_checkpoint(bytes, path);
+}
+
+Scene resume_scene(const std::string& dir, const std::string& scene_path_or_empty,
+                   const std::vector<std::string>& overrides) {
+  const std::string path = (std::filesystem::path(dir) / checkpoint_file_name).string();
+  const Checkpoint c = read_checkpoint(path);
+  if (!scene_path_or_empty.empty()) return load_scene(scene_path_or_empty, overrides);
+  if (overrides.empty()) return parse_scene(c.scene_toml, "checkpoint " + path);
+  toml::table t;
+  try {
+    t = toml::parse(c.scene_toml, path);
+  } catch (const toml::parse_error& e) {
+    throw InputError("checkpoint " + path + ": its scene is not valid TOML (" + std::string(e.description()) + ")");
+  }
+  for (const std::string& o : overrides) apply_override(t, o);
+  std::ostringstream os;
+  os << t;
+  return parse_scene(os.str(), "checkpoint " + path + " with --set");
+}
+
+SceneDifference first_scene_difference(const std::string& checkpoint_toml, const std::string& given_toml) {
+  const auto a = flatten_toml(checkpoint_toml), b = flatten_toml(given_toml);
+  std::map<std::string, std::string> given(b.begin(), b.end()), saved(a.begin(), a.end());
+  for (const auto& [key, value] : a) {
+    const auto it = given.find(key);
+    if (it == given.end()) return {key, value, "(absent)"};
+    if (it->second != value) return {key, value, it->second};
+  }
+  for (const auto& [key, value] : b)
+    if (!saved.count(key)) return {key, "(absent)", value};
+  return {};
+}
+
+}  // namespace drumdem::drum

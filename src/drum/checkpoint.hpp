@@ -1,0 +1,93 @@
+#pragma once
+// Checkpoints of a drum run (docs/checkpoint.md): everything a run needs to continue as if it had
+// never stopped, in one binary file written atomically (temporary file, fsync, rename).
+//
+// File: magic "DRUMDEMCKPT", format version (u32), byte-order mark 0x01020304 (u32), total file
+// length (u64); then tagged sections, each tag (4 ASCII bytes), payload length (u64), payload:
+//   SCEN  the resolved scene (TOML text, to_toml): the truth on resume
+//   RUN_  run phase and counters: time to next sample/snapshot/fine sample/checkpoint, spin-up t0,
+//         rotations target, settling figures, timeseries.csv byte length, .pvd entries, samples
+//   SYST  the System: layout, flat state buffer, PairList, ContactHistory, EnergyLedger, last commit,
+//         time, steps, evaluations, epoch, drum wall motion
+//   NBRS  the NeighbourList: skin, build count, positions at the last build
+//   INTG  integrator name and its saved state (Integrator::save_state)
+// and last the FNV-1a 64 checksum (u64) of every byte before it. Numbers are the machine's
+// little-endian bytes (doubles bit for bit); a file of another byte order is refused.
+//
+// Reading checks magic, version, byte order, length, checksum and every section size; a failure
+// is an InputError naming the file and what is wrong.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "src/drum/observables.hpp"
+#include "src/drum/scene.hpp"
+#include "src/neighbours.hpp"
+#include "src/system.hpp"
+
+namespace drumdem::drum {
+
+inline constexpr std::uint32_t checkpoint_format_version = 1;
+inline constexpr const char* checkpoint_file_name = "checkpoint.bin";
+
+enum class RunPhase : std::uint32_t { settling = 0, rotating = 1, finished = 2 };
+
+struct PvdEntry {
+  double t_s = 0;
+  std::string file;
+};
+
+// The run driver's own position in the run (src/drum/drum_run.cpp).
+struct RunCounters {
+  RunPhase phase = RunPhase::settling;
+  std::uint64_t steps = 0;               // all steps so far (settling and rotating)
+  std::uint64_t settle_chunk_steps = 0;  // settling: steps into the current chunk of 500
+  double t0_s = 0;                       // spin-up start (end of settling)
+  double rotations = 0;                  // drum turns since t0 at the checkpoint
+  double rotations_target = 0;           // output.rotations
+  double next_sample_rotations = 0, next_fine_sample_s = 0, next_checkpoint_rotations = 0;
+  std::uint64_t next_snapshot = 0;       // index into the sorted output.snapshot_rotations
+  double settle_speed_m_s = 0, settled_fill_height_m = 0, chi_baseline = 0;
+  std::uint64_t csv_bytes = 0;           // length of timeseries.csv with the rows up to this moment
+  std::vector<PvdEntry> pvd;             // the VTK collection so far
+  std::vector<Observables> samples;      // every sample written so far (for summary.json)
+};
+
+struct Checkpoint {
+  std::string scene_toml;
+  RunCounters run;
+  SystemSnapshot system;
+  double neighbour_skin_m = 0;
+  NeighbourList::Snapshot neighbours;
+  std::string integrator;
+  std::vector<double> integrator_state;
+};
+
+// FNV-1a, 64 bit (Fowler, Noll, Vo; offset basis 14695981039346656037, prime 1099511628211; see
+// http://www.isthe.com/chongo/tech/comp/fnv/ and draft-eastlake-fnv). `h` continues a running hash.
+std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t h = 14695981039346656037ull);
+
+// The bytes of a checkpoint file, and their inverse (origin names the file in messages).
+std::string encode_checkpoint(const Checkpoint& c);
+Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin);
+
+// Writes atomically: temporary file beside path, fsync, rename, fsync of the folder.
+void write_checkpoint(const std::string& path, const Checkpoint& c);
+// Reads and validates; InputError naming the path on any problem.
+Checkpoint read_checkpoint(const std::string& path);
+
+// The first key whose value differs between two resolved scenes (to_toml texts), as a dotted path
+// (species[1].radius_m), with both values; empty when the texts agree key for key.
+struct SceneDifference {
+  std::string key, checkpoint_value, given_value;
+};
+SceneDifference first_scene_difference(const std::string& checkpoint_toml, const std::string& given_toml);
+
+// The scene to resume the run whose checkpoint is in `dir` with: the checkpoint's own when neither
+// a scene file nor overrides are given; else that file with the overrides, or, with no file, the
+// checkpoint's scene with the overrides. run_drum refuses any scene that differs from the
+// checkpoint's, naming the first differing key.
+Scene resume_scene(const std::string& dir, const std::string& scene_path_or_empty,
+                   const std::vector<std::string>& overrides);
+
+}  // namespace drumdem::drum

@@ -1,0 +1,287 @@
+// Checkpoint and restart (docs/checkpoint.md): a resumed run is bit-identical to an uninterrupted
+// one; corrupt, truncated, foreign and mismatched checkpoints are refused with a clear message;
+// SIGINT writes a checkpoint and exits with 130, and `drumdem run --resume` then finishes.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "src/drum/checkpoint.hpp"
+#include "src/drum/drum_run.hpp"
+#include "src/drum/scene_io.hpp"
+#include "src/error.hpp"
+
+namespace drumdem::drum {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string small_scene = std::string(DRUMDEM_SCENES) + "/small_test.toml";
+
+// A fresh folder for one test (removed first, so a failed earlier run leaves nothing behind).
+std::string fresh_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("drumdem_test_checkpoint_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  EXPECT_TRUE(in) << path;
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void spit(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+RunOptions quiet(const std::string& out) {
+  RunOptions o;
+  o.out_dir = out;
+  o.progress = false;
+  return o;
+}
+
+template <class F>
+std::string input_error(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A quick checkpoint to tamper with: a short settling and a sliver of rotation.
+const std::string& quick_checkpoint_dir() {
+  static const std::string dir = [] {
+    const std::string d = fresh_dir("quick");
+    run_drum(load_scene(small_scene, {"fill.settle_max_s=0.005", "output.rotations=0.01",
+                                      "output.summary_last_rotations=0.01"}),
+             quiet(d));
+    return d;
+  }();
+  return dir;
+}
+
+// (a) Stop after some rotating steps, resume, reach the end: the final checkpoint (state buffer,
+// and the file as a whole) and timeseries.csv are bitwise those of the uninterrupted run.
+void expect_bit_identical_resume(const std::string& integrator, std::uint64_t stop_after, bool exact) {
+  const Scene scene = load_scene(small_scene, {"output.rotations=0.3", "output.sample_every_rotations=0.05",
+                                               "output.summary_last_rotations=0.1", "integrator=" + integrator});
+  const std::string a = fresh_dir("a_" + integrator), b = fresh_dir("b_" + integrator);
+  const RunResult ra = run_drum(scene, quiet(a));
+  ASSERT_TRUE(ra.finished);
+
+  RunOptions stop = quiet(b);
+  stop.stop_after_steps = stop_after;
+  const RunResult rb1 = run_drum(scene, stop);
+  ASSERT_FALSE(rb1.finished);
+  const Checkpoint mid = read_checkpoint(b + "/checkpoint.bin");
+  EXPECT_EQ(mid.run.phase, RunPhase::rotating);
+  EXPECT_GT(mid.run.rotations, 0.0);
+  EXPECT_LT(mid.run.rotations, 0.3);
+
+  RunOptions resume = quiet(b);
+  resume.resume_dir = b;
+  const RunResult rb2 = run_drum(scene, resume);
+  ASSERT_TRUE(rb2.finished);
+  EXPECT_EQ(rb2.resumed_exactly, exact);
+  EXPECT_EQ(rb2.steps, ra.steps);
+
+  const Checkpoint ca = read_checkpoint(a + "/checkpoint.bin"), cb = read_checkpoint(b + "/checkpoint.bin");
+  EXPECT_EQ(ca.run.phase, RunPhase::finished);
+  const auto& sa = ca.system.state.buffer();
+  const auto& sb = cb.system.state.buffer();
+  ASSERT_EQ(sa.size(), sb.size());
+  EXPECT_EQ(std::memcmp(sa.data(), sb.data(), sa.size() * sizeof(double)), 0) << "final state buffers differ";
+  EXPECT_EQ(ca.system.t_s, cb.system.t_s);
+  EXPECT_EQ(ca.system.steps, cb.system.steps);
+  EXPECT_TRUE(slurp(a + "/checkpoint.bin") == slurp(b + "/checkpoint.bin")) << "final checkpoint files differ";
+  EXPECT_TRUE(slurp(a + "/timeseries.csv") == slurp(b + "/timeseries.csv")) << "timeseries.csv differs";
+}
+
+TEST(Checkpoint, ResumedVerletRunIsBitIdentical) { expect_bit_identical_resume("verlet", 15000, true); }
+TEST(Checkpoint, ResumedGearRunIsBitIdentical) { expect_bit_identical_resume("gear5", 15000, true); }
+
+TEST(Checkpoint, EncodeDecodeRoundTrip) {
+  const Checkpoint c = read_checkpoint(quick_checkpoint_dir() + "/checkpoint.bin");
+  EXPECT_EQ(encode_checkpoint(c), slurp(quick_checkpoint_dir() + "/checkpoint.bin"));
+  EXPECT_EQ(c.scene_toml, slurp(quick_checkpoint_dir() + "/scene.toml"));
+  EXPECT_EQ(c.integrator, "verlet");
+  EXPECT_FALSE(c.integrator_state.empty());
+}
+
+// (b) One flipped byte in the body.
+TEST(Checkpoint, CorruptFileIsRefusedByChecksum) {
+  const std::string bytes = slurp(quick_checkpoint_dir() + "/checkpoint.bin");
+  const std::string dir = fresh_dir("corrupt");
+  const std::string path = dir + "/checkpoint.bin";
+  std::string bad = bytes;
+  bad[bad.size() / 2] = static_cast<char>(bad[bad.size() / 2] ^ 0x10);
+  spit(path, bad);
+  const std::string msg = input_error([&] { read_checkpoint(path); });
+  EXPECT_NE(msg.find("checkpoint " + path + ": checksum mismatch (stored 0x"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("the file is corrupt"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("allowed: a checkpoint written by this drumdem version"), std::string::npos) << msg;
+  // The checksum itself flipped: the same refusal.
+  bad = bytes;
+  bad.back() = static_cast<char>(bad.back() ^ 0x01);
+  spit(path, bad);
+  EXPECT_NE(input_error([&] { read_checkpoint(path); }).find("checksum mismatch"), std::string::npos);
+}
+
+// (c) Cut short, at several places.
+TEST(Checkpoint, TruncatedFileIsRefused) {
+  const std::string bytes = slurp(quick_checkpoint_dir() + "/checkpoint.bin");
+  const std::string path = fresh_dir("truncated") + "/checkpoint.bin";
+  for (std::size_t keep : {bytes.size() - 1, bytes.size() / 2, std::size_t{20}, std::size_t{11}}) {
+    SCOPED_TRACE(keep);
+    spit(path, bytes.substr(0, keep));
+    const std::string msg = input_error([&] { read_checkpoint(path); });
+    EXPECT_NE(msg.find("checkpoint " + path + ": truncated"), std::string::npos) << msg;
+  }
+  spit(path, "");
+  EXPECT_NE(input_error([&] { read_checkpoint(path); }).find("not a drumdem checkpoint"), std::string::npos);
+  EXPECT_NE(input_error([&] { read_checkpoint(path + ".absent"); }).find("cannot be read"), std::string::npos);
+}
+
+// (d) Another file type, or another format version.
+TEST(Checkpoint, WrongMagicOrVersionIsRefused) {
+  const std::string bytes = slurp(quick_checkpoint_dir() + "/checkpoint.bin");
+  const std::string path = fresh_dir("magic") + "/checkpoint.bin";
+  std::string bad = bytes;
+  bad[0] = 'X';
+  spit(path, bad);
+  std::string msg = input_error([&] { read_checkpoint(path); });
+  EXPECT_NE(msg.find("not a drumdem checkpoint"), std::string::npos) << msg;
+
+  bad = bytes;
+  const std::uint32_t version = 99;
+  std::memcpy(bad.data() + 11, &version, sizeof version);
+  spit(path, bad);
+  msg = input_error([&] { read_checkpoint(path); });
+  EXPECT_NE(msg.find("format version 99, this drumdem reads version 1"), std::string::npos) << msg;
+}
+
+// (e) A scene that differs from the checkpoint's, given as --set or as a file.
+TEST(Checkpoint, MismatchedSceneOnResumeIsRefusedNamingTheKey) {
+  const std::string dir = quick_checkpoint_dir();
+  RunOptions resume = quiet(fresh_dir("mismatch"));
+  resume.resume_dir = dir;
+  const Scene changed = resume_scene(dir, "", {"output.rotations=0.02"});
+  std::string msg = input_error([&] { run_drum(changed, resume); });
+  EXPECT_NE(msg.find("the scene differs from the checkpoint's at output.rotations (checkpoint 0.01, given 0.02)"),
+            std::string::npos)
+      << msg;
+  const Scene other_file = load_scene(small_scene, {"species[1].radius_m=1.1e-3"});
+  msg = input_error([&] { run_drum(other_file, resume); });
+  EXPECT_NE(msg.find("at species[1].radius_m (checkpoint "), std::string::npos) << msg;  // first in file order
+  EXPECT_EQ(first_scene_difference(to_toml(load_scene(small_scene, {})), to_toml(other_file)).key,
+            "species[1].radius_m");
+  // The checkpoint's own scene, with a --set that changes nothing, is accepted.
+  EXPECT_EQ(to_toml(resume_scene(dir, "", {"output.rotations=0.01"})), read_checkpoint(dir + "/checkpoint.bin").scene_toml);
+}
+
+// The timeseries.csv of another run (shorter than the checkpoint records) is refused.
+TEST(Checkpoint, ResumeRefusesAForeignTimeseries) {
+  const std::string dir = fresh_dir("foreign");
+  fs::copy(quick_checkpoint_dir(), dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  spit(dir + "/timeseries.csv", "t_s\n");
+  RunOptions resume = quiet(dir);
+  resume.resume_dir = dir;
+  const std::string msg = input_error([&] { run_drum(resume_scene(dir, "", {}), resume); });
+  EXPECT_NE(msg.find("timeseries.csv has 4 bytes"), std::string::npos) << msg;
+}
+
+// An integrator without exact restore (ARKODE) restarts, and says so.
+TEST(Checkpoint, IntegratorWithoutExactRestoreRestarts) {
+  const Scene scene = load_scene(small_scene, {"fill.settle_max_s=0.002", "output.rotations=0.004",
+                                               "output.summary_last_rotations=0.004", "integrator=arkode-fixed"});
+  const std::string dir = fresh_dir("arkode");
+  RunOptions stop = quiet(dir);
+  stop.stop_after_steps = 50;
+  ASSERT_FALSE(run_drum(scene, stop).finished);
+  RunOptions resume = quiet(dir);
+  resume.resume_dir = dir;
+  const RunResult r = run_drum(scene, resume);
+  EXPECT_TRUE(r.finished);
+  EXPECT_FALSE(r.resumed_exactly);
+}
+
+// Runs the drumdem executable with args in a child process; returns its pid. Output goes to log.
+pid_t spawn_drumdem(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::FILE* f = std::fopen(log.c_str(), "w");
+    if (f) {
+      ::dup2(::fileno(f), 1);
+      ::dup2(::fileno(f), 2);
+    }
+    std::vector<char*> argv;
+    std::string exe = DRUMDEM_EXE;
+    argv.push_back(exe.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int wait_status(pid_t pid) {
+  int status = 0;
+  EXPECT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFEXITED(status)) << "the child did not exit normally (status " << status << ")";
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// (f) SIGINT during the rotation: exit status 130, a loadable checkpoint, a resume that finishes
+// with status 0 and the time series of the uninterrupted run.
+TEST(Checkpoint, SigintWritesCheckpointAndResumeFinishes) {
+  const std::string dir = fresh_dir("sigint"), whole = fresh_dir("sigint_whole");
+  const std::vector<std::string> scene_args = {"run", small_scene, "--set", "output.rotations=3", "--quiet"};
+  std::vector<std::string> args = scene_args;
+  args.insert(args.end(), {"--out", dir});
+  const pid_t pid = spawn_drumdem(args, dir + "/../drumdem_test_checkpoint_sigint.log");
+  ASSERT_GT(pid, 0);
+  // The first checkpoint is written when the rotation starts; interrupt a little after it.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(dir + "/checkpoint.bin") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(fs::exists(dir + "/checkpoint.bin"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  EXPECT_EQ(wait_status(pid), 130) << slurp(dir + "/../drumdem_test_checkpoint_sigint.log");
+  const Checkpoint c = read_checkpoint(dir + "/checkpoint.bin");
+  EXPECT_EQ(c.run.phase, RunPhase::rotating);
+  EXPECT_GT(c.run.rotations, 0.0);
+  EXPECT_LT(c.run.rotations, 3.0);
+  EXPECT_EQ(fs::file_size(dir + "/timeseries.csv"), c.run.csv_bytes);
+
+  const pid_t resume = spawn_drumdem({"run", "--resume", dir, "--quiet"}, dir + "/resume.log");
+  EXPECT_EQ(wait_status(resume), 0) << slurp(dir + "/resume.log");
+  EXPECT_EQ(read_checkpoint(dir + "/checkpoint.bin").run.phase, RunPhase::finished);
+  EXPECT_TRUE(fs::exists(dir + "/summary.json"));
+
+  args = scene_args;
+  args.insert(args.end(), {"--out", whole});
+  EXPECT_EQ(wait_status(spawn_drumdem(args, whole + "/run.log")), 0);
+  EXPECT_TRUE(slurp(dir + "/timeseries.csv") == slurp(whole + "/timeseries.csv")) << "timeseries.csv differs";
+  EXPECT_TRUE(slurp(dir + "/checkpoint.bin") == slurp(whole + "/checkpoint.bin")) << "final checkpoints differ";
+}
+
+}  // namespace
+}  // namespace drumdem::drum

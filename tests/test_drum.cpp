@@ -1,0 +1,123 @@
+// The drum pipeline on the small test scene (50 mm drum, ~227 discs, Fr ~ 2.5 at 300 rpm):
+// filling, settling, observables, the sign of segregation, and the files a person looks at.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "src/drum/drum_run.hpp"
+#include "src/drum/drum_setup.hpp"
+#include "src/drum/observables.hpp"
+#include "src/drum/scene_io.hpp"
+#include "src/error.hpp"
+
+namespace drumdem::drum {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSmall = std::string(DRUMDEM_SCENES) + "/small_test.toml";
+
+nlohmann::json run_small(const std::string& dir, std::vector<std::string> overrides) {
+  const Scene scene = load_scene(kSmall, overrides);
+  RunOptions opt;
+  opt.out_dir = ::testing::TempDir() + dir;
+  opt.progress = false;
+  fs::remove_all(opt.out_dir);
+  run_drum(scene, opt);
+  std::ifstream in(opt.out_dir + "/summary.json");
+  return nlohmann::json::parse(in);
+}
+
+TEST(DrumSetup, CountsFollowFillAndEqualAreas) {
+  const Scene s;  // built-in S-type: 200 mm drum, fill 0.6 D, packing 0.8
+  const auto n = disc_counts(s);
+  ASSERT_EQ(n.size(), 2u);
+  EXPECT_EQ(n[0] + n[1], 3620u);  // the disc count quoted for the study's scene
+  const double area_b = static_cast<double>(n[0]) * 1.5e-3 * 1.5e-3, area_s = static_cast<double>(n[1]) * 1e-6;
+  EXPECT_NEAR(area_b / area_s, 1.0, 2e-3);  // equal volumes
+}
+
+TEST(DrumSetup, PlacementIsOverlapFreeInsideTheDrumAndMixed) {
+  const Scene s = load_scene(kSmall, {});
+  const auto counts = disc_counts(s);
+  const auto discs = initial_placement(s, counts);
+  std::size_t total = 0;
+  for (auto c : counts) total += c;
+  ASSERT_EQ(discs.size(), total);
+  const double r_drum = drum_radius_m(s);
+  for (std::size_t a = 0; a < discs.size(); ++a) {
+    const double ra = s.species[discs[a].species].radius_m;
+    EXPECT_LT(std::hypot(discs[a].x_m, discs[a].y_m) + ra, r_drum);
+    for (std::size_t b = a + 1; b < discs.size(); ++b) {
+      const double rb = s.species[discs[b].species].radius_m;
+      EXPECT_GT(std::hypot(discs[a].x_m - discs[b].x_m, discs[a].y_m - discs[b].y_m), ra + rb);
+    }
+  }
+}
+
+TEST(DrumSetup, FillThatCannotFitIsAnInputError) {
+  Scene s = load_scene(kSmall, {});
+  s.fill.height_fraction = 0.95;
+  s.fill.packing_fraction = 0.89;
+  EXPECT_THROW(initial_placement(s, disc_counts(s)), InputError);
+}
+
+TEST(DrumRun, SettlesMixedThenSegregatesBigInside) {
+  // S-type discs, 2 rotations: the bed is flung into a ring and big discs move inwards (BNE).
+  const nlohmann::json sum = run_small("drum_s", {"output.rotations=2", "output.summary_last_rotations=1"});
+  const double baseline = sum["chi_baseline_mixed_fill"], chi = sum["chi"]["mean"];
+  std::printf("small S-type: chi baseline %.4f, chi after 2 rotations %.4f\n", baseline, chi);
+  EXPECT_LT(std::abs(baseline), 0.15);  // the settled fill is mixed
+  EXPECT_GT(chi, baseline + 0.05);      // and segregates, big inside
+  EXPECT_GT(chi, 0);
+  EXPECT_NEAR(double(sum["settled_fill_height_over_D"]), 0.6, 0.06);
+  // Discs spin with the drum (clockwise: negative), close to the wall rate.
+  const double omega_wall = -300 * 2 * M_PI / 60;
+  EXPECT_LT(double(sum["orbital_rad_s"]["big"]["mean"]), 0.5 * omega_wall);
+  const std::string dir = ::testing::TempDir() + "drum_s";
+  for (const char* f : {"final.png", "timeseries.png", "timeseries.csv", "summary.json", "scene.toml"})
+    EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+}
+
+TEST(DrumRun, HeavyBigDiscsGoOutside) {
+  // S-D: big discs three times denser than small ones: reversed Brazil-nut effect (RBNE). In the
+  // 50 mm drum the ring is three discs thick and the geometric offset of the big centres
+  // dominates chi, so this test uses a 100 mm drum (~900 discs) at the same Froude number
+  // (211 rpm, Fr ~ 2.5). Measured: chi 0.03 (fill) -> 0.09, 0.00, -0.03, -0.08, -0.09 over 5 rotations.
+  const nlohmann::json sum =
+      run_small("drum_smd", {"drum.diameter_m=0.1", "drum.rotation_rpm=211", "output.rotations=5",
+                             "output.summary_last_rotations=1", "output.sample_every_rotations=0.5",
+                             "species.0.density_kg_m3=3000"});
+  const double chi = sum["chi"]["mean"], baseline = sum["chi_baseline_mixed_fill"];
+  std::printf("S-D, 100 mm drum: chi baseline %.4f, chi after 5 rotations %.4f\n", baseline, chi);
+  EXPECT_LT(chi, 0.0);
+  EXPECT_LT(chi, baseline - 0.05);
+}
+
+TEST(DrumRun, DiscCountIsConservedAndNothingOverlapsDeeply) {
+  run_small("drum_count", {"output.rotations=0.5", "output.sample_every_rotations=0.1"});
+  std::ifstream in(::testing::TempDir() + "drum_count/timeseries.csv");
+  std::string header, row;
+  std::getline(in, header);
+  int rows = 0;
+  while (std::getline(in, row)) {
+    ++rows;
+    // columns: t_s,rotations,chi,count_big,h_big_m,...,count_small,...,max_overlap_fraction,...
+    std::vector<std::string> cells;
+    std::stringstream ss(row);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    EXPECT_EQ(std::stoi(cells[3]) + std::stoi(cells[8]), 227);
+    EXPECT_LT(std::stod(cells[13]), 0.05);  // overlaps stay a few per cent of a radius
+  }
+  EXPECT_GE(rows, 5);
+}
+
+TEST(Observables, SegregationIndex) {
+  EXPECT_DOUBLE_EQ(segregation_index(0.02206, 0.01512), 2 * (0.02206 - 0.01512) / (0.02206 + 0.01512));
+  EXPECT_NEAR(segregation_index(0.02206, 0.01512), 0.373, 1e-3);  // the study's S-type values
+}
+
+}  // namespace
+}  // namespace drumdem::drum
