@@ -173,44 +173,81 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
   }
   const auto zeta = s.zeta();
   const double v_floor = setup_.contact.impact_speed_floor_m_s;
-  // Pairs [p0, p1) add their forces into (fx, fy, tq); a disc index counts into those arrays.
-  auto pair_range = [&](std::size_t p0, std::size_t p1, double* fx_out, double* fy_out, double* tq_out) {
+  // Raw restrict pointers: nothing the loop writes aliases what it reads, and saying so keeps the
+  // arrays' addresses in registers instead of reloading them through the views every pair.
+  const double* __restrict x = s.x().data();
+  const double* __restrict y = s.y().data();
+  const double* __restrict vx = s.vx().data();
+  const double* __restrict vy = s.vy().data();
+  const double* __restrict w = s.spin().data();
+  const double* __restrict radius = discs_.radius_m.data();
+  const double* __restrict inv_m = discs_.inv_mass.data();
+  const double* __restrict inv_i = discs_.inv_inertia.data();
+  const std::uint32_t* __restrict pi = pairs.i.data();
+  const std::uint32_t* __restrict pj = pairs.j.data();
+  const std::uint32_t* __restrict species = discs_.species.data();
+  const std::uint8_t* __restrict touching = h.touching.data();
+  const double* __restrict k_t_of = h.k_t.data();
+  const double mu = setup_.contact.friction_mu;
+  // Pairs [p0, p1) add their accelerations into (fx, fy, tq), indexed by disc.
+  auto pair_range = [&](std::size_t p0, std::size_t p1, double* __restrict fx_out, double* __restrict fy_out,
+                        double* __restrict tq_out) {
     for (std::size_t p = p0; p < p1; ++p) {
-      const std::uint32_t i = pairs.i[p], j = pairs.j[p];
+      const std::uint32_t i = pi[p], j = pj[p];
       Geometry g;
-      if (!geometry(s, discs_, setup_, i, j, t_s, g)) {
-        slip[p] = 0.0;
-        if constexpr (Sample) sample->overlap_fraction[p] = -1.0;
-        continue;
+      const PairLaw* L;
+      if (j < n) {  // disc–disc, the hot path, written out on raw arrays (as disc_geometry)
+        const double dx = x[i] - x[j], dy = y[i] - y[j], rs = radius[i] + radius[j];
+        const double d2 = dx * dx + dy * dy;
+        if (!(d2 < rs * rs)) {
+          slip[p] = 0.0;
+          if constexpr (Sample) sample->overlap_fraction[p] = -1.0;
+          continue;
+        }
+        const double dist = std::sqrt(d2), inv = dist > 0 ? 1.0 / dist : 0.0;
+        g.nx = dist > 0 ? dx * inv : 1.0;
+        g.ny = dy * inv;
+        g.xi = rs - dist;
+        const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
+        g.vn = -(dvx * g.nx + dvy * g.ny);
+        g.vs = -dvx * g.ny + dvy * g.nx - (radius[i] * w[i] + radius[j] * w[j]);
+        L = &table_.disc(species[i], species[j]);
+      } else {
+        if (!geometry(s, discs_, setup_, i, j, t_s, g)) {
+          slip[p] = 0.0;
+          if constexpr (Sample) sample->overlap_fraction[p] = -1.0;
+          continue;
+        }
+        L = &table_.wall(species[i], j - n);
       }
-      const PairLaw& L = law(pairs, p);
-      double fn = contact::normal_force(L.k_n, Damping ? L.eta_n : 0.0, g.xi, g.vn);
+      const double sqrt_xi = std::sqrt(g.xi);
+      double fn = sqrt_xi * (L->k_n * g.xi + (Damping ? L->eta_n : 0.0) * g.vn);  // contact::normal_force
       if constexpr (Clamp) fn = std::max(fn, 0.0);  // force criterion: no attraction (Schwager & Pöschel 2008)
       if constexpr (Sample) {
-        const double r_min = j < n ? std::min(discs_.radius_m[i], discs_.radius_m[j]) : discs_.radius_m[i];
+        const double r_min = j < n ? std::min(radius[i], radius[j]) : radius[i];
         sample->overlap_fraction[p] = g.xi / r_min;
         sample->force_n[p] = fn;
-        sample->elastic_n[p] = L.k_n * g.xi * std::sqrt(g.xi);
+        sample->elastic_n[p] = L->k_n * g.xi * sqrt_xi;
         sample->xi_dot_m_s[p] = g.vn;
       }
       double ft = 0.0;
       if constexpr (Friction) {
         // A contact not yet committed gets the k_t its onset will fix (PHYSICS.md §5).
-        const double k_t = h.touching[p] ? h.k_t[p]
-                                         : contact::tangential_stiffness(L.kt_factor, std::max(g.vn, v_floor));
-        ft = contact::tangential_force(k_t, zeta[p], L.mu, fn);
+        const double k_t = touching[p] ? k_t_of[p]
+                                       : contact::tangential_stiffness(L->kt_factor, std::max(g.vn, v_floor));
+        ft = contact::tangential_force(k_t, zeta[p], mu, fn);
         slip[p] = g.vs;
       } else {
         slip[p] = 0.0;
       }
       const double fx = fn * g.nx - ft * g.ny, fy = fn * g.ny + ft * g.nx;
-      fx_out[i] += fx * discs_.inv_mass[i];
-      fy_out[i] += fy * discs_.inv_mass[i];
-      tq_out[i] -= discs_.radius_m[i] * ft * discs_.inv_inertia[i];
+      fx_out[i] += fx * inv_m[i];
+      fy_out[i] += fy * inv_m[i];
+      tq_out[i] -= radius[i] * ft * inv_i[i];
       if (j < n) {
-        fx_out[j] -= fx * discs_.inv_mass[j];
-        fy_out[j] -= fy * discs_.inv_mass[j];
-        tq_out[j] -= discs_.radius_m[j] * ft * discs_.inv_inertia[j];
+        fx_out[j] -= fx * inv_m[j];
+        fy_out[j] -= fy * inv_m[j];
+        tq_out[j] -= radius[j] * ft * inv_i[j];
       }
     }
   };
@@ -308,14 +345,45 @@ CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, Cont
     zeta[p] = 0;
   };
   if (sample) {
+    // The streaming path, written without data-dependent branches on the common cases (apart or
+    // touching, stick or slip): on a drum both are coin flips, and a mispredicted branch costs
+    // more than the arithmetic it skips. Rare events (onset, an overlap beyond the limit) branch.
+    const double mu = setup_.contact.friction_mu, limit = setup_.contact.max_overlap_fraction;
+    const double* __restrict fraction = sample->overlap_fraction.data();
+    const double* __restrict vn = sample->xi_dot_m_s.data();
+    const double* __restrict fn = sample->force_n.data();
+    const double* __restrict fe = sample->elastic_n.data();
+    double* __restrict kt = h.k_t.data();
+    double* __restrict z = zeta.data();
+    std::uint8_t* __restrict touch = h.touching.data();
+    double worst = 0;
+    std::size_t contacts = 0;
     for (std::size_t p = 0; p < pairs.size(); ++p) {
-      if (!(sample->overlap_fraction[p] > 0)) {
-        apart(p);
-        continue;
+      const bool on = fraction[p] > 0;
+      if (on && !touch[p]) {  // onset: fix k_t from the impact normal speed (PHYSICS.md §5)
+        h.impact_speed_m_s[p] = std::max(vn[p], setup_.contact.impact_speed_floor_m_s);
+        kt[p] = friction_ ? contact::tangential_stiffness(law(pairs, p).kt_factor, h.impact_speed_m_s[p]) : 0.0;
       }
-      commit_pair(p, pairs, sample->overlap_fraction[p], sample->xi_dot_m_s[p], sample->force_n[p],
-                  sample->elastic_n[p], t_s, s, h, report, sums);
+      worst = std::max(worst, fraction[p]);
+      contacts += on;
+      sums.damping_power_W += on ? (fn[p] - fe[p]) * vn[p] : 0.0;
+      const double k = on ? kt[p] : 0.0;
+      const double cap = mu * std::max(fn[p], 0.0);
+      const double bound = k > 0 ? cap / k : 0.0;
+      const double zc = on && friction_ ? std::clamp(z[p], -bound, bound) : 0.0;
+      sums.friction_J += 0.5 * k * (z[p] * z[p] - zc * zc);
+      z[p] = zc;
+      kt[p] = k;
+      touch[p] = on;
     }
+    report.max_overlap_fraction = worst;
+    report.contacts = contacts;
+    if (worst > limit) {  // find the pair again for a message that names it
+      for (std::size_t p = 0; p < pairs.size(); ++p)
+        if (fraction[p] > limit) commit_pair(p, pairs, fraction[p], vn[p], fn[p], fe[p], t_s, s, h, report, sums);
+    }
+    for (std::size_t q = 0; q < pairs.size(); ++q)  // moving walls do work through the spring
+      if (pairs.j[q] >= n && z[q] != 0) sums.wall_power_W += kt[q] * z[q] * wall_speed(pairs.j[q] - n, t_s);
   } else {
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       const std::uint32_t i = pairs.i[p], j = pairs.j[p];

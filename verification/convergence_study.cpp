@@ -1,13 +1,35 @@
 #include "verification/convergence_study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 
 #include "integrators/integrator.hpp"
 #include "verification/collision_report.hpp"
 #include "verification/collision_run.hpp"
+#include "verification/reference_solver.hpp"
 
 namespace drumdem::verification {
+
+namespace {
+// One collision takes 10 us .. 2 ms of CPU, close to the resolution and the noise of std::clock(),
+// so a timed call is repeated until kMinCpuS have accumulated and the mean per call is used.
+constexpr double kMinCpuS = 0.02;
+constexpr int kMaxRepeats = 2000;
+
+template <class F>
+double mean_cpu_s(F&& f) {
+  const std::clock_t t0 = std::clock();
+  double elapsed = 0;
+  int n = 0;
+  do {
+    f();
+    ++n;
+    elapsed = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
+  } while (elapsed < kMinCpuS && n < kMaxRepeats);
+  return elapsed / n;
+}
+}  // namespace
 
 ConvergenceResult run_ladder(const CollisionCase& c, const std::string& integrator, const LadderSpec& spec) {
   ConvergenceResult out;
@@ -15,6 +37,8 @@ ConvergenceResult run_ladder(const CollisionCase& c, const std::string& integrat
   out.case_id = c.id;
   out.adaptive = make_integrator(integrator)->info().adaptive;
   const std::vector<double>& controls = out.adaptive ? spec.rel_tols : spec.steps_per_tc;
+  const ReferenceInputs reference = reference_inputs(c);
+  const double reference_cpu_s = mean_cpu_s([&] { solve_reference_collision(reference); });
   for (double control : controls) {
     CollisionOptions opt;
     opt.integrator = integrator;
@@ -25,10 +49,11 @@ ConvergenceResult run_ladder(const CollisionCase& c, const std::string& integrat
     } else {
       opt.steps_per_tc = control;
     }
-    const std::clock_t t0 = std::clock();
-    const CollisionOutcome o = run_collision(c, opt);
+    CollisionOutcome o;
     LadderPoint p;
-    p.cpu_s = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
+    // run_collision also solves the reference (the same work for every integrator and step);
+    // its cost is timed alone and subtracted, so cpu_s is the simulated collision's cost.
+    p.cpu_s = std::max(0.0, mean_cpu_s([&] { o = run_collision(c, opt); }) - reference_cpu_s);
     p.control = control;
     p.dt_s = o.dt_s;
     p.force_evaluations = o.stats.force_evaluations;

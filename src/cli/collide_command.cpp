@@ -33,7 +33,7 @@ void run_convergence(const std::vector<verification::CollisionCase>& cases, cons
                 "energy", "f-evals", "cpu [s]");
     nlohmann::json points = nlohmann::json::array();
     for (const LadderPoint& p : r.points) {
-      std::printf("   %-12.4g %-11.4g %10.2e %10.2e %10.2e %10.2e %10llu %8.4f\n", p.control, p.dt_s, p.errors.at("e_n"),
+      std::printf("   %-12.4g %-11.4g %10.2e %10.2e %10.2e %10.2e %10llu %8.2e\n", p.control, p.dt_s, p.errors.at("e_n"),
                   p.errors.at("t_c"), p.errors.at("xi_max"), p.errors.at("energy"),
                   static_cast<unsigned long long>(p.force_evaluations), p.cpu_s);
       points.push_back({{"control", p.control}, {"dt_s", p.dt_s}, {"cpu_s", p.cpu_s},

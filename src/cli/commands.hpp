@@ -8,4 +8,5 @@ void add_integrators(CLI::App& app);
 void add_run(CLI::App& app);
 void add_workprecision(CLI::App& app);
 void add_stress(CLI::App& app);
+void add_bench(CLI::App& app);
 }  // namespace drumdem::cli

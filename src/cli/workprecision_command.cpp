@@ -25,6 +25,7 @@ struct WorkPrecisionArgs {
   std::vector<std::string> ids = {"P1", "P5", "P8"}, integrators;
   std::size_t discs = 300;
   double many_disc_time_s = 1e-3;
+  double adaptive_output_per_tc = 200;
   bool quick = false;
 };
 
@@ -52,6 +53,7 @@ void run_workprecision(const WorkPrecisionArgs& a) {
   plot_many << "series,x,y\n";
   nlohmann::json json = nlohmann::json::array();
   LadderSpec spec;
+  spec.adaptive_output_steps_per_tc = a.adaptive_output_per_tc;
   if (a.quick) {
     spec.steps_per_tc = {25, 50, 100, 200, 400};
     spec.rel_tols = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7};
@@ -85,8 +87,10 @@ void run_workprecision(const WorkPrecisionArgs& a) {
     const bool adaptive = make_integrator(name)->info().adaptive;
     for (double control : adaptive ? tols : fixed) {
       IntegratorOptions o;
-      o.rel_tol = control;
-      o.abs_tol = control * 1e-3;
+      if (adaptive) {  // for a fixed-step integrator control is steps per t_c, not a tolerance
+        o.rel_tol = control;
+        o.abs_tol = control * 1e-3;
+      }
       const double dt = adaptive ? gas.contact_time_s / 50 : gas.contact_time_s / control;
       std::cerr << "workprecision: gas " << name << " " << control << "\n";
       const ManyDiscRun r = run_many_disc(gas, name, o, dt, a.many_disc_time_s);
@@ -124,6 +128,11 @@ void add_workprecision(CLI::App& app) {
   sub->add_option("--discs", a->discs, "discs in the many-disc gas (default 300)");
   sub->add_option("--out", a->out_dir, "output folder (default workprecision-out)");
   sub->add_flag("--quick", a->quick, "shorter ladders");
+  // An adaptive run stops at every output (ARKODE stop time; odeint reaches each t + dt), so the
+  // output interval caps its step: at t_c/200 it cannot take fewer than 200 steps per contact.
+  sub->add_option("--adaptive-output-per-tc", a->adaptive_output_per_tc,
+                  "outputs per t_c of the adaptive collision runs; caps their step (default 200)")
+      ->check(CLI::PositiveNumber);
   sub->callback([a] { run_workprecision(*a); });
 }
 

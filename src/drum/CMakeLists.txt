@@ -4,6 +4,7 @@ add_library(drumdem_drum
   drum_setup.cpp
   observables.cpp
   drum_run.cpp
+  bench.cpp
   checkpoint.cpp
 )
 target_include_directories(drumdem_drum PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,155 @@
+#include "src/drum/bench.hpp"
+
+#include <malloc.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "integrators/integrator.hpp"
+#include "src/drum/checkpoint.hpp"
+#include "src/drum/drum_run.hpp"
+#include "src/drum/drum_setup.hpp"
+#include "src/drum/observables.hpp"
+#include "src/drum/scene_io.hpp"
+#include "src/neighbours.hpp"
+#include "src/system.hpp"
+
+namespace drumdem::drum {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+std::string cache_folder(const BenchOptions& o) {
+  if (!o.cache_dir.empty()) return o.cache_dir;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/drumdem";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/drumdem";
+  return "/tmp/drumdem-cache";
+}
+
+// Heap bytes in use (glibc mallinfo2): the difference around a run is everything the
+// simulation allocated: state, rates, pair list, history, neighbour cells, kernel scratch.
+double heap_in_use() { return static_cast<double>(mallinfo2().uordblks); }
+
+// The prepared state: the scene run through settling, spin-up and one rotation of flow.
+Checkpoint prepared_state(const Scene& scene, const BenchOptions& o, BenchResult& r) {
+  Scene prep = scene;
+  const double spin_rotations = std::abs(drum_omega_rad_s(scene)) * scene.drum.spin_up_s / (4 * M_PI);
+  prep.output.rotations = spin_rotations + 1.0;
+  prep.output.summary_last_rotations = prep.output.rotations;
+  prep.output.sample_every_rotations = prep.output.rotations;
+  prep.output.snapshot_rotations.clear();
+  prep.output.vtk = false;
+  prep.output.checkpoint_every_rotations = 0;
+  const std::string key = to_toml(prep);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(key.data(), key.size())));
+  const fs::path dir = fs::path(cache_folder(o)) / ("bench-" + std::string(hex));
+  r.cache_file = (dir / checkpoint_file_name).string();
+  if (fs::exists(r.cache_file)) {
+    try {
+      Checkpoint c = read_checkpoint(r.cache_file);
+      if (c.scene_toml == key) {
+        r.cache_hit = true;
+        return c;
+      }
+    } catch (const std::exception& e) {
+      std::cerr << "drumdem bench: cached state unusable (" << e.what() << "), preparing it again\n";
+    }
+  }
+  if (!o.quiet) std::cerr << "drumdem bench: preparing established flow (cached in " << dir.string() << ")\n";
+  RunOptions ro;
+  ro.out_dir = dir.string();
+  ro.progress = !o.quiet;
+  run_drum(prep, ro);
+  return read_checkpoint(r.cache_file);
+}
+
+}  // namespace
+
+BenchResult run_bench(const Scene& scene, const BenchOptions& o) {
+  BenchResult r;
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  r.threads = omp_get_max_threads();
+  r.scene_name = scene.name;
+  r.integrator = scene.integrator;
+  const Checkpoint ck = prepared_state(scene, o, r);
+  const KernelSetup setup = kernel_setup(scene);
+  const std::vector<Disc> discs = initial_placement(scene, disc_counts(scene));
+  std::vector<std::uint32_t> species;
+  for (const Disc& d : discs) species.push_back(static_cast<std::uint32_t>(d.species));
+  const double dt = time_step_s(scene, setup);
+  std::vector<double> rates, force, commit, neighbour, observer;
+  for (int rep = 0; rep < std::max(1, o.repeats); ++rep) {
+    const double heap0 = heap_in_use();
+    System sys(ForceKernel(setup, species), discs, PairList{});
+    sys.restore(ck.system);
+    NeighbourList nl(ck.neighbour_skin_m);
+    nl.restore(ck.neighbours);
+    auto integrator = make_integrator(ck.integrator);
+    if (!integrator->restore_state(sys, ck.integrator_state)) maintain_neighbours(sys, nl);
+    const MechanicalEnergy e0 = sys.kernel().energy(sys.state().view(), sys.pairs(), sys.history());
+    const EnergyLedger l0 = sys.ledger();
+    double t_neighbour = 0;
+    const auto t0 = Clock::now();
+    for (std::uint64_t k = 0; k < o.steps; ++k) {
+      integrator->advance(sys, dt);
+      const auto tn = Clock::now();
+      maintain_neighbours(sys, nl);
+      t_neighbour += seconds_since(tn);
+    }
+    const double total = seconds_since(t0);
+    const double ps = static_cast<double>(o.steps) * static_cast<double>(sys.state().layout().discs);
+    rates.push_back(ps / total);
+    neighbour.push_back(1e9 * t_neighbour / ps);
+    // the parts, timed alone on the final state
+    Rates out(sys.state().layout());
+    ContactSample sample;
+    sample.resize(sys.pairs().size());
+    const int reps = 200;
+    auto t1 = Clock::now();
+    for (int k = 0; k < reps; ++k) sys.evaluate(sys.state().view(), sys.time(), out.view(), &sample);
+    force.push_back(1e9 * seconds_since(t1) / (reps * static_cast<double>(sys.state().layout().discs)));
+    t1 = Clock::now();
+    for (int k = 0; k < reps; ++k) sys.commit(sys.time(), &sample);
+    commit.push_back(1e9 * seconds_since(t1) / (reps * static_cast<double>(sys.state().layout().discs)));
+    t1 = Clock::now();
+    for (int k = 0; k < 20; ++k) observe(sys, 0.0);
+    // observers run once per sample; with one sample per rotation their share per step is this / steps per rotation
+    const double steps_per_rotation = 2 * M_PI / std::max(1e-12, std::abs(drum_omega_rad_s(scene))) / dt;
+    observer.push_back(1e9 * seconds_since(t1) / (20 * static_cast<double>(sys.state().layout().discs)) / steps_per_rotation);
+    if (rep == 0) {
+      r.discs = sys.state().layout().discs;
+      r.pairs = sys.pairs().size();
+      r.contacts = sys.last_commit().contacts;
+      r.steps = o.steps;
+      const MechanicalEnergy e1 = sys.kernel().energy(sys.state().view(), sys.pairs(), sys.history());
+      const EnergyLedger& l1 = sys.ledger();
+      const double scale = e0.kinetic_J + std::abs(e0.gravitational_J) + 1e-300;
+      r.energy_residual = (e1.total() - e0.total() + (l1.damping_J - l0.damping_J) + (l1.friction_J - l0.friction_J) -
+                           (l1.wall_work_J - l0.wall_work_J)) / scale;
+      r.bytes_per_disc = (heap_in_use() - heap0) / static_cast<double>(r.discs);
+    }
+  }
+  r.particle_steps_per_s = median(rates);
+  r.ns_per_particle_step = 1e9 / r.particle_steps_per_s;
+  r.force_ns = median(force);
+  r.commit_ns = median(commit);
+  r.neighbour_ns = median(neighbour);
+  r.observer_ns = median(observer);
+  r.integrate_ns = std::max(0.0, r.ns_per_particle_step - r.force_ns - r.commit_ns - r.neighbour_ns);
+  return r;
+}
+
+}  // namespace drumdem::drum

@@ -1,0 +1,36 @@
+#pragma once
+// drumdem bench: the per-step cost of a drum scene in established flow, with a breakdown, for
+// users benchmarking their own scenes. The prepared state (settled, spun up, one rotation of
+// flow) is cached as a checkpoint keyed by the resolved scene, so a repeated benchmark starts at once.
+#include <cstdint>
+#include <string>
+
+#include "src/drum/scene.hpp"
+
+namespace drumdem::drum {
+
+struct BenchOptions {
+  int threads = 0;              // 0: OpenMP's default (all cores)
+  std::uint64_t steps = 20000;  // timed steps
+  int repeats = 3;              // the median of the repeats is reported
+  std::string cache_dir;        // default: $XDG_CACHE_HOME/drumdem or ~/.cache/drumdem
+  bool quiet = false;
+};
+
+struct BenchResult {
+  std::size_t discs = 0, pairs = 0, contacts = 0;
+  int threads = 1;
+  std::uint64_t steps = 0;
+  double particle_steps_per_s = 0, ns_per_particle_step = 0;  // median over repeats
+  double bytes_per_disc = 0;     // state, rates, pair list, history, neighbour and scratch arrays
+  double energy_residual = 0;    // budget residual of the timed run / energy scale
+  // ns per particle-step of each part (medians): force evaluation, commit, integration
+  // (the rest of the step), neighbour maintenance, observers (one sample per step's share)
+  double force_ns = 0, commit_ns = 0, integrate_ns = 0, neighbour_ns = 0, observer_ns = 0;
+  std::string scene_name, integrator, cache_file;
+  bool cache_hit = false;
+};
+
+BenchResult run_bench(const Scene& scene, const BenchOptions& options);
+
+}  // namespace drumdem::drum
