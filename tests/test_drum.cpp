@@ -114,6 +114,18 @@ TEST(DrumRun, DiscCountIsConservedAndNothingOverlapsDeeply) {
   EXPECT_GE(rows, 5);
 }
 
+TEST(DrumRun, TooLargeStepStopsWithItsRatioToTc) {
+  // 0.19 t_c passes the scene check (at most 0.2 t_c) but the settling pile gains energy.
+  try {
+    run_small("drum_unstable", {"time_step.dt_s=2.4e-5"});
+    FAIL() << "no instability reported";
+  } catch (const InstabilityError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("t = "), std::string::npos) << what;
+    EXPECT_NE(what.find("x the smallest contact time t_c"), std::string::npos) << what;
+  }
+}
+
 TEST(Observables, SegregationIndex) {
   EXPECT_DOUBLE_EQ(segregation_index(0.02206, 0.01512), 2 * (0.02206 - 0.01512) / (0.02206 + 0.01512));
   EXPECT_NEAR(segregation_index(0.02206, 0.01512), 0.373, 1e-3);  // the study's S-type values

@@ -251,10 +251,37 @@ RunResult run_drum(const Scene& scene, const RunOptions& opt) {
     maintain_neighbours(sys, nl);
   }
 
+  // Health: every step the commit checks for NaN and deep overlaps; every 1000 steps the energy
+  // budget (kinetic + elastic + potential + dissipated - wall work) must not have grown by more
+  // than 10 % of the energy in play. Either failure stops the run naming dt against t_c.
+  const double tc_min = smallest_contact_time_s(scene, setup);
+  auto budget = [&] {
+    const MechanicalEnergy e = sys.kernel().energy(sys.state().view(), sys.pairs(), sys.history());
+    const EnergyLedger& l = sys.ledger();
+    return e.total() + l.damping_J + l.friction_J - l.wall_work_J;
+  };
+  auto energy_in_play = [&] {
+    const auto v = sys.state().view();
+    const DiscProperties& d = sys.kernel().discs();
+    double e = 0;
+    for (std::size_t i = 0; i < d.size(); ++i)
+      e += d.mass_kg[i] * (0.5 * (v.vx()[i] * v.vx()[i] + v.vy()[i] * v.vy()[i]) + scene.gravity_m_s2 * (v.y()[i] + radius));
+    return e + std::abs(sys.ledger().wall_work_J);
+  };
+  const double budget0 = budget();
   auto step = [&] {
-    integrator->advance(sys, dt);
-    maintain_neighbours(sys, nl);
-    ++rc.steps;
+    try {
+      integrator->advance(sys, dt);
+      maintain_neighbours(sys, nl);
+      ++rc.steps;
+      if (rc.steps % 1000 == 0 && budget() - budget0 > 0.1 * energy_in_play())
+        throw InstabilityError("t = " + std::to_string(sys.time()) + " s: the energy budget grew by more than 10 % of the energy in play");
+    } catch (const InstabilityError& e) {
+      std::ostringstream os;
+      os << e.what() << " (dt = " << dt << " s is " << dt / tc_min << " x the smallest contact time t_c = " << tc_min
+         << " s; try a smaller time_step.fraction_of_tc)";
+      throw InstabilityError(os.str());
+    }
   };
 
   const std::string checkpoint_path = (fs::path(opt.out_dir) / checkpoint_file_name).string();
