@@ -39,8 +39,11 @@ TEST(DrumSetup, CountsFollowFillAndEqualAreas) {
   EXPECT_NEAR(area_b / area_s, 1.0, 2e-3);  // equal volumes
 }
 
-TEST(DrumSetup, PlacementIsOverlapFreeInsideTheDrumAndMixed) {
-  const Scene s = load_scene(kSmall, {});
+class Placement : public ::testing::TestWithParam<double> {};
+
+TEST_P(Placement, IsOverlapFreeInsideTheDrumAndMixed) {
+  Scene s = load_scene(kSmall, {});
+  s.drum.diameter_m = GetParam();
   const auto counts = disc_counts(s);
   const auto discs = initial_placement(s, counts);
   std::size_t total = 0;
@@ -56,6 +59,8 @@ TEST(DrumSetup, PlacementIsOverlapFreeInsideTheDrumAndMixed) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(DrumSetup, Placement, ::testing::Values(0.05, 0.105, 0.2));
 
 TEST(DrumSetup, FillThatCannotFitIsAnInputError) {
   Scene s = load_scene(kSmall, {});
