@@ -32,7 +32,8 @@ void print_collision_table(std::ostream& os, const CollisionCase& c, const Colli
      << "   partner " << to_string(c.partner) << ", end criterion " << to_string(c.end) << ", integrator "
      << o.integrator.name << ", dt = " << line("%.4g", o.dt_s) << " s ("
      << line("%.1f", o.reference.at("t_hertz_elastic") / o.dt_s) << " steps per elastic t_c), " << o.steps
-     << " steps, " << o.stats.force_evaluations << " force evaluations\n";
+     << " steps (" << o.stats.steps << " accepted, " << o.stats.rejected_steps << " rejected), "
+     << o.stats.force_evaluations << " force evaluations\n";
   os << line("   %-12s %-6s %19s %19s %10s %19s %10s\n", "output", "unit", "drumdem", "reference",
              "rel.err", "published", "ref-pub");
   for (const char* k : kOrder) {

@@ -15,6 +15,7 @@ struct BenchArgs {
   std::vector<std::string> overrides;
   drum::BenchOptions options;
   bool json = false;
+  std::string integrator;
 };
 }  // namespace
 
@@ -28,7 +29,9 @@ void add_bench(CLI::App& app) {
   sub->add_option("--repeats", a->options.repeats, "repeats; the median is reported (default 3)")->check(CLI::Range(1, 1000));
   sub->add_option("--cache", a->options.cache_dir, "folder of prepared states (default ~/.cache/drumdem)");
   sub->add_flag("--json", a->json, "print one JSON object instead of the table");
+  sub->add_option("--integrator", a->integrator, "time integrator (same as --set integrator=NAME)");
   sub->callback([a] {
+    if (!a->integrator.empty()) a->overrides.push_back("integrator=" + a->integrator);
     const drum::Scene scene = drum::load_scene(a->scene_path, a->overrides);
     a->options.quiet = a->json;
     const drum::BenchResult r = drum::run_bench(scene, a->options);

@@ -1,4 +1,6 @@
 // drumdem run: the drum itself; `--resume DIR` continues a checkpointed run (docs/checkpoint.md).
+#include <omp.h>
+
 #include <memory>
 
 #include "src/cli/commands.hpp"
@@ -14,6 +16,8 @@ struct RunArgs {
   std::vector<std::string> overrides;
   drum::RunOptions options;
   bool quiet = false;
+  std::string integrator;
+  int threads = 0;
 };
 }  // namespace
 
@@ -27,8 +31,12 @@ void add_run(CLI::App& app) {
                   "continue the run whose checkpoint.bin is in DIR (the scene comes from the checkpoint; a scene "
                   "file or --set given as well must agree with it); see docs/checkpoint.md");
   sub->add_flag("--quiet", args->quiet, "no progress bar");
+  sub->add_option("--integrator", args->integrator, "time integrator (same as --set integrator=NAME)");
+  sub->add_option("--threads", args->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   sub->callback([args, out] {
     args->options.progress = !args->quiet;
+    if (!args->integrator.empty()) args->overrides.push_back("integrator=" + args->integrator);
+    if (args->threads > 0) omp_set_num_threads(args->threads);
     if (!args->options.resume_dir.empty()) {
       if (out->count() == 0) args->options.out_dir = args->options.resume_dir;
       const drum::Scene scene = drum::resume_scene(args->options.resume_dir, args->scene_path, args->overrides);

@@ -487,6 +487,12 @@ RunResult run_drum(const Scene& scene, const RunOptions& opt) {
   }
   summary["standard_error_note"] = "standard error of the samples in the window, treated as independent";
   output::write_text_atomically((fs::path(opt.out_dir) / "summary.json").string(), summary.dump(2) + "\n");
+  {
+    const IntegratorStats st = integrator->stats();
+    std::cerr << "drumdem run: integrator " << integrator->info().name << ": " << st.steps << " steps, "
+              << st.rejected_steps << " rejected, " << st.force_evaluations << " force evaluations; "
+              << nl.builds() << " neighbour-list builds\n";
+  }
   std::cerr << "drumdem run: " << rot << " rotations in " << result.wall_seconds << " s; chi = " << mean_se(chi).mean
             << " (mixed-fill baseline " << result.chi_baseline << "); outputs in " << opt.out_dir << "\n";
   return result;
