@@ -53,22 +53,7 @@ TEST_P(ArkodePublicCase, AdaptiveMeetsFoundationTolerances) {
               static_cast<unsigned long>(o.stats.force_evaluations), std::abs(m.at("e_n") - r.at("e_n")));
   EXPECT_TRUE(o.integrator.adaptive);
   EXPECT_EQ(o.integrator.nominal_order, 4);
-  EXPECT_LT(relative_error(m.at("t_c"), r.at("t_c")), 5e-4);
-  EXPECT_LT(relative_error(m.at("xi_max"), r.at("xi_max")), 5e-4);
-  EXPECT_LT(std::abs(m.at("e_n") - r.at("e_n")), 3e-4);
-  if (c.end == EndCriterion::force) {
-    EXPECT_LT(relative_error(m.at("xi_end"), r.at("xi_end")), 1e-3);
-  } else {
-    EXPECT_EQ(m.at("xi_end"), 0);
-  }
-  if (o.tangential) {
-    EXPECT_LT(std::abs(m.at("e_t") - r.at("e_t")), 1e-2);
-    EXPECT_LT(std::abs(m.at("v_s_final") - r.at("v_s_final")) / std::abs(r.at("v_s0")), 1e-2);
-  }
-  if (c.partner == Partner::disc) {
-    ASSERT_TRUE(o.linear_momentum_error.has_value());
-    EXPECT_LT(*o.linear_momentum_error, 1e-12);  // Runge–Kutta keeps linear invariants
-  }
+  testing::expect_foundation_tolerances(c, o);
   if (c.dissipation_a_s == 0 && c.mu == 0) {
     EXPECT_LT(std::abs(o.energy.residual_relative), 1e-6);
   }

@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/test_helpers.hpp"
 #include "src/drum/checkpoint.hpp"
 #include "src/drum/drum_run.hpp"
 #include "src/drum/scene_io.hpp"
@@ -53,15 +54,7 @@ RunOptions quiet(const std::string& out) {
   return o;
 }
 
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using drumdem::testing::input_error;
 
 // A quick checkpoint to tamper with: a short settling and a sliver of rotation.
 const std::string& quick_checkpoint_dir() {

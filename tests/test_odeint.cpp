@@ -153,19 +153,7 @@ TEST_P(OdeintPublicCase, MatchesTheReference) {
   const CollisionOutcome o = run_collision(c, opt);
   const auto& m = o.measured;
   const auto& r = o.reference;
-  EXPECT_LT(relative_error(m.at("t_c"), r.at("t_c")), 5e-4);
-  EXPECT_LT(relative_error(m.at("xi_max"), r.at("xi_max")), 5e-4);
-  EXPECT_LT(std::abs(m.at("e_n") - r.at("e_n")), 3e-4);
-  if (c.end == EndCriterion::force) {
-    EXPECT_LT(relative_error(m.at("xi_end"), r.at("xi_end")), 1e-3);
-  }
-  if (o.tangential) {
-    EXPECT_LT(std::abs(m.at("e_t") - r.at("e_t")), 1e-2);
-    EXPECT_LT(std::abs(m.at("v_s_final") - r.at("v_s_final")) / std::abs(r.at("v_s0")), 1e-2);
-  }
-  if (c.partner == Partner::disc) {
-    EXPECT_LT(*o.linear_momentum_error, 1e-12);
-  }
+  testing::expect_foundation_tolerances(c, o);
   if (c.dissipation_a_s == 0 && c.mu == 0) {
     EXPECT_LT(std::abs(o.energy.residual_relative), 1e-5);
   }

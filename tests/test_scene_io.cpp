@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/test_helpers.hpp"
 #include "src/drum/scene_io.hpp"
 #include "src/error.hpp"
 
@@ -14,16 +15,7 @@ namespace {
 
 std::string scene_path(const std::string& name) { return std::string(DRUMDEM_SCENES) + "/" + name; }
 
-// The message of the InputError that f throws ("" if it throws none).
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using drumdem::testing::input_error;
 
 TEST(SceneIo, ShippedSTypeIsTheBuiltInDefault) {
   const Scene file = load_scene(scene_path("s_type.toml"));
