@@ -8,5 +8,5 @@ add_library(drumdem_integrators
 )
 target_include_directories(drumdem_integrators PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumdem_integrators
-  PUBLIC drumdem_core
+  PUBLIC drumdem_core OpenMP::OpenMP_CXX
   PRIVATE SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared Boost::headers drumdem_warnings)

@@ -7,6 +7,10 @@
 
 namespace drumdem {
 
+namespace {
+constexpr std::size_t kParallelPairs = 4096;  // as the force kernel: below this one thread is faster
+}  // namespace
+
 std::unique_ptr<Integrator> make_velocity_verlet() { return std::make_unique<VelocityVerlet>(); }
 
 IntegratorInfo VelocityVerlet::info() const {
@@ -44,6 +48,10 @@ StepReport VelocityVerlet::advance(System& sys, double dt) {
   const double* __restrict al = a.alpha().data();
   const double* __restrict sl = a.slip().data();
   const double half_dt2 = 0.5 * dt * dt;
+  // Large scenes split the disc and pair loops with the same static partition as the kernel's
+  // reduction, so each core keeps updating the cache lines it already holds.
+  const bool parallel = p >= kParallelPairs;
+#pragma omp parallel for schedule(static) if (parallel)
   for (std::size_t i = 0; i < n; ++i) {
     x[i] += dt * vx[i] + half_dt2 * ax[i];
     y[i] += dt * vy[i] + half_dt2 * ay[i];
@@ -51,6 +59,7 @@ StepReport VelocityVerlet::advance(System& sys, double dt) {
     vy[i] += dt * ay[i];
     w[i] += dt * al[i];
   }
+#pragma omp parallel for schedule(static) if (parallel)
   for (std::size_t q = 0; q < p; ++q) zeta[q] += dt * sl[q];
   const double t1 = sys.time() + dt;
   sys.evaluate(s, t1, b, &sample_);
@@ -60,11 +69,13 @@ StepReport VelocityVerlet::advance(System& sys, double dt) {
   const double* __restrict by = b.ay().data();
   const double* __restrict bl = b.alpha().data();
   const double* __restrict bs = b.slip().data();
+#pragma omp parallel for schedule(static) if (parallel)
   for (std::size_t i = 0; i < n; ++i) {  // v_{n+1} = v* + dt/2 (a_{n+1} - a_n)
     vx[i] += half_dt * (bx[i] - ax[i]);
     vy[i] += half_dt * (by[i] - ay[i]);
     w[i] += half_dt * (bl[i] - al[i]);
   }
+#pragma omp parallel for schedule(static) if (parallel)
   for (std::size_t q = 0; q < p; ++q) zeta[q] += half_dt * (bs[q] - sl[q]);
   current_ = 1 - current_;
   sys.commit(t1, &sample_);  // the evaluation above was at the committed positions

@@ -24,7 +24,7 @@ void add_bench(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("bench", "per-step cost of a scene in established flow (no scene: S-type)");
   sub->add_option("scene", a->scene_path, "scene file (TOML)");
   sub->add_option("--set", a->overrides, "override a scene key (repeatable)");
-  sub->add_option("--threads", a->options.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
+  sub->add_option("--threads", a->options.threads, "OpenMP threads (default 1, or OMP_NUM_THREADS)")->check(CLI::Range(1, 1024));
   sub->add_option("--steps", a->options.steps, "timed steps per repeat (default 20000)")->check(CLI::Range(1, 1000000000));
   sub->add_option("--repeats", a->options.repeats, "repeats; the median is reported (default 3)")->check(CLI::Range(1, 1000));
   sub->add_option("--cache", a->options.cache_dir, "folder of prepared states (default ~/.cache/drumdem)");

@@ -2,6 +2,9 @@
 // 3 numerical breakdown during a run, 128 + signal (130 SIGINT, 143 SIGTERM) for a run stopped by
 // that signal after writing its checkpoint (docs/checkpoint.md), 1 anything else.
 #include <CLI/CLI.hpp>
+#include <omp.h>
+
+#include <cstdlib>
 #include <iostream>
 
 #include "src/cli/commands.hpp"
@@ -9,6 +12,9 @@
 #include "src/error.hpp"
 
 int main(int argc, char** argv) {
+  // One thread unless asked (--threads N or OMP_NUM_THREADS): on the project's 2-vCPU machines
+  // two threads were measured slower than one for the S-type drum (docs/performance.md).
+  if (!std::getenv("OMP_NUM_THREADS")) omp_set_num_threads(1);
   CLI::App app{"drumdem: DEM of binary disc mixtures in a rotating drum, and its verification"};
   app.require_subcommand(1);
   drumdem::cli::add_collide(app);

@@ -10,7 +10,7 @@
 namespace drumdem::drum {
 
 struct BenchOptions {
-  int threads = 0;              // 0: OpenMP's default (all cores)
+  int threads = 0;              // 0: as set (drumdem's default is 1, or OMP_NUM_THREADS)
   std::uint64_t steps = 20000;  // timed steps
   int repeats = 3;              // the median of the repeats is reported
   std::string cache_dir;        // default: $XDG_CACHE_HOME/drumdem or ~/.cache/drumdem
