@@ -22,7 +22,6 @@ void VelocityVerlet::prime(System& sys) {
   const Layout l = sys.state().layout();
   rates_[0].resize(l);
   rates_[1].resize(l);
-  sample_.resize(l.pairs);
   current_ = 0;
   sys.evaluate(sys.state().view(), sys.time(), rates_[0].view());
   ++stats_.force_evaluations;
@@ -62,23 +61,21 @@ StepReport VelocityVerlet::advance(System& sys, double dt) {
 #pragma omp parallel for schedule(static) if (parallel)
   for (std::size_t q = 0; q < p; ++q) zeta[q] += dt * sl[q];
   const double t1 = sys.time() + dt;
-  sys.evaluate(s, t1, b, &sample_);
+  // zeta_{n+1} = zeta* + dt/2 (s_{n+1} - s_n) and the commit, inside the force pass
+  const CommitReport report = sys.evaluate_and_commit(t1, b, sl, 0.5 * dt);
   ++stats_.force_evaluations;
   const double half_dt = 0.5 * dt;
   const double* __restrict bx = b.ax().data();
   const double* __restrict by = b.ay().data();
   const double* __restrict bl = b.alpha().data();
-  const double* __restrict bs = b.slip().data();
 #pragma omp parallel for schedule(static) if (parallel)
   for (std::size_t i = 0; i < n; ++i) {  // v_{n+1} = v* + dt/2 (a_{n+1} - a_n)
     vx[i] += half_dt * (bx[i] - ax[i]);
     vy[i] += half_dt * (by[i] - ay[i]);
     w[i] += half_dt * (bl[i] - al[i]);
   }
-#pragma omp parallel for schedule(static) if (parallel)
-  for (std::size_t q = 0; q < p; ++q) zeta[q] += half_dt * (bs[q] - sl[q]);
   current_ = 1 - current_;
-  sys.commit(t1, &sample_);  // the evaluation above was at the committed positions
+  sys.finish_commit(t1, report);
   ++stats_.steps;
   return {t1, 1};
 }
@@ -126,7 +123,6 @@ bool VelocityVerlet::restore_state(System& sys, const std::vector<double>& in) {
   current_ = static_cast<int>(current);
   epoch_ = static_cast<std::uint64_t>(epoch);
   primed_for_ = primed_ ? &sys : nullptr;
-  sample_.resize(rates_[current_].layout().pairs);  // scratch, refilled by every evaluation
   stats_.steps = static_cast<std::uint64_t>(steps);
   stats_.rejected_steps = static_cast<std::uint64_t>(rejected);
   stats_.force_evaluations = static_cast<std::uint64_t>(evals);

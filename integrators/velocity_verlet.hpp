@@ -11,8 +11,9 @@ namespace drumdem {
 //   a_{n+1}, s_{n+1} = kernel(x_{n+1}, v*, zeta*, t_{n+1})
 //   v_{n+1}   = v_n + dt/2 (a_n + a_{n+1})
 //   zeta_{n+1} = zeta_n + dt/2 (s_n + s_{n+1})        (trapezoid), then commit (Coulomb projection)
-// The commit reuses the contact results of the evaluation at x_{n+1} (same positions): the
-// Coulomb cap and the onset speed then use F_n and V_n at v*, an O(dt^2) difference.
+// The force evaluation at x_{n+1}, the zeta correction and the commit are one pass over the
+// pairs (System::evaluate_and_commit): the Coulomb cap and the onset speed use F_n and V_n at v*,
+// an O(dt^2) difference from F_n at v_{n+1}.
 // One force evaluation per step; the rates are cached between steps and recomputed when the
 // System's epoch changes (new pair list).
 class VelocityVerlet final : public Integrator {
@@ -27,7 +28,6 @@ class VelocityVerlet final : public Integrator {
  private:
   void prime(System& system);
   Rates rates_[2];
-  ContactSample sample_;  // contact results of the last evaluation, reused by the commit
   int current_ = 0;
   bool primed_ = false;
   std::uint64_t epoch_ = 0;

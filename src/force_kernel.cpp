@@ -143,8 +143,8 @@ void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const Contac
   // Compile-time specialisation on what the scene needs (DESIGN.md "Capabilities").
   const int caps = (friction_ ? 4 : 0) | (damping_ ? 2 : 0) | (clamp ? 1 : 0);
   auto run = [&]<bool F, bool D, bool C>() {
-    if (sample) return evaluate_pairs<F, D, C, true>(s, pairs, h, t_s, out, sample);
-    return evaluate_pairs<F, D, C, false>(s, pairs, h, t_s, out, nullptr);
+    if (sample) return evaluate_pairs<F, D, C, kSampleMode>(s, pairs, h, t_s, out, sample, nullptr);
+    return evaluate_pairs<F, D, C, kPlainMode>(s, pairs, h, t_s, out, nullptr, nullptr);
   };
   switch (caps) {
     case 0: return run.template operator()<false, false, false>();
@@ -158,9 +158,10 @@ void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const Contac
   }
 }
 
-template <bool Friction, bool Damping, bool Clamp, bool Sample>
+template <bool Friction, bool Damping, bool Clamp, int Mode>
 void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h,
-                                 double t_s, RatesView out, ContactSample* sample) const {
+                                 double t_s, RatesView out, ContactSample* sample, FusedPass* fused) const {
+  constexpr bool Sample = Mode == kSampleMode, Commit = Mode == kCommitMode;
   const std::size_t n = discs_.size(), np = pairs.size();
   double* const ax = out.ax().data();
   double* const ay = out.ay().data();
@@ -186,12 +187,24 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
   const std::uint32_t* __restrict pi = pairs.i.data();
   const std::uint32_t* __restrict pj = pairs.j.data();
   const std::uint32_t* __restrict species = discs_.species.data();
-  const std::uint8_t* __restrict touching = h.touching.data();
-  const double* __restrict k_t_of = h.k_t.data();
-  const double mu = setup_.contact.friction_mu;
+  // In the fused commit pass these three are also written (through the same pointers).
+  std::uint8_t* touching = Commit ? fused->touching : const_cast<std::uint8_t*>(h.touching.data());
+  double* k_t_of = Commit ? fused->k_t : const_cast<double*>(h.k_t.data());
+  double* zeta_of = Commit ? fused->zeta : const_cast<double*>(zeta.data());
+  const double mu = setup_.contact.friction_mu, limit = setup_.contact.max_overlap_fraction;
   // Pairs [p0, p1) add their accelerations into (fx, fy, tq), indexed by disc.
   auto pair_range = [&](std::size_t p0, std::size_t p1, double* __restrict fx_out, double* __restrict fy_out,
-                        double* __restrict tq_out) {
+                        double* __restrict tq_out, FusedPass::Part* part) {
+    // a pair found apart: no slip; in the fused pass its history is cleared
+    auto apart = [&](std::size_t p) {
+      slip[p] = 0.0;
+      if constexpr (Sample) sample->overlap_fraction[p] = -1.0;
+      if constexpr (Commit) {
+        zeta_of[p] = 0.0;
+        k_t_of[p] = 0.0;
+        touching[p] = 0;
+      }
+    };
     for (std::size_t p = p0; p < p1; ++p) {
       const std::uint32_t i = pi[p], j = pj[p];
       Geometry g;
@@ -200,8 +213,7 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
         const double dx = x[i] - x[j], dy = y[i] - y[j], rs = radius[i] + radius[j];
         const double d2 = dx * dx + dy * dy;
         if (!(d2 < rs * rs)) {
-          slip[p] = 0.0;
-          if constexpr (Sample) sample->overlap_fraction[p] = -1.0;
+          apart(p);
           continue;
         }
         const double dist = std::sqrt(d2), inv = dist > 0 ? 1.0 / dist : 0.0;
@@ -214,8 +226,7 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
         L = &table_.disc(species[i], species[j]);
       } else {
         if (!geometry(s, discs_, setup_, i, j, t_s, g)) {
-          slip[p] = 0.0;
-          if constexpr (Sample) sample->overlap_fraction[p] = -1.0;
+          apart(p);
           continue;
         }
         L = &table_.wall(species[i], j - n);
@@ -235,10 +246,38 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
         // A contact not yet committed gets the k_t its onset will fix (PHYSICS.md §5).
         const double k_t = touching[p] ? k_t_of[p]
                                        : contact::tangential_stiffness(L->kt_factor, std::max(g.vn, v_floor));
-        ft = contact::tangential_force(k_t, zeta[p], mu, fn);
+        ft = contact::tangential_force(k_t, zeta_of[p], mu, fn);
         slip[p] = g.vs;
       } else {
         slip[p] = 0.0;
+      }
+      if constexpr (Commit) {
+        // The integrator's zeta correction, then the commit rules of commit_pair, on this pair's
+        // values while they are in registers (same arithmetic as evaluate + commit with a sample).
+        const double r_min = j < n ? std::min(radius[i], radius[j]) : radius[i];
+        const double fraction = g.xi / r_min;
+        if (fraction > limit && part->failed_pair == FusedPass::kNone) {
+          part->failed_pair = p;
+          part->failed_fraction = fraction;
+        }
+        part->worst = std::max(part->worst, fraction);
+        ++part->contacts;
+        if (!touching[p]) {  // onset: fix k_t from the impact normal speed (PHYSICS.md §5)
+          touching[p] = 1;
+          fused->impact_speed[p] = std::max(g.vn, v_floor);
+          k_t_of[p] = Friction ? contact::tangential_stiffness(L->kt_factor, fused->impact_speed[p]) : 0.0;
+        }
+        part->sums.damping_power_W += (fn - L->k_n * g.xi * sqrt_xi) * g.vn;
+        if constexpr (Friction) {
+          const double zf = zeta_of[p] + fused->zeta_gain * (g.vs - fused->slip_before[p]);
+          const double k = k_t_of[p], bound = k > 0 ? mu * std::max(fn, 0.0) / k : 0.0;
+          const double zc = std::clamp(zf, -bound, bound);
+          part->sums.friction_J += 0.5 * k * (zf * zf - zc * zc);
+          zeta_of[p] = zc;
+          if (j >= n) part->sums.wall_power_W += k * zc * g.wall_speed;  // -F_t R Omega, F_t = -k_t zeta
+        } else {
+          zeta_of[p] = 0.0;
+        }
       }
       const double fx = fn * g.nx - ft * g.ny, fy = fn * g.ny + ft * g.nx;
       fx_out[i] += fx * inv_m[i];
@@ -252,7 +291,9 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
     }
   };
   const int threads = np >= kParallelPairs ? omp_get_max_threads() : 1;
-  if (threads <= 1) return pair_range(0, np, ax, ay, alpha);
+  if (Commit) fused->parts.assign(static_cast<std::size_t>(std::max(threads, 1)), FusedPass::Part{});
+  FusedPass::Part* parts = Commit ? fused->parts.data() : nullptr;
+  if (threads <= 1) return pair_range(0, np, ax, ay, alpha, parts);
   // OpenMP: each thread takes a contiguous share of the pairs; thread 0 adds into the output,
   // the others into their own buffers (padded to 64-byte lines), summed in thread order after
   // a barrier. Results are deterministic for a given thread count (not across counts).
@@ -265,7 +306,8 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
     const auto tn = static_cast<std::size_t>(omp_get_num_threads());
     double* own = t == 0 ? nullptr : scratch_.data() + (t - 1) * 3 * stride;
     if (own) std::fill(own, own + 3 * stride, 0.0);
-    pair_range(np * t / tn, np * (t + 1) / tn, own ? own : ax, own ? own + stride : ay, own ? own + 2 * stride : alpha);
+    pair_range(np * t / tn, np * (t + 1) / tn, own ? own : ax, own ? own + stride : ay, own ? own + 2 * stride : alpha,
+               parts ? parts + t : nullptr);
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -291,21 +333,81 @@ double ForceKernel::max_overlap_fraction(ConstStateView s, const PairList& pairs
   return worst;
 }
 
+void ForceKernel::overlap_failure(std::size_t p, const PairList& pairs, double fraction, double t_s) const {
+  const std::size_t n = discs_.size();
+  const std::uint32_t i = pairs.i[p], j = pairs.j[p];
+  std::ostringstream os;
+  os << "t = " << t_s << " s: pair " << p << " (disc " << i << ", "
+     << (j < n ? "disc " + std::to_string(j) : "wall " + std::to_string(j - n)) << ") overlaps by " << fraction
+     << " of the smaller radius, beyond max_overlap_fraction = " << setup_.contact.max_overlap_fraction
+     << (j >= n && fraction >= 1 ? ": the disc has left the drum" : "")
+     << ": the time step is too large for this contact";
+  throw InstabilityError(os.str());
+}
+
+void ForceKernel::check_discs(ConstStateView s, double t_s) const {
+  for (std::size_t i = 0; i < discs_.size(); ++i) {
+    if (!std::isfinite(s.x()[i] + s.y()[i] + s.vx()[i] + s.vy()[i] + s.spin()[i])) {
+      std::ostringstream os;
+      os << "t = " << t_s << " s: disc " << i << " has a non-finite position or velocity";
+      throw InstabilityError(os.str());
+    }
+  }
+}
+
+// Dissipation and wall work of one commit into the ledger (trapezoid rule between commits).
+void ForceKernel::book(EnergyLedger& ledger, const CommitSums& sums, double t_s) const {
+  ledger.friction_J += sums.friction_J;
+  if (ledger.started) {
+    const double dt = t_s - ledger.last_t_s;
+    ledger.damping_J += 0.5 * dt * (ledger.damping_power_W + sums.damping_power_W);
+    ledger.wall_work_J += 0.5 * dt * (ledger.wall_power_W + sums.wall_power_W);
+  }
+  ledger.damping_power_W = sums.damping_power_W;
+  ledger.wall_power_W = sums.wall_power_W;
+  ledger.last_t_s = t_s;
+  ledger.started = true;
+}
+
+CommitReport ForceKernel::evaluate_and_commit(MutableStateView s, const PairList& pairs, ContactHistory& h,
+                                              double t_s, RatesView out, const double* slip_before,
+                                              double zeta_gain, EnergyLedger& ledger) const {
+  FusedPass fused{s.zeta().data(), h.k_t.data(), h.impact_speed_m_s.data(), h.touching.data(), slip_before,
+                  zeta_gain, {}};
+  const bool clamp = setup_.contact.end == EndCriterion::force;
+  const int caps = (friction_ ? 4 : 0) | (damping_ ? 2 : 0) | (clamp ? 1 : 0);
+  const ConstStateView cs = s;
+  switch (caps) {
+    case 0: evaluate_pairs<false, false, false, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
+    case 1: evaluate_pairs<false, false, true, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
+    case 2: evaluate_pairs<false, true, false, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
+    case 3: evaluate_pairs<false, true, true, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
+    case 4: evaluate_pairs<true, false, false, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
+    case 5: evaluate_pairs<true, false, true, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
+    case 6: evaluate_pairs<true, true, false, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
+    default: evaluate_pairs<true, true, true, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
+  }
+  CommitReport report;
+  CommitSums sums;
+  for (const FusedPass::Part& part : fused.parts) {  // thread order: deterministic for a thread count
+    if (part.failed_pair != FusedPass::kNone) overlap_failure(part.failed_pair, pairs, part.failed_fraction, t_s);
+    report.max_overlap_fraction = std::max(report.max_overlap_fraction, part.worst);
+    report.contacts += part.contacts;
+    sums.damping_power_W += part.sums.damping_power_W;
+    sums.wall_power_W += part.sums.wall_power_W;
+    sums.friction_J += part.sums.friction_J;
+  }
+  book(ledger, sums, t_s);
+  return report;
+}
+
 [[gnu::always_inline]] inline void ForceKernel::commit_pair(std::size_t p, const PairList& pairs, double fraction, double xi_dot,
                               double force_n, double elastic_n, double t_s, MutableStateView s,
                               ContactHistory& h, CommitReport& report, CommitSums& sums) const {
   const std::size_t n = discs_.size();
-  const std::uint32_t i = pairs.i[p], j = pairs.j[p];
+  const std::uint32_t j = pairs.j[p];
   report.max_overlap_fraction = std::max(report.max_overlap_fraction, fraction);
-  if (fraction > setup_.contact.max_overlap_fraction) {
-    std::ostringstream os;
-    os << "t = " << t_s << " s: pair " << p << " (disc " << i << ", "
-       << (j < n ? "disc " + std::to_string(j) : "wall " + std::to_string(j - n)) << ") overlaps by " << fraction
-       << " of the smaller radius, beyond max_overlap_fraction = " << setup_.contact.max_overlap_fraction
-       << (j >= n && fraction >= 1 ? ": the disc has left the drum" : "")
-       << ": the time step is too large for this contact";
-    throw InstabilityError(os.str());
-  }
+  if (fraction > setup_.contact.max_overlap_fraction) overlap_failure(p, pairs, fraction, t_s);
   if (!h.touching[p]) {  // onset: fix k_t from the impact normal speed (PHYSICS.md §5)
     h.touching[p] = 1;
     h.impact_speed_m_s[p] = std::max(xi_dot, setup_.contact.impact_speed_floor_m_s);
@@ -328,13 +430,7 @@ double ForceKernel::max_overlap_fraction(ConstStateView s, const PairList& pairs
 CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, ContactHistory& h,
                                  double t_s, EnergyLedger& ledger, const ContactSample* sample) const {
   const std::size_t n = discs_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(s.x()[i] + s.y()[i] + s.vx()[i] + s.vy()[i] + s.spin()[i])) {
-      std::ostringstream os;
-      os << "t = " << t_s << " s: disc " << i << " has a non-finite position or velocity";
-      throw InstabilityError(os.str());
-    }
-  }
+  check_discs(s, t_s);
   const bool clamp = setup_.contact.end == EndCriterion::force;
   CommitReport report;
   CommitSums sums;
@@ -399,16 +495,7 @@ CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, Cont
       commit_pair(p, pairs, g.xi / r_min, g.vn, fn, L.k_n * g.xi * std::sqrt(g.xi), t_s, s, h, report, sums);
     }
   }
-  ledger.friction_J += sums.friction_J;
-  if (ledger.started) {
-    const double dt = t_s - ledger.last_t_s;
-    ledger.damping_J += 0.5 * dt * (ledger.damping_power_W + sums.damping_power_W);
-    ledger.wall_work_J += 0.5 * dt * (ledger.wall_power_W + sums.wall_power_W);
-  }
-  ledger.damping_power_W = sums.damping_power_W;
-  ledger.wall_power_W = sums.wall_power_W;
-  ledger.last_t_s = t_s;
-  ledger.started = true;
+  book(ledger, sums, t_s);
   return report;
 }
 

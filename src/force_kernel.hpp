@@ -72,6 +72,16 @@ class ForceKernel {
                 RatesView out, ContactSample* sample = nullptr) const;
   // After an accepted step at time t_s. Mutates zeta (projection) and the history.
   // Throws InstabilityError on a non-finite state or an overlap beyond the allowed fraction.
+  // One pass for an integrator that commits at the positions of its last evaluation (velocity
+  // Verlet): evaluates as evaluate() does, then for each pair applies the integrator's correction
+  // zeta += zeta_gain * (slip - slip_before[p]) and the commit rules (onset, Coulomb projection,
+  // energy booking) while the pair's values are at hand. The discs' finiteness is not checked here:
+  // the integrator calls check_discs() once its velocities are final.
+  CommitReport evaluate_and_commit(MutableStateView s, const PairList& pairs, ContactHistory& h, double t_s,
+                                   RatesView out, const double* slip_before, double zeta_gain,
+                                   EnergyLedger& ledger) const;
+  // Throws InstabilityError naming the first disc with a non-finite position or velocity.
+  void check_discs(ConstStateView s, double t_s) const;
   // With a sample from an evaluation at these positions, the contact geometry is not recomputed.
   CommitReport commit(MutableStateView s, const PairList& pairs, ContactHistory& h, double t_s,
                       EnergyLedger& ledger, const ContactSample* sample = nullptr) const;
@@ -92,13 +102,33 @@ class ForceKernel {
   const PairLaw& law(const PairList& pairs, std::size_t p) const;
 
  private:
-  template <bool Friction, bool Damping, bool Clamp, bool Sample>
-  void evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s,
-                      RatesView out, ContactSample* sample) const;
-  // The commit rules of one touching pair (onset, projection, energy), shared by both paths.
   struct CommitSums {
     double damping_power_W = 0, wall_power_W = 0, friction_J = 0;
   };
+  // The mutable history of the fused pass and its per-thread partial results.
+  struct FusedPass {
+    static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+    double* zeta;
+    double* k_t;
+    double* impact_speed;
+    std::uint8_t* touching;
+    const double* slip_before;
+    double zeta_gain;
+    struct Part {
+      CommitSums sums;
+      double worst = 0;
+      std::size_t contacts = 0, failed_pair = kNone;
+      double failed_fraction = 0;
+    };
+    std::vector<Part> parts;  // one per thread, combined in thread order
+  };
+  static constexpr int kPlainMode = 0, kSampleMode = 1, kCommitMode = 2;
+  template <bool Friction, bool Damping, bool Clamp, int Mode>
+  void evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s,
+                      RatesView out, ContactSample* sample, FusedPass* fused) const;
+  [[noreturn]] void overlap_failure(std::size_t p, const PairList& pairs, double fraction, double t_s) const;
+  void book(EnergyLedger& ledger, const CommitSums& sums, double t_s) const;
+  // The commit rules of one touching pair (onset, projection, energy), shared by both paths.
   void commit_pair(std::size_t p, const PairList& pairs, double fraction, double xi_dot, double force_n,
                    double elastic_n, double t_s, MutableStateView s, ContactHistory& h, CommitReport& report,
                    CommitSums& sums) const;

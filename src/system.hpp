@@ -39,6 +39,19 @@ class System {
   // After an accepted step that left the state at time t_s. A sample from an evaluation at
   // exactly these positions lets the commit skip the contact geometry.
   CommitReport commit(double t_s, const ContactSample* sample = nullptr);
+  // The fused alternative for an integrator whose force evaluation is at the positions it then
+  // commits (ForceKernel::evaluate_and_commit): evaluate, correct zeta and commit the pairs in one
+  // pass over the state at time t_s; then, once the velocities are final, finish_commit(t_s).
+  CommitReport evaluate_and_commit(double t_s, RatesView out, const double* slip_before, double zeta_gain) {
+    ++evaluations_;
+    return kernel_.evaluate_and_commit(state_.view(), pairs_, history_, t_s, out, slip_before, zeta_gain, ledger_);
+  }
+  void finish_commit(double t_s, const CommitReport& report) {
+    kernel_.check_discs(state_.view(), t_s);
+    t_s_ = t_s;
+    ++steps_;
+    last_commit_ = report;
+  }
 
   // A new candidate-pair list (neighbour rebuild). zeta and history follow pair identity.
   void replace_pairs(PairList pairs);

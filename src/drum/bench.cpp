@@ -113,23 +113,7 @@ BenchResult run_bench(const Scene& scene, const BenchOptions& o) {
     const double ps = static_cast<double>(o.steps) * static_cast<double>(sys.state().layout().discs);
     rates.push_back(ps / total);
     neighbour.push_back(1e9 * t_neighbour / ps);
-    // the parts, timed alone on the final state
-    Rates out(sys.state().layout());
-    ContactSample sample;
-    sample.resize(sys.pairs().size());
-    const int reps = 200;
-    auto t1 = Clock::now();
-    for (int k = 0; k < reps; ++k) sys.evaluate(sys.state().view(), sys.time(), out.view(), &sample);
-    force.push_back(1e9 * seconds_since(t1) / (reps * static_cast<double>(sys.state().layout().discs)));
-    t1 = Clock::now();
-    for (int k = 0; k < reps; ++k) sys.commit(sys.time(), &sample);
-    commit.push_back(1e9 * seconds_since(t1) / (reps * static_cast<double>(sys.state().layout().discs)));
-    t1 = Clock::now();
-    for (int k = 0; k < 20; ++k) observe(sys, 0.0);
-    // observers run once per sample; with one sample per rotation their share per step is this / steps per rotation
-    const double steps_per_rotation = 2 * M_PI / std::max(1e-12, std::abs(drum_omega_rad_s(scene))) / dt;
-    observer.push_back(1e9 * seconds_since(t1) / (20 * static_cast<double>(sys.state().layout().discs)) / steps_per_rotation);
-    if (rep == 0) {
+    if (rep == 0) {  // the timed run's figures, before the part timings below touch the state
       r.discs = sys.state().layout().discs;
       r.pairs = sys.pairs().size();
       r.contacts = sys.last_commit().contacts;
@@ -141,6 +125,24 @@ BenchResult run_bench(const Scene& scene, const BenchOptions& o) {
                            (l1.wall_work_J - l0.wall_work_J)) / scale;
       r.bytes_per_disc = (heap_in_use() - heap0) / static_cast<double>(r.discs);
     }
+    // The parts, timed alone on the final state (the state is thrown away after this repeat):
+    // the pure force evaluation, and the fused evaluate-and-commit pass that Verlet runs; the
+    // difference is the cost of the commit rules inside that pass.
+    Rates out(sys.state().layout());
+    const std::vector<double> slip_before(sys.pairs().size(), 0.0);
+    const int reps = 200;
+    const double per = reps * static_cast<double>(sys.state().layout().discs);
+    auto t1 = Clock::now();
+    for (int k = 0; k < reps; ++k) sys.evaluate(sys.state().view(), sys.time(), out.view());
+    force.push_back(1e9 * seconds_since(t1) / per);
+    t1 = Clock::now();
+    for (int k = 0; k < reps; ++k) sys.evaluate_and_commit(sys.time(), out.view(), slip_before.data(), 0.0);
+    commit.push_back(std::max(0.0, 1e9 * seconds_since(t1) / per - force.back()));
+    t1 = Clock::now();
+    for (int k = 0; k < 20; ++k) observe(sys, 0.0);
+    // observers run once per sample; with one sample per rotation their share per step is this / steps per rotation
+    const double steps_per_rotation = 2 * M_PI / std::max(1e-12, std::abs(drum_omega_rad_s(scene))) / dt;
+    observer.push_back(1e9 * seconds_since(t1) / (20 * static_cast<double>(sys.state().layout().discs)) / steps_per_rotation);
   }
   r.particle_steps_per_s = median(rates);
   r.ns_per_particle_step = 1e9 / r.particle_steps_per_s;
