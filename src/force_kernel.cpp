@@ -117,6 +117,19 @@ ForceKernel::ForceKernel(KernelSetup setup, const std::vector<std::uint32_t>& sp
   for (const Material& m : setup_.materials) damping_ = damping_ || m.dissipation_a_s > 0;
 }
 
+void ForceKernel::permute_discs(const std::vector<std::uint32_t>& order) {
+  auto permute = [&](auto& v) {
+    auto old = v;
+    for (std::size_t k = 0; k < order.size(); ++k) v[k] = old[order[k]];
+  };
+  permute(discs_.radius_m);
+  permute(discs_.mass_kg);
+  permute(discs_.inertia_kg_m2);
+  permute(discs_.inv_mass);
+  permute(discs_.inv_inertia);
+  permute(discs_.species);
+}
+
 void ForceKernel::set_drum_motion(std::size_t drum, double omega_rad_s, double start_s, double duration_s) {
   DrumWall& d = setup_.drums.at(drum);
   d.omega_rad_s = omega_rad_s;

@@ -92,6 +92,8 @@ class ForceKernel {
   // touch. Pure; lets an integrator reject a trial stage before commit() would throw.
   double max_overlap_fraction(ConstStateView s, const PairList& pairs, double t_s) const;
 
+  // Disc k takes the static properties of old disc order[k] (a reordering of the discs).
+  void permute_discs(const std::vector<std::uint32_t>& order);
   // Changes the drum wall's rotation schedule (e.g. start the spin-up after settling).
   void set_drum_motion(std::size_t drum, double omega_rad_s, double spin_up_start_s, double spin_up_duration_s);
 

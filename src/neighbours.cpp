@@ -1,5 +1,7 @@
 #include "src/neighbours.hpp"
 
+#include "src/disc_order.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -22,7 +24,7 @@ constexpr double min_cell_budget = 64.0;
 
 }  // namespace
 
-NeighbourList::NeighbourList(double skin_m) : skin_m_(skin_m) {
+NeighbourList::NeighbourList(double skin_m, ReorderPolicy reorder) : skin_m_(skin_m), reorder_(reorder) {
   if (!(skin_m > 0) || !std::isfinite(skin_m))
     reject("neighbour.skin_m", skin_m, "must be > 0 and finite [m]: the Verlet skin around each disc");
 }
@@ -146,8 +148,17 @@ bool NeighbourList::needs_rebuild(ConstStateView s) const {
 }
 
 void maintain_neighbours(System& sys, NeighbourList& nl) {
+  if (!nl.needs_rebuild(std::as_const(sys).state().view())) return;
+  // Every policy.every_builds builds (from the first on), large scenes are renumbered along a
+  // space-filling curve before the list is built (docs/performance.md).
+  const NeighbourList::ReorderPolicy& policy = nl.reorder_policy();
+  if (policy.every_builds > 0 && nl.builds() % policy.every_builds == 0 &&
+      sys.state().layout().discs >= policy.min_discs) {
+    const auto& r = sys.kernel().discs().radius_m;
+    const double r_max = r.empty() ? 0.0 : *std::max_element(r.begin(), r.end());
+    sys.reorder_discs(morton_order(std::as_const(sys).state().view(), 2 * r_max + nl.skin_m()));
+  }
   const ConstStateView s = std::as_const(sys).state().view();
-  if (!nl.needs_rebuild(s)) return;
   sys.replace_pairs(nl.build(s, sys.kernel().discs(), sys.kernel().setup()));
 }
 

@@ -25,7 +25,15 @@ class System;
 
 class NeighbourList {
  public:
-  explicit NeighbourList(double skin_m);
+  // maintain_neighbours renumbers the discs along a space-filling curve every reorder_every_builds
+  // builds (0: never), in scenes of at least reorder_min_discs discs (smaller ones fit in cache).
+  struct ReorderPolicy {
+    std::uint64_t every_builds = 16;
+    std::size_t min_discs = 2048;
+  };
+  explicit NeighbourList(double skin_m) : NeighbourList(skin_m, ReorderPolicy{}) {}
+  NeighbourList(double skin_m, ReorderPolicy reorder);
+  const ReorderPolicy& reorder_policy() const { return reorder_; }
 
   // All candidate pairs of the configuration s. Cell arrays are kept between builds and only grow.
   PairList build(ConstStateView s, const DiscProperties& d, const KernelSetup& k);
@@ -61,6 +69,7 @@ class NeighbourList {
 
  private:
   double skin_m_;
+  ReorderPolicy reorder_;
   std::uint64_t builds_ = 0;
   std::size_t last_pairs_ = 0;  // size of the last list, to reserve the next
   // positions at the last build, for needs_rebuild()

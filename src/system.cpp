@@ -98,7 +98,37 @@ SystemSnapshot System::snapshot() const {
   s.evaluations = evaluations_;
   s.epoch = epoch_;
   s.drums = kernel_.setup().drums;
+  s.species = kernel_.discs().species;
   return s;
+}
+
+void System::reorder_discs(const std::vector<std::uint32_t>& order) {
+  const std::size_t n = state_.layout().discs;
+  if (order.size() != n) throw std::invalid_argument("System::reorder_discs: the order must name every disc once");
+  std::vector<std::uint32_t> new_index(n, static_cast<std::uint32_t>(n));
+  for (std::size_t k = 0; k < n; ++k) {
+    if (order[k] >= n || new_index[order[k]] != n)
+      throw std::invalid_argument("System::reorder_discs: the order must name every disc once");
+    new_index[order[k]] = static_cast<std::uint32_t>(k);
+  }
+  auto v = state_.view();
+  std::vector<double> old;
+  for (auto block : {v.x(), v.y(), v.vx(), v.vy(), v.spin()}) {
+    old.assign(block.begin(), block.end());
+    for (std::size_t k = 0; k < n; ++k) block[k] = old[order[k]];
+  }
+  kernel_.permute_discs(order);
+  auto zeta = v.zeta();
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    std::uint32_t a = new_index[pairs_.i[p]], b = pairs_.j[p] < n ? new_index[pairs_.j[p]] : pairs_.j[p];
+    if (pairs_.j[p] < n && a > b) {
+      std::swap(a, b);
+      zeta[p] = -zeta[p];
+    }
+    pairs_.i[p] = a;
+    pairs_.j[p] = b;
+  }
+  ++epoch_;
 }
 
 void System::restore(const SystemSnapshot& s) {
@@ -117,6 +147,18 @@ void System::restore(const SystemSnapshot& s) {
   for (std::size_t p = 0; p < l.pairs; ++p)
     if (s.pairs.i[p] >= l.discs || s.pairs.j[p] >= partners || s.pairs.j[p] == s.pairs.i[p])
       mismatch("pair " + std::to_string(p) + " names a disc or wall that does not exist");
+  if (!s.species.empty() && s.species != kernel_.discs().species) {
+    // the snapshot was taken after a reordering: put the kernel's discs in the same order
+    if (s.species.size() != l.discs) mismatch("species list size does not match the disc count");
+    std::vector<std::uint32_t> order, next(kernel_.setup().species.size(), 0);
+    std::vector<std::vector<std::uint32_t>> of_species(kernel_.setup().species.size());
+    for (std::uint32_t i = 0; i < l.discs; ++i) of_species.at(kernel_.discs().species[i]).push_back(i);
+    for (std::uint32_t sp : s.species) {
+      if (sp >= of_species.size() || next[sp] >= of_species[sp].size()) mismatch("species counts differ");
+      order.push_back(of_species[sp][next[sp]++]);
+    }
+    kernel_.permute_discs(order);  // discs of one species are interchangeable: only species matters
+  }
   state_ = s.state;
   pairs_ = s.pairs;
   history_ = s.history;

@@ -21,6 +21,7 @@ struct SystemSnapshot {
   double t_s = 0;
   std::uint64_t steps = 0, evaluations = 0, epoch = 0;
   std::vector<DrumWall> drums;  // the kernel's drum walls (their motion: omega, spin-up start, duration)
+  std::vector<std::uint32_t> species;  // per disc, in the current (possibly reordered) disc order
 };
 
 class System {
@@ -53,6 +54,11 @@ class System {
     last_commit_ = report;
   }
 
+  // Renumbers the discs: new disc k is old disc order[k] (a permutation). The state, the discs'
+  // properties and the pair list follow; a disc pair whose indices come out descending is stored
+  // ascending with its spring zeta negated (zeta lies along t = z x n, and n flips with the order).
+  // Integrators start afresh (new epoch).
+  void reorder_discs(const std::vector<std::uint32_t>& order);
   // A new candidate-pair list (neighbour rebuild). zeta and history follow pair identity.
   void replace_pairs(PairList pairs);
   // A new rotation schedule of a drum wall; integrators start afresh (new epoch).

@@ -165,7 +165,7 @@ TEST(Checkpoint, WrongMagicOrVersionIsRefused) {
   std::memcpy(bad.data() + 11, &version, sizeof version);
   spit(path, bad);
   msg = input_error([&] { read_checkpoint(path); });
-  EXPECT_NE(msg.find("format version 99, this drumdem reads version 1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("format version 99, this drumdem reads version " + std::to_string(drum::checkpoint_format_version)), std::string::npos) << msg;
 }
 
 // (e) A scene that differs from the checkpoint's, given as --set or as a file.

@@ -260,6 +260,7 @@ Writer system_section(const SystemSnapshot& s) {
     w.put(d.spin_up_start_s);
     w.put(d.spin_up_duration_s);
   }
+  w.put_vector(s.species);  // format 2: the disc order after space-filling-curve reorderings
   return w;
 }
 
@@ -300,6 +301,9 @@ SystemSnapshot get_system(Reader& r) {
     d.spin_up_start_s = r.get<double>();
     d.spin_up_duration_s = r.get<double>();
   }
+  s.species = r.get_vector<std::uint32_t>();
+  if (s.species.size() != layout.discs)
+    r.fail("species of " + std::to_string(s.species.size()) + " discs for " + std::to_string(layout.discs) + " discs");
   r.expect_end();
   return s;
 }

@@ -27,7 +27,7 @@
 
 namespace drumdem::drum {
 
-inline constexpr std::uint32_t checkpoint_format_version = 1;
+inline constexpr std::uint32_t checkpoint_format_version = 2;  // 2: species per disc (reordering)
 inline constexpr const char* checkpoint_file_name = "checkpoint.bin";
 
 enum class RunPhase : std::uint32_t { settling = 0, rotating = 1, finished = 2 };
