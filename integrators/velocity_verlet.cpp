@@ -41,7 +41,6 @@ StepReport VelocityVerlet::advance(System& sys, double dt) {
   double* __restrict vx = s.vx().data();
   double* __restrict vy = s.vy().data();
   double* __restrict w = s.spin().data();
-  double* __restrict zeta = s.zeta().data();
   const double* __restrict ax = a.ax().data();
   const double* __restrict ay = a.ay().data();
   const double* __restrict al = a.alpha().data();
@@ -58,11 +57,10 @@ StepReport VelocityVerlet::advance(System& sys, double dt) {
     vy[i] += dt * ay[i];
     w[i] += dt * al[i];
   }
-#pragma omp parallel for schedule(static) if (parallel)
-  for (std::size_t q = 0; q < p; ++q) zeta[q] += dt * sl[q];
   const double t1 = sys.time() + dt;
-  // zeta_{n+1} = zeta* + dt/2 (s_{n+1} - s_n) and the commit, inside the force pass
-  const CommitReport report = sys.evaluate_and_commit(t1, b, sl, 0.5 * dt);
+  // zeta* = zeta_n + dt s_n for the force, zeta_{n+1} = zeta* + dt/2 (s_{n+1} - s_n) and the
+  // commit, all inside the force pass
+  const CommitReport report = sys.evaluate_and_commit(t1, b, sl, dt, 0.5 * dt);
   ++stats_.force_evaluations;
   const double half_dt = 0.5 * dt;
   const double* __restrict bx = b.ax().data();

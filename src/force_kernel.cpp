@@ -205,6 +205,12 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
   double* k_t_of = Commit ? fused->k_t : const_cast<double*>(h.k_t.data());
   double* zeta_of = Commit ? fused->zeta : const_cast<double*>(zeta.data());
   const double mu = setup_.contact.friction_mu, limit = setup_.contact.max_overlap_fraction;
+  // The spring the force sees: the state's, or in the fused pass the integrator's prediction
+  // zeta + zeta_predict_gain * slip_before (so that no separate pass over zeta is needed).
+  auto spring = [&](std::size_t p) {
+    if constexpr (Commit) return zeta_of[p] + fused->zeta_predict_gain * fused->slip_before[p];
+    return zeta_of[p];
+  };
   // Pairs [p0, p1) add their accelerations into (fx, fy, tq), indexed by disc.
   auto pair_range = [&](std::size_t p0, std::size_t p1, double* __restrict fx_out, double* __restrict fy_out,
                         double* __restrict tq_out, FusedPass::Part* part) {
@@ -259,7 +265,7 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
         // A contact not yet committed gets the k_t its onset will fix (PHYSICS.md §5).
         const double k_t = touching[p] ? k_t_of[p]
                                        : contact::tangential_stiffness(L->kt_factor, std::max(g.vn, v_floor));
-        ft = contact::tangential_force(k_t, zeta_of[p], mu, fn);
+        ft = contact::tangential_force(k_t, spring(p), mu, fn);
         slip[p] = g.vs;
       } else {
         slip[p] = 0.0;
@@ -282,7 +288,7 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
         }
         part->sums.damping_power_W += (fn - L->k_n * g.xi * sqrt_xi) * g.vn;
         if constexpr (Friction) {
-          const double zf = zeta_of[p] + fused->zeta_gain * (g.vs - fused->slip_before[p]);
+          const double zf = spring(p) + fused->zeta_gain * (g.vs - fused->slip_before[p]);
           const double k = k_t_of[p], bound = k > 0 ? mu * std::max(fn, 0.0) / k : 0.0;
           const double zc = std::clamp(zf, -bound, bound);
           part->sums.friction_J += 0.5 * k * (zf * zf - zc * zc);
@@ -384,9 +390,9 @@ void ForceKernel::book(EnergyLedger& ledger, const CommitSums& sums, double t_s)
 
 CommitReport ForceKernel::evaluate_and_commit(MutableStateView s, const PairList& pairs, ContactHistory& h,
                                               double t_s, RatesView out, const double* slip_before,
-                                              double zeta_gain, EnergyLedger& ledger) const {
+                                              double zeta_predict_gain, double zeta_gain, EnergyLedger& ledger) const {
   FusedPass fused{s.zeta().data(), h.k_t.data(), h.impact_speed_m_s.data(), h.touching.data(), slip_before,
-                  zeta_gain, {}};
+                  zeta_predict_gain, zeta_gain, {}};
   const bool clamp = setup_.contact.end == EndCriterion::force;
   const int caps = (friction_ ? 4 : 0) | (damping_ ? 2 : 0) | (clamp ? 1 : 0);
   const ConstStateView cs = s;

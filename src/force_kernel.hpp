@@ -73,13 +73,14 @@ class ForceKernel {
   // After an accepted step at time t_s. Mutates zeta (projection) and the history.
   // Throws InstabilityError on a non-finite state or an overlap beyond the allowed fraction.
   // One pass for an integrator that commits at the positions of its last evaluation (velocity
-  // Verlet): evaluates as evaluate() does, then for each pair applies the integrator's correction
-  // zeta += zeta_gain * (slip - slip_before[p]) and the commit rules (onset, Coulomb projection,
+  // Verlet): evaluates as evaluate() does with the predicted spring zeta* = zeta +
+  // zeta_predict_gain * slip_before[p], then for each pair applies the integrator's correction
+  // zeta = zeta* + zeta_gain * (slip - slip_before[p]) and the commit rules (onset, Coulomb projection,
   // energy booking) while the pair's values are at hand. The discs' finiteness is not checked here:
   // the integrator calls check_discs() once its velocities are final.
   CommitReport evaluate_and_commit(MutableStateView s, const PairList& pairs, ContactHistory& h, double t_s,
-                                   RatesView out, const double* slip_before, double zeta_gain,
-                                   EnergyLedger& ledger) const;
+                                   RatesView out, const double* slip_before, double zeta_predict_gain,
+                                   double zeta_gain, EnergyLedger& ledger) const;
   // Throws InstabilityError naming the first disc with a non-finite position or velocity.
   void check_discs(ConstStateView s, double t_s) const;
   // With a sample from an evaluation at these positions, the contact geometry is not recomputed.
@@ -115,7 +116,7 @@ class ForceKernel {
     double* impact_speed;
     std::uint8_t* touching;
     const double* slip_before;
-    double zeta_gain;
+    double zeta_predict_gain, zeta_gain;
     struct Part {
       CommitSums sums;
       double worst = 0;

@@ -43,9 +43,11 @@ class System {
   // The fused alternative for an integrator whose force evaluation is at the positions it then
   // commits (ForceKernel::evaluate_and_commit): evaluate, correct zeta and commit the pairs in one
   // pass over the state at time t_s; then, once the velocities are final, finish_commit(t_s).
-  CommitReport evaluate_and_commit(double t_s, RatesView out, const double* slip_before, double zeta_gain) {
+  CommitReport evaluate_and_commit(double t_s, RatesView out, const double* slip_before, double zeta_predict_gain,
+                                   double zeta_gain) {
     ++evaluations_;
-    return kernel_.evaluate_and_commit(state_.view(), pairs_, history_, t_s, out, slip_before, zeta_gain, ledger_);
+    return kernel_.evaluate_and_commit(state_.view(), pairs_, history_, t_s, out, slip_before, zeta_predict_gain,
+                                       zeta_gain, ledger_);
   }
   void finish_commit(double t_s, const CommitReport& report) {
     kernel_.check_discs(state_.view(), t_s);

@@ -136,7 +136,7 @@ BenchResult run_bench(const Scene& scene, const BenchOptions& o) {
     for (int k = 0; k < reps; ++k) sys.evaluate(sys.state().view(), sys.time(), out.view());
     force.push_back(1e9 * seconds_since(t1) / per);
     t1 = Clock::now();
-    for (int k = 0; k < reps; ++k) sys.evaluate_and_commit(sys.time(), out.view(), slip_before.data(), 0.0);
+    for (int k = 0; k < reps; ++k) sys.evaluate_and_commit(sys.time(), out.view(), slip_before.data(), 0.0, 0.0);
     commit.push_back(std::max(0.0, 1e9 * seconds_since(t1) / per - force.back()));
     t1 = Clock::now();
     for (int k = 0; k < 20; ++k) observe(sys, 0.0);
