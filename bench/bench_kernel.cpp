@@ -46,10 +46,8 @@ KernelSetup with(bool friction, bool damping) {
 void force_evaluation(benchmark::State& state, bool friction, bool damping) {
   Fixture f(with(friction, damping));
   Rates r(f.sys->state().layout());
-  ContactSample sample;
-  sample.resize(f.sys->pairs().size());
   for (auto _ : state) {
-    f.sys->evaluate(f.sys->state().view(), f.sys->time(), r.view(), &sample);
+    f.sys->evaluate(f.sys->state().view(), f.sys->time(), r.view());
     benchmark::DoNotOptimize(r.view().ax().data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(f.discs()));
@@ -59,17 +57,23 @@ BENCHMARK_CAPTURE(force_evaluation, frictional_damped, true, true);
 BENCHMARK_CAPTURE(force_evaluation, frictionless_damped, false, true);
 BENCHMARK_CAPTURE(force_evaluation, frictionless_elastic, false, false);
 
-void commit_only(benchmark::State& state, bool with_sample) {
+// The commit as ODE integrators and Gear call it (recomputing the geometry), against Verlet's
+// fused pass that evaluates, corrects zeta and commits at once (minus a plain evaluation).
+void commit_only(benchmark::State& state) {
   Fixture f(pile().setup);
-  Rates r(f.sys->state().layout());
-  ContactSample sample;
-  sample.resize(f.sys->pairs().size());
-  f.sys->evaluate(f.sys->state().view(), f.sys->time(), r.view(), &sample);
-  for (auto _ : state) f.sys->commit(f.sys->time(), with_sample ? &sample : nullptr);
+  for (auto _ : state) f.sys->commit(f.sys->time());
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(f.discs()));
 }
-BENCHMARK_CAPTURE(commit_only, streaming_from_sample, true);
-BENCHMARK_CAPTURE(commit_only, recomputing_geometry, false);
+BENCHMARK(commit_only);
+
+void fused_evaluate_and_commit(benchmark::State& state) {
+  Fixture f(pile().setup);
+  Rates r(f.sys->state().layout());
+  const std::vector<double> slip_before(f.sys->pairs().size(), 0.0);
+  for (auto _ : state) f.sys->evaluate_and_commit(f.sys->time(), r.view(), slip_before.data(), 0.0, 0.0);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(f.discs()));
+}
+BENCHMARK(fused_evaluate_and_commit);
 
 void neighbour_build(benchmark::State& state) {
   Fixture f(pile().setup);

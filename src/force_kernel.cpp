@@ -151,13 +151,12 @@ double ForceKernel::wall_speed(std::size_t w, double t_s) const {
 }
 
 void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const ContactHistory& h,
-                           double t_s, RatesView out, ContactSample* sample) const {
+                           double t_s, RatesView out) const {
   const bool clamp = setup_.contact.end == EndCriterion::force;
   // Compile-time specialisation on what the scene needs (DESIGN.md "Capabilities").
   const int caps = (friction_ ? 4 : 0) | (damping_ ? 2 : 0) | (clamp ? 1 : 0);
   auto run = [&]<bool F, bool D, bool C>() {
-    if (sample) return evaluate_pairs<F, D, C, kSampleMode>(s, pairs, h, t_s, out, sample, nullptr);
-    return evaluate_pairs<F, D, C, kPlainMode>(s, pairs, h, t_s, out, nullptr, nullptr);
+    return evaluate_pairs<F, D, C, kPlainMode>(s, pairs, h, t_s, out, nullptr);
   };
   switch (caps) {
     case 0: return run.template operator()<false, false, false>();
@@ -173,8 +172,8 @@ void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const Contac
 
 template <bool Friction, bool Damping, bool Clamp, int Mode>
 void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h,
-                                 double t_s, RatesView out, ContactSample* sample, FusedPass* fused) const {
-  constexpr bool Sample = Mode == kSampleMode, Commit = Mode == kCommitMode;
+                                 double t_s, RatesView out, FusedPass* fused) const {
+  constexpr bool Commit = Mode == kCommitMode;
   const std::size_t n = discs_.size(), np = pairs.size();
   double* const ax = out.ax().data();
   double* const ay = out.ay().data();
@@ -217,7 +216,6 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
     // a pair found apart: no slip; in the fused pass its history is cleared
     auto apart = [&](std::size_t p) {
       slip[p] = 0.0;
-      if constexpr (Sample) sample->overlap_fraction[p] = -1.0;
       if constexpr (Commit) {
         zeta_of[p] = 0.0;
         k_t_of[p] = 0.0;
@@ -253,13 +251,6 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
       const double sqrt_xi = std::sqrt(g.xi);
       double fn = sqrt_xi * (L->k_n * g.xi + (Damping ? L->eta_n : 0.0) * g.vn);  // contact::normal_force
       if constexpr (Clamp) fn = std::max(fn, 0.0);  // force criterion: no attraction (Schwager & Pöschel 2008)
-      if constexpr (Sample) {
-        const double r_min = j < n ? std::min(radius[i], radius[j]) : radius[i];
-        sample->overlap_fraction[p] = g.xi / r_min;
-        sample->force_n[p] = fn;
-        sample->elastic_n[p] = L->k_n * g.xi * sqrt_xi;
-        sample->xi_dot_m_s[p] = g.vn;
-      }
       double ft = 0.0;
       if constexpr (Friction) {
         // A contact not yet committed gets the k_t its onset will fix (PHYSICS.md §5).
@@ -272,7 +263,7 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
       }
       if constexpr (Commit) {
         // The integrator's zeta correction, then the commit rules of commit_pair, on this pair's
-        // values while they are in registers (same arithmetic as evaluate + commit with a sample).
+        // values while they are in registers (the same rules as commit_pair).
         const double r_min = j < n ? std::min(radius[i], radius[j]) : radius[i];
         const double fraction = g.xi / r_min;
         if (fraction > limit && part->failed_pair == FusedPass::kNone) {
@@ -397,14 +388,14 @@ CommitReport ForceKernel::evaluate_and_commit(MutableStateView s, const PairList
   const int caps = (friction_ ? 4 : 0) | (damping_ ? 2 : 0) | (clamp ? 1 : 0);
   const ConstStateView cs = s;
   switch (caps) {
-    case 0: evaluate_pairs<false, false, false, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
-    case 1: evaluate_pairs<false, false, true, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
-    case 2: evaluate_pairs<false, true, false, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
-    case 3: evaluate_pairs<false, true, true, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
-    case 4: evaluate_pairs<true, false, false, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
-    case 5: evaluate_pairs<true, false, true, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
-    case 6: evaluate_pairs<true, true, false, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
-    default: evaluate_pairs<true, true, true, kCommitMode>(cs, pairs, h, t_s, out, nullptr, &fused); break;
+    case 0: evaluate_pairs<false, false, false, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
+    case 1: evaluate_pairs<false, false, true, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
+    case 2: evaluate_pairs<false, true, false, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
+    case 3: evaluate_pairs<false, true, true, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
+    case 4: evaluate_pairs<true, false, false, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
+    case 5: evaluate_pairs<true, false, true, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
+    case 6: evaluate_pairs<true, true, false, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
+    default: evaluate_pairs<true, true, true, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
   }
   CommitReport report;
   CommitSums sums;
@@ -447,72 +438,27 @@ CommitReport ForceKernel::evaluate_and_commit(MutableStateView s, const PairList
 }
 
 CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, ContactHistory& h,
-                                 double t_s, EnergyLedger& ledger, const ContactSample* sample) const {
+                                 double t_s, EnergyLedger& ledger) const {
   const std::size_t n = discs_.size();
   check_discs(s, t_s);
   const bool clamp = setup_.contact.end == EndCriterion::force;
   CommitReport report;
   CommitSums sums;
   auto zeta = s.zeta();
-  auto apart = [&](std::size_t p) {  // the history of a pair found apart is cleared
-    h.touching[p] = 0;
-    h.k_t[p] = 0;
-    zeta[p] = 0;
-  };
-  if (sample) {
-    // The streaming path, written without data-dependent branches on the common cases (apart or
-    // touching, stick or slip): on a drum both are coin flips, and a mispredicted branch costs
-    // more than the arithmetic it skips. Rare events (onset, an overlap beyond the limit) branch.
-    const double mu = setup_.contact.friction_mu, limit = setup_.contact.max_overlap_fraction;
-    const double* __restrict fraction = sample->overlap_fraction.data();
-    const double* __restrict vn = sample->xi_dot_m_s.data();
-    const double* __restrict fn = sample->force_n.data();
-    const double* __restrict fe = sample->elastic_n.data();
-    double* __restrict kt = h.k_t.data();
-    double* __restrict z = zeta.data();
-    std::uint8_t* __restrict touch = h.touching.data();
-    double worst = 0;
-    std::size_t contacts = 0;
-    for (std::size_t p = 0; p < pairs.size(); ++p) {
-      const bool on = fraction[p] > 0;
-      if (on && !touch[p]) {  // onset: fix k_t from the impact normal speed (PHYSICS.md §5)
-        h.impact_speed_m_s[p] = std::max(vn[p], setup_.contact.impact_speed_floor_m_s);
-        kt[p] = friction_ ? contact::tangential_stiffness(law(pairs, p).kt_factor, h.impact_speed_m_s[p]) : 0.0;
-      }
-      worst = std::max(worst, fraction[p]);
-      contacts += on;
-      sums.damping_power_W += on ? (fn[p] - fe[p]) * vn[p] : 0.0;
-      const double k = on ? kt[p] : 0.0;
-      const double cap = mu * std::max(fn[p], 0.0);
-      const double bound = k > 0 ? cap / k : 0.0;
-      const double zc = on && friction_ ? std::clamp(z[p], -bound, bound) : 0.0;
-      sums.friction_J += 0.5 * k * (z[p] * z[p] - zc * zc);
-      z[p] = zc;
-      kt[p] = k;
-      touch[p] = on;
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const std::uint32_t i = pairs.i[p], j = pairs.j[p];
+    Geometry g;
+    if (!geometry(s, discs_, setup_, i, j, t_s, g)) {  // apart: the history is cleared
+      h.touching[p] = 0;
+      h.k_t[p] = 0;
+      zeta[p] = 0;
+      continue;
     }
-    report.max_overlap_fraction = worst;
-    report.contacts = contacts;
-    if (worst > limit) {  // find the pair again for a message that names it
-      for (std::size_t p = 0; p < pairs.size(); ++p)
-        if (fraction[p] > limit) commit_pair(p, pairs, fraction[p], vn[p], fn[p], fe[p], t_s, s, h, report, sums);
-    }
-    for (std::size_t q = 0; q < pairs.size(); ++q)  // moving walls do work through the spring
-      if (pairs.j[q] >= n && z[q] != 0) sums.wall_power_W += kt[q] * z[q] * wall_speed(pairs.j[q] - n, t_s);
-  } else {
-    for (std::size_t p = 0; p < pairs.size(); ++p) {
-      const std::uint32_t i = pairs.i[p], j = pairs.j[p];
-      Geometry g;
-      if (!geometry(s, discs_, setup_, i, j, t_s, g)) {
-        apart(p);
-        continue;
-      }
-      const PairLaw& L = law(pairs, p);
-      const double r_min = j < n ? std::min(discs_.radius_m[i], discs_.radius_m[j]) : discs_.radius_m[i];
-      double fn = contact::normal_force(L.k_n, L.eta_n, g.xi, g.vn);
-      if (clamp) fn = std::max(fn, 0.0);
-      commit_pair(p, pairs, g.xi / r_min, g.vn, fn, L.k_n * g.xi * std::sqrt(g.xi), t_s, s, h, report, sums);
-    }
+    const PairLaw& L = law(pairs, p);
+    const double r_min = j < n ? std::min(discs_.radius_m[i], discs_.radius_m[j]) : discs_.radius_m[i];
+    double fn = contact::normal_force(L.k_n, L.eta_n, g.xi, g.vn);
+    if (clamp) fn = std::max(fn, 0.0);
+    commit_pair(p, pairs, g.xi / r_min, g.vn, fn, L.k_n * g.xi * std::sqrt(g.xi), t_s, s, h, report, sums);
   }
   book(ledger, sums, t_s);
   return report;

@@ -44,20 +44,6 @@ struct PairKinematics {
   double xi_m = 0, xi_dot_m_s = 0, slip_m_s = 0, force_n = 0, nx = 0, ny = 0;
 };
 
-// Per-pair results of one evaluation that commit() can reuse when the step's last evaluation
-// was at the committed positions (velocity Verlet): commit then streams over arrays instead of
-// recomputing every contact's geometry. Values are those of the evaluated (trial) velocities.
-struct ContactSample {
-  std::vector<double> overlap_fraction;  // xi / min(r_i, r_j); <= 0 when apart
-  std::vector<double> force_n;           // F_n as applied (clamped under the force criterion)
-  std::vector<double> elastic_n;         // k_n xi^(3/2)
-  std::vector<double> xi_dot_m_s;        // V_n
-  void resize(std::size_t pairs) {
-    for (auto* v : {&overlap_fraction, &force_n, &elastic_n, &xi_dot_m_s}) v->assign(pairs, 0.0);
-  }
-  std::size_t size() const { return force_n.size(); }
-};
-
 struct CommitReport {
   std::size_t contacts = 0;          // touching pairs after the commit
   double max_overlap_fraction = 0;   // largest xi / min(r_i, r_j)
@@ -67,9 +53,8 @@ class ForceKernel {
  public:
   ForceKernel(KernelSetup setup, const std::vector<std::uint32_t>& species_of_disc);
 
-  // With a sample, also fills it for every pair (sized by the caller to the pair count).
   void evaluate(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s,
-                RatesView out, ContactSample* sample = nullptr) const;
+                RatesView out) const;
   // After an accepted step at time t_s. Mutates zeta (projection) and the history.
   // Throws InstabilityError on a non-finite state or an overlap beyond the allowed fraction.
   // One pass for an integrator that commits at the positions of its last evaluation (velocity
@@ -83,9 +68,8 @@ class ForceKernel {
                                    double zeta_gain, EnergyLedger& ledger) const;
   // Throws InstabilityError naming the first disc with a non-finite position or velocity.
   void check_discs(ConstStateView s, double t_s) const;
-  // With a sample from an evaluation at these positions, the contact geometry is not recomputed.
   CommitReport commit(MutableStateView s, const PairList& pairs, ContactHistory& h, double t_s,
-                      EnergyLedger& ledger, const ContactSample* sample = nullptr) const;
+                      EnergyLedger& ledger) const;
   MechanicalEnergy energy(ConstStateView s, const PairList& pairs, const ContactHistory& h) const;
 
   PairKinematics kinematics(ConstStateView s, const PairList& pairs, std::size_t p, double t_s) const;
@@ -125,10 +109,10 @@ class ForceKernel {
     };
     std::vector<Part> parts;  // one per thread, combined in thread order
   };
-  static constexpr int kPlainMode = 0, kSampleMode = 1, kCommitMode = 2;
+  static constexpr int kPlainMode = 0, kCommitMode = 1;
   template <bool Friction, bool Damping, bool Clamp, int Mode>
   void evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s,
-                      RatesView out, ContactSample* sample, FusedPass* fused) const;
+                      RatesView out, FusedPass* fused) const;
   [[noreturn]] void overlap_failure(std::size_t p, const PairList& pairs, double fraction, double t_s) const;
   void book(EnergyLedger& ledger, const CommitSums& sums, double t_s) const;
   // The commit rules of one touching pair (onset, projection, energy), shared by both paths.

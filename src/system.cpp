@@ -24,10 +24,10 @@ System::System(ForceKernel kernel, const std::vector<Disc>& discs, PairList pair
   last_commit_ = kernel_.commit(state_.view(), pairs_, history_, t_s_, ledger_);  // contacts present at t0
 }
 
-CommitReport System::commit(double t_s, const ContactSample* sample) {
+CommitReport System::commit(double t_s) {
   t_s_ = t_s;
   ++steps_;
-  last_commit_ = kernel_.commit(state_.view(), pairs_, history_, t_s_, ledger_, sample);
+  last_commit_ = kernel_.commit(state_.view(), pairs_, history_, t_s_, ledger_);
   return last_commit_;
 }
 

@@ -29,17 +29,16 @@ class System {
   System(ForceKernel kernel, const std::vector<Disc>& discs, PairList pairs, double t0_s = 0.0);
 
   // Rates at an arbitrary (trial) state: pure, no mutation of history.
-  void evaluate(ConstStateView s, double t_s, RatesView out, ContactSample* sample = nullptr) const {
+  void evaluate(ConstStateView s, double t_s, RatesView out) const {
     ++evaluations_;
-    kernel_.evaluate(s, pairs_, history_, t_s, out, sample);
+    kernel_.evaluate(s, pairs_, history_, t_s, out);
   }
   // Largest overlap / smaller radius at a (trial) state; pure (see ForceKernel).
   double max_overlap_fraction(ConstStateView s, double t_s) const {
     return kernel_.max_overlap_fraction(s, pairs_, t_s);
   }
-  // After an accepted step that left the state at time t_s. A sample from an evaluation at
-  // exactly these positions lets the commit skip the contact geometry.
-  CommitReport commit(double t_s, const ContactSample* sample = nullptr);
+  // After an accepted step that left the state at time t_s.
+  CommitReport commit(double t_s);
   // The fused alternative for an integrator whose force evaluation is at the positions it then
   // commits (ForceKernel::evaluate_and_commit): evaluate, correct zeta and commit the pairs in one
   // pass over the state at time t_s; then, once the velocities are final, finish_commit(t_s).
