@@ -301,8 +301,9 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
     }
   };
   const int threads = np >= kParallelPairs ? omp_get_max_threads() : 1;
-  if (Commit) fused->parts.assign(static_cast<std::size_t>(std::max(threads, 1)), FusedPass::Part{});
-  FusedPass::Part* parts = Commit ? fused->parts.data() : nullptr;
+  // the vector keeps its capacity between calls: no allocation in the step once sized
+  if (Commit) fused->parts->assign(static_cast<std::size_t>(std::max(threads, 1)), FusedPass::Part{});
+  FusedPass::Part* parts = Commit ? fused->parts->data() : nullptr;
   if (threads <= 1) return pair_range(0, np, ax, ay, alpha, parts);
   // OpenMP: each thread takes a contiguous share of the pairs; thread 0 adds into the output,
   // the others into their own buffers (padded to 64-byte lines), summed in thread order after
@@ -383,7 +384,7 @@ CommitReport ForceKernel::evaluate_and_commit(MutableStateView s, const PairList
                                               double t_s, RatesView out, const double* slip_before,
                                               double zeta_predict_gain, double zeta_gain, EnergyLedger& ledger) const {
   FusedPass fused{s.zeta().data(), h.k_t.data(), h.impact_speed_m_s.data(), h.touching.data(), slip_before,
-                  zeta_predict_gain, zeta_gain, {}};
+                  zeta_predict_gain, zeta_gain, &fused_parts_};
   const bool clamp = setup_.contact.end == EndCriterion::force;
   const int caps = (friction_ ? 4 : 0) | (damping_ ? 2 : 0) | (clamp ? 1 : 0);
   const ConstStateView cs = s;
@@ -399,7 +400,7 @@ CommitReport ForceKernel::evaluate_and_commit(MutableStateView s, const PairList
   }
   CommitReport report;
   CommitSums sums;
-  for (const FusedPass::Part& part : fused.parts) {  // thread order: deterministic for a thread count
+  for (const FusedPass::Part& part : fused_parts_) {  // thread order: deterministic for a thread count
     if (part.failed_pair != FusedPass::kNone) overlap_failure(part.failed_pair, pairs, part.failed_fraction, t_s);
     report.max_overlap_fraction = std::max(report.max_overlap_fraction, part.worst);
     report.contacts += part.contacts;

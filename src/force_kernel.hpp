@@ -107,7 +107,7 @@ class ForceKernel {
       std::size_t contacts = 0, failed_pair = kNone;
       double failed_fraction = 0;
     };
-    std::vector<Part> parts;  // one per thread, combined in thread order
+    std::vector<Part>* parts;  // one per thread, combined in thread order (the kernel's scratch)
   };
   static constexpr int kPlainMode = 0, kCommitMode = 1;
   template <bool Friction, bool Damping, bool Clamp, int Mode>
@@ -126,6 +126,7 @@ class ForceKernel {
   KernelSetup setup_;
   DiscProperties discs_;
   mutable std::vector<double> scratch_;  // per-thread force buffers of the OpenMP pair loop
+  mutable std::vector<FusedPass::Part> fused_parts_;  // per-thread results of the fused pass, reused
   PairTable table_;
   bool friction_ = false, damping_ = false;
 };
