@@ -170,6 +170,139 @@ void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const Contac
   }
 }
 
+template <bool Friction, bool Damping, bool Clamp, bool Commit>
+void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1, double* __restrict fx_out,
+                             double* __restrict fy_out, double* __restrict tq_out, FusedPass::Part* part) const {
+  // Everything the loop reads into locals (registers): read through a struct or a lambda's
+  // captures, every store into an output array would force the compiler to reload them, and the
+  // running sums would make a store-to-load chain through memory on every contact.
+  const double* __restrict x = in.x;
+  const double* __restrict y = in.y;
+  const double* __restrict vx = in.vx;
+  const double* __restrict vy = in.vy;
+  const double* __restrict w = in.w;
+  const double* __restrict radius = in.radius;
+  const double* __restrict inv_m = in.inv_m;
+  const double* __restrict inv_i = in.inv_i;
+  const std::uint32_t* __restrict species = in.species;
+  const std::uint32_t* __restrict pi = in.pi;
+  const std::uint32_t* __restrict pj = in.pj;
+  double* __restrict slip = in.slip;
+  double* __restrict zeta_of = in.zeta;
+  double* __restrict k_t_of = in.k_t;
+  std::uint8_t* __restrict touching = in.touching;
+  double* __restrict impact_speed = in.impact_speed;
+  const double* __restrict slip_before = in.slip_before;
+  const PairLaw* __restrict laws = in.laws;
+  const std::size_t n = in.n, columns = in.law_columns;
+  const double mu = in.mu, limit = in.limit, v_floor = in.v_floor;
+  const double predict_gain = in.zeta_predict_gain, zeta_gain = in.zeta_gain, t_s = in.t_s;
+  // The spring the force sees: the state's, or in the fused pass the integrator's prediction
+  // zeta + zeta_predict_gain * slip_before (so that no separate pass over zeta is needed).
+  auto spring = [=](std::size_t p) {
+    if constexpr (Commit) return zeta_of[p] + predict_gain * slip_before[p];
+    return zeta_of[p];
+  };
+  // the fused pass's running results, written to *part at the end
+  double damping_power = 0, wall_power = 0, friction = 0, worst = 0, failed_fraction = 0;
+  std::size_t contacts = 0, failed_pair = FusedPass::kNone;
+  for (std::size_t p = p0; p < p1; ++p) {
+    const std::uint32_t i = pi[p], j = pj[p];
+    Geometry g;
+    const PairLaw* L;
+    bool touches;
+    if (j < n) {  // disc–disc, the hot path, written out on raw arrays (as disc_geometry)
+      const double dx = x[i] - x[j], dy = y[i] - y[j], rs = radius[i] + radius[j];
+      const double d2 = dx * dx + dy * dy;
+      touches = d2 < rs * rs;
+      if (touches) {
+        const double dist = std::sqrt(d2), inv = dist > 0 ? 1.0 / dist : 0.0;
+        g.nx = dist > 0 ? dx * inv : 1.0;
+        g.ny = dy * inv;
+        g.xi = rs - dist;
+        const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
+        g.vn = -(dvx * g.nx + dvy * g.ny);
+        g.vs = -dvx * g.ny + dvy * g.nx - (radius[i] * w[i] + radius[j] * w[j]);
+        g.wall_speed = 0;
+        L = laws + species[i] * columns + species[j];
+      }
+    } else {
+      touches = geometry(*in.s, discs_, setup_, i, j, t_s, g);
+      L = &table_.wall(species[i], j - n);
+    }
+    if (!touches) {  // apart: no slip; in the fused pass the history is cleared
+      slip[p] = 0.0;
+      if constexpr (Commit) {
+        zeta_of[p] = 0.0;
+        k_t_of[p] = 0.0;
+        touching[p] = 0;
+      }
+      continue;
+    }
+    const double sqrt_xi = std::sqrt(g.xi);
+    double fn = sqrt_xi * (L->k_n * g.xi + (Damping ? L->eta_n : 0.0) * g.vn);  // contact::normal_force
+    if constexpr (Clamp) fn = std::max(fn, 0.0);  // force criterion: no attraction (Schwager & Pöschel 2008)
+    double ft = 0.0;
+    if constexpr (Friction) {
+      // A contact not yet committed gets the k_t its onset will fix (PHYSICS.md §5).
+      const double k_t = touching[p] ? k_t_of[p]
+                                     : contact::tangential_stiffness(L->kt_factor, std::max(g.vn, v_floor));
+      ft = contact::tangential_force(k_t, spring(p), mu, fn);
+      slip[p] = g.vs;
+    } else {
+      slip[p] = 0.0;
+    }
+    if constexpr (Commit) {
+      // The integrator's zeta correction, then the commit rules of commit_pair, on this pair's
+      // values while they are in registers (the same rules as commit_pair).
+      const double r_min = j < n ? std::min(radius[i], radius[j]) : radius[i];
+      const double fraction = g.xi / r_min;
+      if (fraction > limit && failed_pair == FusedPass::kNone) {
+        failed_pair = p;
+        failed_fraction = fraction;
+      }
+      worst = std::max(worst, fraction);
+      ++contacts;
+      if (!touching[p]) {  // onset: fix k_t from the impact normal speed (PHYSICS.md §5)
+        touching[p] = 1;
+        impact_speed[p] = std::max(g.vn, v_floor);
+        k_t_of[p] = Friction ? contact::tangential_stiffness(L->kt_factor, impact_speed[p]) : 0.0;
+      }
+      damping_power += (fn - L->k_n * g.xi * sqrt_xi) * g.vn;
+      if constexpr (Friction) {
+        const double zf = spring(p) + zeta_gain * (g.vs - slip_before[p]);
+        const double k = k_t_of[p], bound = k > 0 ? mu * std::max(fn, 0.0) / k : 0.0;
+        const double zc = std::clamp(zf, -bound, bound);
+        friction += 0.5 * k * (zf * zf - zc * zc);
+        zeta_of[p] = zc;
+        if (j >= n) wall_power += k * zc * g.wall_speed;  // -F_t R Omega, F_t = -k_t zeta
+      } else {
+        zeta_of[p] = 0.0;
+      }
+    }
+    const double fx = fn * g.nx - ft * g.ny, fy = fn * g.ny + ft * g.nx;
+    fx_out[i] += fx * inv_m[i];
+    fy_out[i] += fy * inv_m[i];
+    tq_out[i] -= radius[i] * ft * inv_i[i];
+    if (j < n) {
+      fx_out[j] -= fx * inv_m[j];
+      fy_out[j] -= fy * inv_m[j];
+      tq_out[j] -= radius[j] * ft * inv_i[j];
+    }
+  }
+  if constexpr (Commit) {
+    part->sums.damping_power_W += damping_power;
+    part->sums.wall_power_W += wall_power;
+    part->sums.friction_J += friction;
+    part->worst = std::max(part->worst, worst);
+    part->contacts += contacts;
+    if (part->failed_pair == FusedPass::kNone) {
+      part->failed_pair = failed_pair;
+      part->failed_fraction = failed_fraction;
+    }
+  }
+}
+
 template <bool Friction, bool Damping, bool Clamp, int Mode>
 void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h,
                                  double t_s, RatesView out, FusedPass* fused) const {
@@ -178,127 +311,42 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
   double* const ax = out.ax().data();
   double* const ay = out.ay().data();
   double* const alpha = out.alpha().data();
-  double* const slip = out.slip().data();
   for (std::size_t i = 0; i < n; ++i) {
     ax[i] = setup_.gravity_x_m_s2;
     ay[i] = setup_.gravity_y_m_s2;
     alpha[i] = 0.0;
   }
-  const auto zeta = s.zeta();
-  const double v_floor = setup_.contact.impact_speed_floor_m_s;
-  // Raw restrict pointers: nothing the loop writes aliases what it reads, and saying so keeps the
-  // arrays' addresses in registers instead of reloading them through the views every pair.
-  const double* __restrict x = s.x().data();
-  const double* __restrict y = s.y().data();
-  const double* __restrict vx = s.vx().data();
-  const double* __restrict vy = s.vy().data();
-  const double* __restrict w = s.spin().data();
-  const double* __restrict radius = discs_.radius_m.data();
-  const double* __restrict inv_m = discs_.inv_mass.data();
-  const double* __restrict inv_i = discs_.inv_inertia.data();
-  const std::uint32_t* __restrict pi = pairs.i.data();
-  const std::uint32_t* __restrict pj = pairs.j.data();
-  const std::uint32_t* __restrict species = discs_.species.data();
-  // In the fused commit pass these three are also written (through the same pointers).
-  std::uint8_t* touching = Commit ? fused->touching : const_cast<std::uint8_t*>(h.touching.data());
-  double* k_t_of = Commit ? fused->k_t : const_cast<double*>(h.k_t.data());
-  double* zeta_of = Commit ? fused->zeta : const_cast<double*>(zeta.data());
-  const double mu = setup_.contact.friction_mu, limit = setup_.contact.max_overlap_fraction;
-  // The spring the force sees: the state's, or in the fused pass the integrator's prediction
-  // zeta + zeta_predict_gain * slip_before (so that no separate pass over zeta is needed).
-  auto spring = [&](std::size_t p) {
-    if constexpr (Commit) return zeta_of[p] + fused->zeta_predict_gain * fused->slip_before[p];
-    return zeta_of[p];
-  };
-  // Pairs [p0, p1) add their accelerations into (fx, fy, tq), indexed by disc.
-  auto pair_range = [&](std::size_t p0, std::size_t p1, double* __restrict fx_out, double* __restrict fy_out,
-                        double* __restrict tq_out, FusedPass::Part* part) {
-    // a pair found apart: no slip; in the fused pass its history is cleared
-    auto apart = [&](std::size_t p) {
-      slip[p] = 0.0;
-      if constexpr (Commit) {
-        zeta_of[p] = 0.0;
-        k_t_of[p] = 0.0;
-        touching[p] = 0;
-      }
-    };
-    for (std::size_t p = p0; p < p1; ++p) {
-      const std::uint32_t i = pi[p], j = pj[p];
-      Geometry g;
-      const PairLaw* L;
-      if (j < n) {  // disc–disc, the hot path, written out on raw arrays (as disc_geometry)
-        const double dx = x[i] - x[j], dy = y[i] - y[j], rs = radius[i] + radius[j];
-        const double d2 = dx * dx + dy * dy;
-        if (!(d2 < rs * rs)) {
-          apart(p);
-          continue;
-        }
-        const double dist = std::sqrt(d2), inv = dist > 0 ? 1.0 / dist : 0.0;
-        g.nx = dist > 0 ? dx * inv : 1.0;
-        g.ny = dy * inv;
-        g.xi = rs - dist;
-        const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
-        g.vn = -(dvx * g.nx + dvy * g.ny);
-        g.vs = -dvx * g.ny + dvy * g.nx - (radius[i] * w[i] + radius[j] * w[j]);
-        L = &table_.disc(species[i], species[j]);
-      } else {
-        if (!geometry(s, discs_, setup_, i, j, t_s, g)) {
-          apart(p);
-          continue;
-        }
-        L = &table_.wall(species[i], j - n);
-      }
-      const double sqrt_xi = std::sqrt(g.xi);
-      double fn = sqrt_xi * (L->k_n * g.xi + (Damping ? L->eta_n : 0.0) * g.vn);  // contact::normal_force
-      if constexpr (Clamp) fn = std::max(fn, 0.0);  // force criterion: no attraction (Schwager & Pöschel 2008)
-      double ft = 0.0;
-      if constexpr (Friction) {
-        // A contact not yet committed gets the k_t its onset will fix (PHYSICS.md §5).
-        const double k_t = touching[p] ? k_t_of[p]
-                                       : contact::tangential_stiffness(L->kt_factor, std::max(g.vn, v_floor));
-        ft = contact::tangential_force(k_t, spring(p), mu, fn);
-        slip[p] = g.vs;
-      } else {
-        slip[p] = 0.0;
-      }
-      if constexpr (Commit) {
-        // The integrator's zeta correction, then the commit rules of commit_pair, on this pair's
-        // values while they are in registers (the same rules as commit_pair).
-        const double r_min = j < n ? std::min(radius[i], radius[j]) : radius[i];
-        const double fraction = g.xi / r_min;
-        if (fraction > limit && part->failed_pair == FusedPass::kNone) {
-          part->failed_pair = p;
-          part->failed_fraction = fraction;
-        }
-        part->worst = std::max(part->worst, fraction);
-        ++part->contacts;
-        if (!touching[p]) {  // onset: fix k_t from the impact normal speed (PHYSICS.md §5)
-          touching[p] = 1;
-          fused->impact_speed[p] = std::max(g.vn, v_floor);
-          k_t_of[p] = Friction ? contact::tangential_stiffness(L->kt_factor, fused->impact_speed[p]) : 0.0;
-        }
-        part->sums.damping_power_W += (fn - L->k_n * g.xi * sqrt_xi) * g.vn;
-        if constexpr (Friction) {
-          const double zf = spring(p) + fused->zeta_gain * (g.vs - fused->slip_before[p]);
-          const double k = k_t_of[p], bound = k > 0 ? mu * std::max(fn, 0.0) / k : 0.0;
-          const double zc = std::clamp(zf, -bound, bound);
-          part->sums.friction_J += 0.5 * k * (zf * zf - zc * zc);
-          zeta_of[p] = zc;
-          if (j >= n) part->sums.wall_power_W += k * zc * g.wall_speed;  // -F_t R Omega, F_t = -k_t zeta
-        } else {
-          zeta_of[p] = 0.0;
-        }
-      }
-      const double fx = fn * g.nx - ft * g.ny, fy = fn * g.ny + ft * g.nx;
-      fx_out[i] += fx * inv_m[i];
-      fy_out[i] += fy * inv_m[i];
-      tq_out[i] -= radius[i] * ft * inv_i[i];
-      if (j < n) {
-        fx_out[j] -= fx * inv_m[j];
-        fy_out[j] -= fy * inv_m[j];
-        tq_out[j] -= radius[j] * ft * inv_i[j];
-      }
-    }
+  PairLoop loop;
+  loop.s = &s;
+  loop.x = s.x().data();
+  loop.y = s.y().data();
+  loop.vx = s.vx().data();
+  loop.vy = s.vy().data();
+  loop.w = s.spin().data();
+  loop.radius = discs_.radius_m.data();
+  loop.inv_m = discs_.inv_mass.data();
+  loop.inv_i = discs_.inv_inertia.data();
+  loop.species = discs_.species.data();
+  loop.pi = pairs.i.data();
+  loop.pj = pairs.j.data();
+  loop.slip = out.slip().data();
+  // The history is written only in the fused commit pass (through the same pointers).
+  loop.zeta = Commit ? fused->zeta : const_cast<double*>(s.zeta().data());
+  loop.k_t = Commit ? fused->k_t : const_cast<double*>(h.k_t.data());
+  loop.touching = Commit ? fused->touching : const_cast<std::uint8_t*>(h.touching.data());
+  loop.impact_speed = Commit ? fused->impact_speed : nullptr;
+  loop.slip_before = Commit ? fused->slip_before : nullptr;
+  loop.zeta_predict_gain = Commit ? fused->zeta_predict_gain : 0.0;
+  loop.zeta_gain = Commit ? fused->zeta_gain : 0.0;
+  loop.laws = table_.laws();
+  loop.law_columns = table_.columns();
+  loop.n = n;
+  loop.mu = setup_.contact.friction_mu;
+  loop.limit = setup_.contact.max_overlap_fraction;
+  loop.v_floor = setup_.contact.impact_speed_floor_m_s;
+  loop.t_s = t_s;
+  auto pair_range = [&](std::size_t p0, std::size_t p1, double* fx, double* fy, double* tq, FusedPass::Part* part) {
+    this->pair_range<Friction, Damping, Clamp, Commit>(loop, p0, p1, fx, fy, tq, part);
   };
   const int threads = np >= kParallelPairs ? omp_get_max_threads() : 1;
   // the vector keeps its capacity between calls: no allocation in the step once sized

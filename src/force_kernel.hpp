@@ -109,6 +109,24 @@ class ForceKernel {
     };
     std::vector<Part>* parts;  // one per thread, combined in thread order (the kernel's scratch)
   };
+  // Raw pointers and constants of one pair loop (evaluate_pairs fills it, pair_range runs it).
+  struct PairLoop {
+    const ConstStateView* s;
+    const double *x, *y, *vx, *vy, *w, *radius, *inv_m, *inv_i;
+    const std::uint32_t *species, *pi, *pj;
+    double* slip;
+    double *zeta, *k_t;  // written in the fused pass only
+    std::uint8_t* touching;
+    double* impact_speed;
+    const double* slip_before;
+    double zeta_predict_gain, zeta_gain;
+    const PairLaw* laws;
+    std::size_t law_columns, n;
+    double mu, limit, v_floor, t_s;
+  };
+  template <bool Friction, bool Damping, bool Clamp, bool Commit>
+  void pair_range(const PairLoop& loop, std::size_t p0, std::size_t p1, double* fx, double* fy, double* tq,
+                  FusedPass::Part* part) const;
   static constexpr int kPlainMode = 0, kCommitMode = 1;
   template <bool Friction, bool Damping, bool Clamp, int Mode>
   void evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s,

@@ -28,6 +28,9 @@ class PairTable {
   const PairLaw& disc(std::size_t si, std::size_t sj) const { return laws_[si * columns_ + sj]; }
   const PairLaw& wall(std::size_t si, std::size_t w) const { return laws_[si * columns_ + species_ + w]; }
   std::size_t species() const { return species_; }
+  // The raw table for the kernel's pair loop: law of (si, column c) at laws()[si * columns() + c].
+  const PairLaw* laws() const { return laws_.data(); }
+  std::size_t columns() const { return columns_; }
 
  private:
   std::size_t species_ = 0, columns_ = 0;
