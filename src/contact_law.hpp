@@ -73,7 +73,7 @@ inline double tangential_stiffness(double factor, double v_n0_m_s) {
 inline double tangential_force(double k_t, double zeta_m, double mu, double f_n) {
   const double spring = -k_t * zeta_m;
   const double cap = mu * std::max(f_n, 0.0);
-  return std::clamp(spring, -cap, cap);
+  return std::min(std::max(spring, -cap), cap);  // not std::clamp: GCC branches on it (stick/slip is a coin flip)
 }
 
 // Cundall–Strack truncation after an accepted step: the spring length that the cap allows.

@@ -17,14 +17,22 @@ struct PairList {
 
 struct ContactHistory {
   std::vector<double> k_t;             // tangential stiffness fixed at onset [N/m]; 0 while apart
+  std::vector<double> inv_k_t;         // 1 / k_t (0 with k_t): derived, so that the commit needs no division
   std::vector<double> impact_speed_m_s;  // normal speed at onset (floored), for reports
   std::vector<std::uint8_t> touching;  // 1 while the pair is a committed contact
   void resize(std::size_t pairs) {
     k_t.assign(pairs, 0.0);
+    inv_k_t.assign(pairs, 0.0);
     impact_speed_m_s.assign(pairs, 0.0);
     touching.assign(pairs, 0);
   }
   std::size_t size() const { return k_t.size(); }
+  // inv_k_t from k_t (after k_t was set from elsewhere, e.g. a checkpoint).
+  void derive() {
+    inv_k_t.resize(k_t.size());
+    for (std::size_t p = 0; p < k_t.size(); ++p) inv_k_t[p] = inverse_stiffness(k_t[p]);
+  }
+  static double inverse_stiffness(double k) { return k > 0 ? 1.0 / k : 0.0; }
 };
 
 // Energy that leaves or enters through dissipation and moving walls, accumulated at commits.

@@ -190,6 +190,7 @@ void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1,
   double* __restrict slip = in.slip;
   double* __restrict zeta_of = in.zeta;
   double* __restrict k_t_of = in.k_t;
+  double* __restrict inv_k_t_of = in.inv_k_t;
   std::uint8_t* __restrict touching = in.touching;
   double* __restrict impact_speed = in.impact_speed;
   const double* __restrict slip_before = in.slip_before;
@@ -235,6 +236,7 @@ void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1,
       if constexpr (Commit) {
         zeta_of[p] = 0.0;
         k_t_of[p] = 0.0;
+        inv_k_t_of[p] = 0.0;
         touching[p] = 0;
       }
       continue;
@@ -255,8 +257,7 @@ void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1,
     if constexpr (Commit) {
       // The integrator's zeta correction, then the commit rules of commit_pair, on this pair's
       // values while they are in registers (the same rules as commit_pair).
-      const double r_min = j < n ? std::min(radius[i], radius[j]) : radius[i];
-      const double fraction = g.xi / r_min;
+      const double fraction = g.xi * L->inv_r_min;  // xi / min(r_i, r_j): no division in the loop
       if (fraction > limit && failed_pair == FusedPass::kNone) {
         failed_pair = p;
         failed_fraction = fraction;
@@ -267,12 +268,13 @@ void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1,
         touching[p] = 1;
         impact_speed[p] = std::max(g.vn, v_floor);
         k_t_of[p] = Friction ? contact::tangential_stiffness(L->kt_factor, impact_speed[p]) : 0.0;
+        inv_k_t_of[p] = ContactHistory::inverse_stiffness(k_t_of[p]);
       }
       damping_power += (fn - L->k_n * g.xi * sqrt_xi) * g.vn;
       if constexpr (Friction) {
         const double zf = spring(p) + zeta_gain * (g.vs - slip_before[p]);
-        const double k = k_t_of[p], bound = k > 0 ? mu * std::max(fn, 0.0) / k : 0.0;
-        const double zc = std::clamp(zf, -bound, bound);
+        const double k = k_t_of[p], bound = mu * std::max(fn, 0.0) * inv_k_t_of[p];  // cap / k_t, 0 if k_t = 0
+        const double zc = std::min(std::max(zf, -bound), bound);  // branch-free, as tangential_force
         friction += 0.5 * k * (zf * zf - zc * zc);
         zeta_of[p] = zc;
         if (j >= n) wall_power += k * zc * g.wall_speed;  // -F_t R Omega, F_t = -k_t zeta
@@ -333,6 +335,7 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
   // The history is written only in the fused commit pass (through the same pointers).
   loop.zeta = Commit ? fused->zeta : const_cast<double*>(s.zeta().data());
   loop.k_t = Commit ? fused->k_t : const_cast<double*>(h.k_t.data());
+  loop.inv_k_t = Commit ? fused->inv_k_t : nullptr;
   loop.touching = Commit ? fused->touching : const_cast<std::uint8_t*>(h.touching.data());
   loop.impact_speed = Commit ? fused->impact_speed : nullptr;
   loop.slip_before = Commit ? fused->slip_before : nullptr;
@@ -431,7 +434,7 @@ void ForceKernel::book(EnergyLedger& ledger, const CommitSums& sums, double t_s)
 CommitReport ForceKernel::evaluate_and_commit(MutableStateView s, const PairList& pairs, ContactHistory& h,
                                               double t_s, RatesView out, const double* slip_before,
                                               double zeta_predict_gain, double zeta_gain, EnergyLedger& ledger) const {
-  FusedPass fused{s.zeta().data(), h.k_t.data(), h.impact_speed_m_s.data(), h.touching.data(), slip_before,
+  FusedPass fused{s.zeta().data(), h.k_t.data(), h.inv_k_t.data(), h.impact_speed_m_s.data(), h.touching.data(), slip_before,
                   zeta_predict_gain, zeta_gain, &fused_parts_};
   const bool clamp = setup_.contact.end == EndCriterion::force;
   const int caps = (friction_ ? 4 : 0) | (damping_ ? 2 : 0) | (clamp ? 1 : 0);
@@ -471,6 +474,7 @@ CommitReport ForceKernel::evaluate_and_commit(MutableStateView s, const PairList
     h.touching[p] = 1;
     h.impact_speed_m_s[p] = std::max(xi_dot, setup_.contact.impact_speed_floor_m_s);
     h.k_t[p] = friction_ ? contact::tangential_stiffness(law(pairs, p).kt_factor, h.impact_speed_m_s[p]) : 0.0;
+    h.inv_k_t[p] = ContactHistory::inverse_stiffness(h.k_t[p]);
   }
   ++report.contacts;
   // dissipated power = (F_n - k_n xi^1.5) V_n: the dashpot, or the released spring when clamped
@@ -500,6 +504,7 @@ CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, Cont
     if (!geometry(s, discs_, setup_, i, j, t_s, g)) {  // apart: the history is cleared
       h.touching[p] = 0;
       h.k_t[p] = 0;
+      h.inv_k_t[p] = 0;
       zeta[p] = 0;
       continue;
     }

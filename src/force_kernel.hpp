@@ -97,6 +97,7 @@ class ForceKernel {
     static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
     double* zeta;
     double* k_t;
+    double* inv_k_t;
     double* impact_speed;
     std::uint8_t* touching;
     const double* slip_before;
@@ -115,7 +116,7 @@ class ForceKernel {
     const double *x, *y, *vx, *vy, *w, *radius, *inv_m, *inv_i;
     const std::uint32_t *species, *pi, *pj;
     double* slip;
-    double *zeta, *k_t;  // written in the fused pass only
+    double *zeta, *k_t, *inv_k_t;  // written in the fused pass only
     std::uint8_t* touching;
     double* impact_speed;
     const double* slip_before;

@@ -1,5 +1,6 @@
 #include "src/pair_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -30,6 +31,7 @@ PairLaw make_law(const Material& mi, const Material& mj, double r_i, double r_j,
   law.m_eff_kg = effective_mass(m_i, m_j);
   law.kt_factor = tangential_factor(c.c_tn, law.m_eff_kg, law.k_n);
   law.mu = c.friction_mu;
+  law.inv_r_min = 1.0 / (r_j > 0 ? std::min(r_i, r_j) : r_i);  // walls have r_j = inf or -R_drum
   return law;
 }
 }  // namespace

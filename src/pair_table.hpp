@@ -15,6 +15,7 @@ struct PairLaw {
   double kt_factor = 0;  // k_t = kt_factor * v_n0^(2/5)  [N/m per (m/s)^0.4]
   double mu = 0;         // Coulomb friction coefficient
   double r_eff_m = 0;
+  double inv_r_min = 0;  // 1 / the smaller disc radius of the pair (a wall pair: 1 / r_i) [1/m]
 };
 
 

@@ -78,6 +78,7 @@ void System::replace_pairs(PairList pairs) {
     const std::size_t p = old_at(last);
     zeta[q] = old_zeta[p];
     h.k_t[q] = history_.k_t[p];
+    h.inv_k_t[q] = history_.inv_k_t[p];
     h.impact_speed_m_s[q] = history_.impact_speed_m_s[p];
     h.touching[q] = history_.touching[p];
   }
@@ -162,6 +163,7 @@ void System::restore(const SystemSnapshot& s) {
   state_ = s.state;
   pairs_ = s.pairs;
   history_ = s.history;
+  history_.derive();  // not part of a snapshot's contract: a checkpoint does not store it
   ledger_ = s.ledger;
   last_commit_ = s.last_commit;
   t_s_ = s.t_s;
