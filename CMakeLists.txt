@@ -10,11 +10,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(DRUMDEM_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+option(DRUMDEM_NATIVE "Tune for the build machine's CPU (-march=native): +10 % in the drum step, see docs/performance.md" ON)
 option(DRUMDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DRUMDEM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
-# Every library of the project, and only those, get the strict warning set.
+# Every target of the project, and only those, get the strict warning set and the CPU tuning.
 add_library(drumdem_warnings INTERFACE)
 target_compile_options(drumdem_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(DRUMDEM_NATIVE)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include <omp.h>
+
 #include "integrators/factories.hpp"
 
 namespace drumdem {
@@ -48,7 +50,7 @@ StepReport VelocityVerlet::advance(System& sys, double dt) {
   const double half_dt2 = 0.5 * dt * dt;
   // Large scenes split the disc and pair loops with the same static partition as the kernel's
   // reduction, so each core keeps updating the cache lines it already holds.
-  const bool parallel = p >= kParallelPairs;
+  const bool parallel = p >= kParallelPairs && omp_get_max_threads() > 1;  // no OpenMP call on one thread
 #pragma omp parallel for schedule(static) if (parallel)
   for (std::size_t i = 0; i < n; ++i) {
     x[i] += dt * vx[i] + half_dt2 * ax[i];
@@ -66,14 +68,18 @@ StepReport VelocityVerlet::advance(System& sys, double dt) {
   const double* __restrict bx = b.ax().data();
   const double* __restrict by = b.ay().data();
   const double* __restrict bl = b.alpha().data();
-#pragma omp parallel for schedule(static) if (parallel)
+  // The finiteness check of the discs rides on this pass: 0 * v is 0 for every finite v and NaN
+  // otherwise, so the sum stays 0 unless some disc went non-finite (then the kernel names it).
+  double non_finite = 0.0;
+#pragma omp parallel for simd schedule(static) reduction(+ : non_finite) if (parallel)
   for (std::size_t i = 0; i < n; ++i) {  // v_{n+1} = v* + dt/2 (a_{n+1} - a_n)
     vx[i] += half_dt * (bx[i] - ax[i]);
     vy[i] += half_dt * (by[i] - ay[i]);
     w[i] += half_dt * (bl[i] - al[i]);
+    non_finite += 0.0 * (x[i] + y[i] + vx[i] + vy[i] + w[i]);
   }
   current_ = 1 - current_;
-  sys.finish_commit(t1, report);
+  sys.finish_commit(t1, report, non_finite == 0.0);
   ++stats_.steps;
   return {t1, 1};
 }

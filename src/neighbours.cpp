@@ -139,12 +139,20 @@ bool NeighbourList::needs_rebuild(ConstStateView s) const {
   if (builds_ == 0 || x_at_build_.size() != n) return true;
   // Largest displacement > skin/2: the criterion that keeps the list complete (see the header).
   const double limit2 = 0.25 * skin_m_ * skin_m_;
-  const auto x = s.x(), y = s.y();
+  const double* __restrict x = s.x().data();
+  const double* __restrict y = s.y().data();
+  const double* __restrict x0 = x_at_build_.data();
+  const double* __restrict y0 = y_at_build_.data();
+  // One vectorised pass (no early exit): a NaN position makes the maximum NaN, which also asks
+  // for a rebuild (and the build then reports the disc).
+  double worst = 0.0, nan = 0.0;
+#pragma omp simd reduction(max : worst) reduction(+ : nan)
   for (std::size_t i = 0; i < n; ++i) {
-    const double dx = x[i] - x_at_build_[i], dy = y[i] - y_at_build_[i];
-    if (!(dx * dx + dy * dy <= limit2)) return true;  // a NaN position also asks for a rebuild
+    const double dx = x[i] - x0[i], dy = y[i] - y0[i], d2 = dx * dx + dy * dy;
+    worst = std::max(worst, d2);
+    nan += 0.0 * d2;
   }
-  return false;
+  return !(worst <= limit2) || nan != 0.0;
 }
 
 void maintain_neighbours(System& sys, NeighbourList& nl) {

@@ -48,8 +48,9 @@ class System {
     return kernel_.evaluate_and_commit(state_.view(), pairs_, history_, t_s, out, slip_before, zeta_predict_gain,
                                        zeta_gain, ledger_);
   }
-  void finish_commit(double t_s, const CommitReport& report) {
-    kernel_.check_discs(state_.view(), t_s);
+  // discs_known_finite: the integrator has checked every disc's position and velocity already.
+  void finish_commit(double t_s, const CommitReport& report, bool discs_known_finite = false) {
+    if (!discs_known_finite) kernel_.check_discs(state_.view(), t_s);
     t_s_ = t_s;
     ++steps_;
     last_commit_ = report;
