@@ -34,9 +34,20 @@ void VelocityVerlet::prime(System& sys) {
 
 StepReport VelocityVerlet::advance(System& sys, double dt) {
   if (!primed_ || epoch_ != sys.epoch() || primed_for_ != &sys) prime(sys);
+  const int threads = sys.state().layout().pairs >= kParallelPairs ? omp_get_max_threads() : 1;
+  if (threads > 1 && advance_shared(sys, dt, threads)) return finish(sys, dt);
   const auto s = sys.state().view();
   const RatesView a = rates_[current_].view(), b = rates_[1 - current_].view();
-  const std::size_t n = s.layout.discs, p = s.layout.pairs;
+  const std::size_t n = s.layout.discs;
+  drift(s, a, dt, 0, n);
+  // zeta* = zeta_n + dt s_n for the force, zeta_{n+1} = zeta* + dt/2 (s_{n+1} - s_n) and the
+  // commit, all inside the force pass
+  report_ = sys.evaluate_and_commit(sys.time() + dt, b, a.slip().data(), dt, 0.5 * dt);
+  all_finite_ = kick(s, a, b, dt, 0, n) == 0.0;
+  return finish(sys, dt);
+}
+
+void VelocityVerlet::drift(MutableStateView s, RatesView a, double dt, std::size_t lo, std::size_t hi) {
   // Raw restrict pointers: the arrays never alias, and saying so lets the loops vectorise.
   double* __restrict x = s.x().data();
   double* __restrict y = s.y().data();
@@ -46,40 +57,81 @@ StepReport VelocityVerlet::advance(System& sys, double dt) {
   const double* __restrict ax = a.ax().data();
   const double* __restrict ay = a.ay().data();
   const double* __restrict al = a.alpha().data();
-  const double* __restrict sl = a.slip().data();
   const double half_dt2 = 0.5 * dt * dt;
-  // Large scenes split the disc and pair loops with the same static partition as the kernel's
-  // reduction, so each core keeps updating the cache lines it already holds.
-  const bool parallel = p >= kParallelPairs && omp_get_max_threads() > 1;  // no OpenMP call on one thread
-#pragma omp parallel for schedule(static) if (parallel)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = lo; i < hi; ++i) {
     x[i] += dt * vx[i] + half_dt2 * ax[i];
     y[i] += dt * vy[i] + half_dt2 * ay[i];
     vx[i] += dt * ax[i];  // predicted v* = v_n + dt a_n
     vy[i] += dt * ay[i];
     w[i] += dt * al[i];
   }
-  const double t1 = sys.time() + dt;
-  // zeta* = zeta_n + dt s_n for the force, zeta_{n+1} = zeta* + dt/2 (s_{n+1} - s_n) and the
-  // commit, all inside the force pass
-  const CommitReport report = sys.evaluate_and_commit(t1, b, sl, dt, 0.5 * dt);
-  ++stats_.force_evaluations;
-  const double half_dt = 0.5 * dt;
+}
+
+double VelocityVerlet::kick(MutableStateView s, RatesView a, RatesView b, double dt, std::size_t lo,
+                            std::size_t hi) {
+  const double* __restrict x = s.x().data();
+  const double* __restrict y = s.y().data();
+  double* __restrict vx = s.vx().data();
+  double* __restrict vy = s.vy().data();
+  double* __restrict w = s.spin().data();
+  const double* __restrict ax = a.ax().data();
+  const double* __restrict ay = a.ay().data();
+  const double* __restrict al = a.alpha().data();
   const double* __restrict bx = b.ax().data();
   const double* __restrict by = b.ay().data();
   const double* __restrict bl = b.alpha().data();
+  const double half_dt = 0.5 * dt;
   // The finiteness check of the discs rides on this pass: 0 * v is 0 for every finite v and NaN
   // otherwise, so the sum stays 0 unless some disc went non-finite (then the kernel names it).
   double non_finite = 0.0;
-#pragma omp parallel for simd schedule(static) reduction(+ : non_finite) if (parallel)
-  for (std::size_t i = 0; i < n; ++i) {  // v_{n+1} = v* + dt/2 (a_{n+1} - a_n)
+#pragma omp simd reduction(+ : non_finite)
+  for (std::size_t i = lo; i < hi; ++i) {  // v_{n+1} = v* + dt/2 (a_{n+1} - a_n)
     vx[i] += half_dt * (bx[i] - ax[i]);
     vy[i] += half_dt * (by[i] - ay[i]);
     w[i] += half_dt * (bl[i] - al[i]);
     non_finite += 0.0 * (x[i] + y[i] + vx[i] + vy[i] + w[i]);
   }
+  return non_finite;
+}
+
+// The whole step in one parallel region (docs/performance.md "Two threads"): each thread drifts,
+// evaluates and kicks its own share of the discs (ThreadPartition). False when OpenMP gave fewer
+// threads than asked; the step has then not begun.
+bool VelocityVerlet::advance_shared(System& sys, double dt, int threads) {
+  const ThreadPartition& part = sys.partition(threads);
+  sys.prepare_shares(part);
+  const auto s = sys.state().view();
+  const RatesView a = rates_[current_].view(), b = rates_[1 - current_].view();
+  const double t1 = sys.time() + dt;
+  constexpr std::size_t kLine = 8;  // one partial per 64-byte line
+  non_finite_.assign(static_cast<std::size_t>(threads) * kLine, 0.0);
+  bool complete = true;
+#pragma omp parallel num_threads(threads)
+  {
+    if (omp_get_num_threads() != threads) {
+      complete = false;  // every thread sees the same count: all skip, no barrier is left waiting
+    } else {
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t lo = part.disc_begin[t], hi = part.disc_begin[t + 1];
+      drift(s, a, dt, lo, hi);
+#pragma omp barrier
+      sys.evaluate_and_commit_share(static_cast<int>(t), part, t1, b, a.slip().data(), dt, 0.5 * dt);
+      non_finite_[t * kLine] = kick(s, a, b, dt, lo, hi);
+    }
+  }
+  if (!complete) return false;
+  report_ = sys.finish_shares(t1);
+  double non_finite = 0.0;
+  for (int t = 0; t < threads; ++t) non_finite += non_finite_[static_cast<std::size_t>(t) * kLine];
+  all_finite_ = non_finite == 0.0;
+  return true;
+}
+
+StepReport VelocityVerlet::finish(System& sys, double dt) {
+  const double t1 = sys.time() + dt;
   current_ = 1 - current_;
-  sys.finish_commit(t1, report, non_finite == 0.0);
+  ++stats_.force_evaluations;
+  sys.finish_commit(t1, report_, all_finite_);
   ++stats_.steps;
   return {t1, 1};
 }

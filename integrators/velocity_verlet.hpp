@@ -27,6 +27,14 @@ class VelocityVerlet final : public Integrator {
 
  private:
   void prime(System& system);
+  static void drift(MutableStateView s, RatesView a, double dt, std::size_t lo, std::size_t hi);
+  // Returns 0 when every disc of [lo, hi) is finite after the kick, NaN otherwise.
+  static double kick(MutableStateView s, RatesView a, RatesView b, double dt, std::size_t lo, std::size_t hi);
+  bool advance_shared(System& system, double dt, int threads);
+  StepReport finish(System& system, double dt);
+  CommitReport report_;  // of the step in progress
+  bool all_finite_ = true;
+  std::vector<double> non_finite_;  // per-thread partials of the shared step
   Rates rates_[2];
   int current_ = 0;
   bool primed_ = false;

@@ -4,6 +4,7 @@ add_library(drumdem_core
   pair_table.cpp
   force_kernel.cpp
   system.cpp
+  thread_partition.cpp
   disc_order.cpp
   neighbours.cpp
   packing.cpp

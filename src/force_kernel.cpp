@@ -152,27 +152,13 @@ double ForceKernel::wall_speed(std::size_t w, double t_s) const {
 
 void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const ContactHistory& h,
                            double t_s, RatesView out) const {
-  const bool clamp = setup_.contact.end == EndCriterion::force;
-  // Compile-time specialisation on what the scene needs (DESIGN.md "Capabilities").
-  const int caps = (friction_ ? 4 : 0) | (damping_ ? 2 : 0) | (clamp ? 1 : 0);
-  auto run = [&]<bool F, bool D, bool C>() {
-    return evaluate_pairs<F, D, C, kPlainMode>(s, pairs, h, t_s, out, nullptr);
-  };
-  switch (caps) {
-    case 0: return run.template operator()<false, false, false>();
-    case 1: return run.template operator()<false, false, true>();
-    case 2: return run.template operator()<false, true, false>();
-    case 3: return run.template operator()<false, true, true>();
-    case 4: return run.template operator()<true, false, false>();
-    case 5: return run.template operator()<true, false, true>();
-    case 6: return run.template operator()<true, true, false>();
-    default: return run.template operator()<true, true, true>();
-  }
+  with_capabilities([&]<bool F, bool D, bool C>() { evaluate_pairs<F, D, C, kPlainMode>(s, pairs, h, t_s, out, nullptr); });
 }
 
 template <bool Friction, bool Damping, bool Clamp, bool Commit>
 void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1, double* __restrict fx_out,
-                             double* __restrict fy_out, double* __restrict tq_out, FusedPass::Part* part) const {
+                             double* __restrict fy_out, double* __restrict tq_out, FusedPass::Part* part,
+                             Crossing cross) const {
   // Everything the loop reads into locals (registers): read through a struct or a lambda's
   // captures, every store into an output array would force the compiler to reload them, and the
   // running sums would make a store-to-load chain through memory on every contact.
@@ -198,6 +184,11 @@ void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1,
   const std::size_t n = in.n, columns = in.law_columns;
   const double mu = in.mu, limit = in.limit, v_floor = in.v_floor;
   const double predict_gain = in.zeta_predict_gain, zeta_gain = in.zeta_gain, t_s = in.t_s;
+  // disc j's share goes to the output when this call owns j, else to the crossing buffers
+  const std::size_t own_lo = cross.lo, own_span = cross.hi - cross.lo;
+  double* const cx = cross.fx ? cross.fx : fx_out;
+  double* const cy = cross.fx ? cross.fy : fy_out;
+  double* const ct = cross.fx ? cross.tq : tq_out;
   // The spring the force sees: the state's, or in the fused pass the integrator's prediction
   // zeta + zeta_predict_gain * slip_before (so that no separate pass over zeta is needed).
   auto spring = [=](std::size_t p) {
@@ -287,9 +278,13 @@ void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1,
     fy_out[i] += fy * inv_m[i];
     tq_out[i] -= radius[i] * ft * inv_i[i];
     if (j < n) {
-      fx_out[j] -= fx * inv_m[j];
-      fy_out[j] -= fy * inv_m[j];
-      tq_out[j] -= radius[j] * ft * inv_i[j];
+      const bool own = j - own_lo < own_span;  // unsigned: j in [lo, hi)
+      double* const tx = own ? fx_out : cx;
+      double* const ty = own ? fy_out : cy;
+      double* const tt = own ? tq_out : ct;
+      tx[j] -= fx * inv_m[j];
+      ty[j] -= fy * inv_m[j];
+      tt[j] -= radius[j] * ft * inv_i[j];
     }
   }
   if constexpr (Commit) {
@@ -305,19 +300,9 @@ void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1,
   }
 }
 
-template <bool Friction, bool Damping, bool Clamp, int Mode>
-void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h,
-                                 double t_s, RatesView out, FusedPass* fused) const {
-  constexpr bool Commit = Mode == kCommitMode;
-  const std::size_t n = discs_.size(), np = pairs.size();
-  double* const ax = out.ax().data();
-  double* const ay = out.ay().data();
-  double* const alpha = out.alpha().data();
-  for (std::size_t i = 0; i < n; ++i) {
-    ax[i] = setup_.gravity_x_m_s2;
-    ay[i] = setup_.gravity_y_m_s2;
-    alpha[i] = 0.0;
-  }
+ForceKernel::PairLoop ForceKernel::make_loop(const ConstStateView& s, const PairList& pairs, const ContactHistory& h,
+                                             double t_s, RatesView out, FusedPass* fused) const {
+  const bool commit = fused != nullptr;
   PairLoop loop;
   loop.s = &s;
   loop.x = s.x().data();
@@ -333,23 +318,47 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
   loop.pj = pairs.j.data();
   loop.slip = out.slip().data();
   // The history is written only in the fused commit pass (through the same pointers).
-  loop.zeta = Commit ? fused->zeta : const_cast<double*>(s.zeta().data());
-  loop.k_t = Commit ? fused->k_t : const_cast<double*>(h.k_t.data());
-  loop.inv_k_t = Commit ? fused->inv_k_t : nullptr;
-  loop.touching = Commit ? fused->touching : const_cast<std::uint8_t*>(h.touching.data());
-  loop.impact_speed = Commit ? fused->impact_speed : nullptr;
-  loop.slip_before = Commit ? fused->slip_before : nullptr;
-  loop.zeta_predict_gain = Commit ? fused->zeta_predict_gain : 0.0;
-  loop.zeta_gain = Commit ? fused->zeta_gain : 0.0;
+  loop.zeta = commit ? fused->zeta : const_cast<double*>(s.zeta().data());
+  loop.k_t = commit ? fused->k_t : const_cast<double*>(h.k_t.data());
+  loop.inv_k_t = commit ? fused->inv_k_t : nullptr;
+  loop.touching = commit ? fused->touching : const_cast<std::uint8_t*>(h.touching.data());
+  loop.impact_speed = commit ? fused->impact_speed : nullptr;
+  loop.slip_before = commit ? fused->slip_before : nullptr;
+  loop.zeta_predict_gain = commit ? fused->zeta_predict_gain : 0.0;
+  loop.zeta_gain = commit ? fused->zeta_gain : 0.0;
   loop.laws = table_.laws();
   loop.law_columns = table_.columns();
-  loop.n = n;
+  loop.n = discs_.size();
   loop.mu = setup_.contact.friction_mu;
   loop.limit = setup_.contact.max_overlap_fraction;
   loop.v_floor = setup_.contact.impact_speed_floor_m_s;
   loop.t_s = t_s;
+  return loop;
+}
+
+void ForceKernel::initialise_rates(RatesView out, std::size_t lo, std::size_t hi) const {
+  double* const ax = out.ax().data();
+  double* const ay = out.ay().data();
+  double* const alpha = out.alpha().data();
+  for (std::size_t i = lo; i < hi; ++i) {
+    ax[i] = setup_.gravity_x_m_s2;
+    ay[i] = setup_.gravity_y_m_s2;
+    alpha[i] = 0.0;
+  }
+}
+
+template <bool Friction, bool Damping, bool Clamp, int Mode>
+void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h,
+                                 double t_s, RatesView out, FusedPass* fused) const {
+  constexpr bool Commit = Mode == kCommitMode;
+  const std::size_t n = discs_.size(), np = pairs.size();
+  double* const ax = out.ax().data();
+  double* const ay = out.ay().data();
+  double* const alpha = out.alpha().data();
+  initialise_rates(out, 0, n);
+  const PairLoop loop = make_loop(s, pairs, h, t_s, out, Commit ? fused : nullptr);
   auto pair_range = [&](std::size_t p0, std::size_t p1, double* fx, double* fy, double* tq, FusedPass::Part* part) {
-    this->pair_range<Friction, Damping, Clamp, Commit>(loop, p0, p1, fx, fy, tq, part);
+    this->pair_range<Friction, Damping, Clamp, Commit>(loop, p0, p1, fx, fy, tq, part, Crossing{0, n});
   };
   const int threads = np >= kParallelPairs ? omp_get_max_threads() : 1;
   // the vector keeps its capacity between calls: no allocation in the step once sized
@@ -380,6 +389,53 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
         alpha[i] += b[2 * stride + i];
       }
   }
+}
+
+void ForceKernel::prepare_shares(const ThreadPartition& part) const {
+  const auto tn = static_cast<std::size_t>(part.threads);
+  const std::size_t stride = share_stride();
+  fused_parts_.assign(tn, FusedPass::Part{});
+  // all zero between steps: each owner re-zeroes the entries it has added
+  if (cross_.size() != tn * 3 * stride) cross_.assign(tn * 3 * stride, 0.0);
+}
+
+void ForceKernel::evaluate_and_commit_share(int thread, const ThreadPartition& part, MutableStateView s,
+                                            const PairList& pairs, ContactHistory& h, double t_s, RatesView out,
+                                            const double* slip_before, double zeta_predict_gain,
+                                            double zeta_gain) const {
+  const auto t = static_cast<std::size_t>(thread);
+  const std::size_t lo = part.disc_begin[t], hi = part.disc_begin[t + 1], stride = share_stride();
+  FusedPass fused{s.zeta().data(), h.k_t.data(), h.inv_k_t.data(), h.impact_speed_m_s.data(), h.touching.data(),
+                  slip_before, zeta_predict_gain, zeta_gain, &fused_parts_};
+  const ConstStateView cs = s;
+  const PairLoop loop = make_loop(cs, pairs, h, t_s, out, &fused);
+  initialise_rates(out, lo, hi);
+  double* const ax = out.ax().data();
+  double* const ay = out.ay().data();
+  double* const alpha = out.alpha().data();
+  double* const mine = cross_.data() + t * 3 * stride;
+  const Crossing cross{lo, hi, mine, mine + stride, mine + 2 * stride};
+  const std::size_t p0 = part.pair_begin[t], p1 = part.pair_begin[t + 1];
+  FusedPass::Part* slot = &fused_parts_[t];
+  with_capabilities([&]<bool F, bool D, bool C>() { pair_range<F, D, C, true>(loop, p0, p1, ax, ay, alpha, slot, cross); });
+#pragma omp barrier
+  // The other threads' shares of this thread's discs, in thread order (deterministic sums).
+  for (std::size_t u = 0; u < static_cast<std::size_t>(part.threads); ++u) {
+    if (u == t) continue;
+    const auto& c = part.crossing[u];
+    double* const b = cross_.data() + u * 3 * stride;
+    for (auto it = std::lower_bound(c.begin(), c.end(), static_cast<std::uint32_t>(lo)); it != c.end() && *it < hi;
+         ++it) {
+      ax[*it] += b[*it];
+      ay[*it] += b[stride + *it];
+      alpha[*it] += b[2 * stride + *it];
+      b[*it] = b[stride + *it] = b[2 * stride + *it] = 0.0;
+    }
+  }
+}
+
+CommitReport ForceKernel::finish_shares(const PairList& pairs, double t_s, EnergyLedger& ledger) const {
+  return combine_parts(pairs, t_s, ledger);
 }
 
 double ForceKernel::max_overlap_fraction(ConstStateView s, const PairList& pairs, double t_s) const {
@@ -436,19 +492,12 @@ CommitReport ForceKernel::evaluate_and_commit(MutableStateView s, const PairList
                                               double zeta_predict_gain, double zeta_gain, EnergyLedger& ledger) const {
   FusedPass fused{s.zeta().data(), h.k_t.data(), h.inv_k_t.data(), h.impact_speed_m_s.data(), h.touching.data(), slip_before,
                   zeta_predict_gain, zeta_gain, &fused_parts_};
-  const bool clamp = setup_.contact.end == EndCriterion::force;
-  const int caps = (friction_ ? 4 : 0) | (damping_ ? 2 : 0) | (clamp ? 1 : 0);
   const ConstStateView cs = s;
-  switch (caps) {
-    case 0: evaluate_pairs<false, false, false, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
-    case 1: evaluate_pairs<false, false, true, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
-    case 2: evaluate_pairs<false, true, false, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
-    case 3: evaluate_pairs<false, true, true, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
-    case 4: evaluate_pairs<true, false, false, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
-    case 5: evaluate_pairs<true, false, true, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
-    case 6: evaluate_pairs<true, true, false, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
-    default: evaluate_pairs<true, true, true, kCommitMode>(cs, pairs, h, t_s, out, &fused); break;
-  }
+  with_capabilities([&]<bool F, bool D, bool C>() { evaluate_pairs<F, D, C, kCommitMode>(cs, pairs, h, t_s, out, &fused); });
+  return combine_parts(pairs, t_s, ledger);
+}
+
+CommitReport ForceKernel::combine_parts(const PairList& pairs, double t_s, EnergyLedger& ledger) const {
   CommitReport report;
   CommitSums sums;
   for (const FusedPass::Part& part : fused_parts_) {  // thread order: deterministic for a thread count

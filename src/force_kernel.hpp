@@ -13,6 +13,7 @@
 #include "src/model.hpp"
 #include "src/pair_table.hpp"
 #include "src/state.hpp"
+#include "src/thread_partition.hpp"
 
 namespace drumdem {
 
@@ -66,6 +67,16 @@ class ForceKernel {
   CommitReport evaluate_and_commit(MutableStateView s, const PairList& pairs, ContactHistory& h, double t_s,
                                    RatesView out, const double* slip_before, double zeta_predict_gain,
                                    double zeta_gain, EnergyLedger& ledger) const;
+  // The fused pass shared by the threads of an enclosing OpenMP parallel region: every thread t
+  // of part.threads calls it (it holds a barrier) and evaluates and commits its share of the
+  // pairs and discs (ThreadPartition). Call prepare_shares(part) before the region (it sizes the
+  // scratch; nothing is allocated inside) and finish_shares() after it: it combines the threads'
+  // results in thread order, books the energy and throws on an overlap failure.
+  void prepare_shares(const ThreadPartition& part) const;
+  void evaluate_and_commit_share(int thread, const ThreadPartition& part, MutableStateView s, const PairList& pairs,
+                                 ContactHistory& h, double t_s, RatesView out, const double* slip_before,
+                                 double zeta_predict_gain, double zeta_gain) const;
+  CommitReport finish_shares(const PairList& pairs, double t_s, EnergyLedger& ledger) const;
   // Throws InstabilityError naming the first disc with a non-finite position or velocity.
   void check_discs(ConstStateView s, double t_s) const;
   CommitReport commit(MutableStateView s, const PairList& pairs, ContactHistory& h, double t_s,
@@ -125,10 +136,37 @@ class ForceKernel {
     std::size_t law_columns, n;
     double mu, limit, v_floor, t_s;
   };
+  // Where a pair loop writes disc j's share: the output for j in [lo, hi), else the crossing
+  // buffers fx, fy, tq (nullptr: the output, for every j).
+  struct Crossing {
+    std::size_t lo, hi;
+    double *fx = nullptr, *fy = nullptr, *tq = nullptr;
+  };
   template <bool Friction, bool Damping, bool Clamp, bool Commit>
   void pair_range(const PairLoop& loop, std::size_t p0, std::size_t p1, double* fx, double* fy, double* tq,
-                  FusedPass::Part* part) const;
+                  FusedPass::Part* part, Crossing cross) const;
+  PairLoop make_loop(const ConstStateView& s, const PairList& pairs, const ContactHistory& h, double t_s,
+                     RatesView out, FusedPass* fused) const;
+  void initialise_rates(RatesView out, std::size_t lo, std::size_t hi) const;  // gravity, no torque
+  CommitReport combine_parts(const PairList& pairs, double t_s, EnergyLedger& ledger) const;
+  std::size_t share_stride() const { return (discs_.size() + 7) / 8 * 8; }  // 64-byte multiples
   static constexpr int kPlainMode = 0, kCommitMode = 1;
+  // Calls f.template operator()<Friction, Damping, Clamp>() with the scene's capabilities as
+  // compile-time constants (DESIGN.md "Capabilities"): each variant is its own loop.
+  template <class F>
+  void with_capabilities(F&& f) const {
+    const bool clamp = setup_.contact.end == EndCriterion::force;
+    switch ((friction_ ? 4 : 0) | (damping_ ? 2 : 0) | (clamp ? 1 : 0)) {
+      case 0: return f.template operator()<false, false, false>();
+      case 1: return f.template operator()<false, false, true>();
+      case 2: return f.template operator()<false, true, false>();
+      case 3: return f.template operator()<false, true, true>();
+      case 4: return f.template operator()<true, false, false>();
+      case 5: return f.template operator()<true, false, true>();
+      case 6: return f.template operator()<true, true, false>();
+      default: return f.template operator()<true, true, true>();
+    }
+  }
   template <bool Friction, bool Damping, bool Clamp, int Mode>
   void evaluate_pairs(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s,
                       RatesView out, FusedPass* fused) const;
@@ -146,6 +184,7 @@ class ForceKernel {
   DiscProperties discs_;
   mutable std::vector<double> scratch_;  // per-thread force buffers of the OpenMP pair loop
   mutable std::vector<FusedPass::Part> fused_parts_;  // per-thread results of the fused pass, reused
+  mutable std::vector<double> cross_;  // per-thread crossing buffers of the shared fused pass (all 0 between steps)
   PairTable table_;
   bool friction_ = false, damping_ = false;
 };

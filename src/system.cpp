@@ -24,6 +24,14 @@ System::System(ForceKernel kernel, const std::vector<Disc>& discs, PairList pair
   last_commit_ = kernel_.commit(state_.view(), pairs_, history_, t_s_, ledger_);  // contacts present at t0
 }
 
+const ThreadPartition& System::partition(int threads) {
+  if (partition_epoch_ != epoch_ || partition_.threads != threads) {
+    partition_ = partition_pairs(pairs_, state_.layout().discs, threads);
+    partition_epoch_ = epoch_;
+  }
+  return partition_;
+}
+
 CommitReport System::commit(double t_s) {
   t_s_ = t_s;
   ++steps_;
@@ -170,6 +178,7 @@ void System::restore(const SystemSnapshot& s) {
   steps_ = s.steps;
   evaluations_ = s.evaluations;
   epoch_ = s.epoch;
+  partition_epoch_ = ~std::uint64_t{0};  // the snapshot's epoch may number another pair list
   for (std::size_t k = 0; k < s.drums.size(); ++k)
     kernel_.set_drum_motion(k, s.drums[k].omega_rad_s, s.drums[k].spin_up_start_s, s.drums[k].spin_up_duration_s);
 }

@@ -49,6 +49,20 @@ class System {
                                        zeta_gain, ledger_);
   }
   // discs_known_finite: the integrator has checked every disc's position and velocity already.
+  // The same pass shared by the threads of an OpenMP parallel region (ForceKernel::
+  // evaluate_and_commit_share): partition() before the region, prepare_shares(part) before it,
+  // evaluate_and_commit_share() by every thread inside it, finish_shares() after it.
+  const ThreadPartition& partition(int threads);
+  void prepare_shares(const ThreadPartition& part) const { kernel_.prepare_shares(part); }
+  void evaluate_and_commit_share(int thread, const ThreadPartition& part, double t_s, RatesView out,
+                                 const double* slip_before, double zeta_predict_gain, double zeta_gain) {
+    kernel_.evaluate_and_commit_share(thread, part, state_.view(), pairs_, history_, t_s, out, slip_before,
+                                      zeta_predict_gain, zeta_gain);
+  }
+  CommitReport finish_shares(double t_s) {
+    ++evaluations_;
+    return kernel_.finish_shares(pairs_, t_s, ledger_);
+  }
   void finish_commit(double t_s, const CommitReport& report, bool discs_known_finite = false) {
     if (!discs_known_finite) kernel_.check_discs(state_.view(), t_s);
     t_s_ = t_s;
@@ -100,6 +114,8 @@ class System {
   double t_s_ = 0;
   std::uint64_t steps_ = 0, epoch_ = 0;
   mutable std::uint64_t evaluations_ = 0;
+  ThreadPartition partition_;  // of the pair list at partition_epoch_
+  std::uint64_t partition_epoch_ = ~std::uint64_t{0};
 };
 
 }  // namespace drumdem

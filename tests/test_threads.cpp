@@ -1,0 +1,139 @@
+// Sharing a step among OpenMP threads: the partition of discs and pairs, and Verlet's shared step
+// (docs/performance.md "Two threads"): deterministic for a thread count, and the same physics as
+// one thread within round-off.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "integrators/integrator.hpp"
+#include "src/neighbours.hpp"
+#include "src/packing.hpp"
+#include "src/system.hpp"
+#include "src/thread_partition.hpp"
+
+namespace drumdem {
+namespace {
+
+KernelSetup dense_setup() {
+  KernelSetup k;
+  k.materials = {{"disc", 1e7, 0.3, 2e-6}};
+  k.species = {{"small", 1e-3, 1000, 0}, {"big", 1.5e-3, 1000, 0}};
+  k.contact.friction_mu = 0.5;
+  DrumWall wall;
+  wall.radius_m = 0.1;
+  wall.omega_rad_s = -15.7;  // a turning wall: wall pairs do work
+  k.drums.push_back(wall);
+  k.gravity_y_m_s2 = -9.8;
+  return k;
+}
+
+// 3,400 discs packed in a 200 mm drum (area fraction 0.46) and stirred: more than the 4,096 pairs from which steps
+// are shared among threads.
+struct Dense {
+  KernelSetup setup = dense_setup();
+  std::vector<Disc> discs;
+  std::vector<std::uint32_t> species;
+  Dense() {
+    discs = random_discs_in_circle(setup.species, {2400, 1000}, 0, 0, 0.1, -0.1, 11, 2e-5);
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> v(0.0, 0.3);
+    for (Disc& d : discs) {
+      d.vx_m_s = v(rng);
+      d.vy_m_s = v(rng);
+      species.push_back(static_cast<std::uint32_t>(d.species));
+    }
+  }
+};
+
+// The state and ledger after `steps` Verlet steps with `threads` OpenMP threads.
+struct Outcome {
+  std::vector<double> state;
+  EnergyLedger ledger;
+  std::size_t pairs = 0;
+};
+Outcome run(const Dense& scene, int threads, int steps) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  System sys(ForceKernel(scene.setup, scene.species), scene.discs, PairList{});
+  NeighbourList nl(1e-3);
+  maintain_neighbours(sys, nl);
+  auto verlet = make_integrator("verlet");
+  for (int k = 0; k < steps; ++k) {
+    verlet->advance(sys, 2e-6);
+    maintain_neighbours(sys, nl);
+  }
+  omp_set_num_threads(before);
+  return {sys.state().buffer(), sys.ledger(), sys.pairs().size()};
+}
+
+TEST(ThreadPartition, SharesEveryDiscAndPairOnceWithPairsOfOwnedDiscs) {
+  const Dense scene;
+  System sys(ForceKernel(scene.setup, scene.species), scene.discs, PairList{});
+  NeighbourList nl(1e-3);
+  maintain_neighbours(sys, nl);
+  const PairList& pairs = sys.pairs();
+  const std::size_t n = scene.discs.size();
+  for (const int threads : {1, 2, 3, 8}) {
+    const ThreadPartition part = partition_pairs(pairs, n, threads);
+    ASSERT_EQ(part.disc_begin.size(), std::size_t(threads) + 1);
+    EXPECT_EQ(part.disc_begin.front(), 0u);
+    EXPECT_EQ(part.disc_begin.back(), n);
+    EXPECT_EQ(part.pair_begin.front(), 0u);
+    EXPECT_EQ(part.pair_begin.back(), pairs.size());
+    for (int t = 0; t < threads; ++t) {
+      const std::size_t lo = part.disc_begin[t], hi = part.disc_begin[t + 1];
+      EXPECT_LE(lo, hi);
+      std::vector<std::uint32_t> crossing;
+      for (std::size_t p = part.pair_begin[t]; p < part.pair_begin[t + 1]; ++p) {
+        ASSERT_GE(pairs.i[p], lo);
+        ASSERT_LT(pairs.i[p], hi);
+        if (pairs.j[p] < n && (pairs.j[p] < lo || pairs.j[p] >= hi)) crossing.push_back(pairs.j[p]);
+      }
+      std::sort(crossing.begin(), crossing.end());
+      crossing.erase(std::unique(crossing.begin(), crossing.end()), crossing.end());
+      EXPECT_EQ(part.crossing[t], crossing) << "thread " << t;
+      // balanced by pairs: no share above twice the mean
+      EXPECT_LT(double(part.pair_begin[t + 1] - part.pair_begin[t]), 2.0 * pairs.size() / threads + 16);
+    }
+  }
+  EXPECT_THROW(partition_pairs(pairs, n, 0), std::invalid_argument);
+}
+
+TEST(ThreadPartition, AListNotSortedByDiscGoesToThreadZeroWhole) {
+  PairList l;
+  l.add(5, 6);
+  l.add(1, 2);
+  l.add(3, 9);
+  const ThreadPartition part = partition_pairs(l, 10, 2);
+  EXPECT_EQ(part.pair_begin, (std::vector<std::size_t>{0, 3, 3}));
+  EXPECT_EQ(part.disc_begin, (std::vector<std::size_t>{0, 10, 10}));
+  EXPECT_TRUE(part.crossing[0].empty());
+}
+
+TEST(SharedStep, TwoThreadsAreDeterministicAndAgreeWithOneThread) {
+  const Dense scene;
+  const int steps = 400;
+  const Outcome one = run(scene, 1, steps);
+  ASSERT_GE(one.pairs, 4096u) << "the scene must be large enough for the shared step";
+  const Outcome two = run(scene, 2, steps), again = run(scene, 2, steps);
+  EXPECT_EQ(two.state, again.state);  // bitwise, for a given thread count
+  EXPECT_EQ(two.ledger.damping_J, again.ledger.damping_J);
+  EXPECT_EQ(two.ledger.friction_J, again.ledger.friction_J);
+  // Against one thread only the summation order differs: agreement to round-off, grown little in
+  // 400 steps (positions to 1e-12 of the drum radius, the ledger to 1e-9 relative).
+  ASSERT_EQ(one.state.size(), two.state.size());
+  const std::size_t n = scene.discs.size();
+  double worst_x = 0;
+  for (std::size_t k = 0; k < 2 * n; ++k) worst_x = std::max(worst_x, std::abs(one.state[k] - two.state[k]));
+  EXPECT_LT(worst_x, 1e-12 * 0.1);
+  EXPECT_NE(one.ledger.damping_J, 0.0);
+  EXPECT_NEAR(two.ledger.damping_J, one.ledger.damping_J, 1e-9 * one.ledger.damping_J);
+  EXPECT_NEAR(two.ledger.friction_J, one.ledger.friction_J, 1e-9 * one.ledger.friction_J);
+  EXPECT_NEAR(two.ledger.wall_work_J, one.ledger.wall_work_J, 1e-9 * std::abs(one.ledger.wall_work_J));
+}
+
+}  // namespace
+}  // namespace drumdem
