@@ -43,7 +43,9 @@ StepReport VelocityVerlet::advance(System& sys, double dt) {
   // zeta* = zeta_n + dt s_n for the force, zeta_{n+1} = zeta* + dt/2 (s_{n+1} - s_n) and the
   // commit, all inside the force pass
   report_ = sys.evaluate_and_commit(sys.time() + dt, b, a.slip().data(), dt, 0.5 * dt);
-  all_finite_ = kick(s, a, b, dt, 0, n) == 0.0;
+  const KickResult k = kick(s, a, b, dt, sys.reference_x(), sys.reference_y(), 0, n);
+  all_finite_ = k.non_finite == 0.0;
+  max_d2_ = k.max_d2;
   return finish(sys, dt);
 }
 
@@ -67,8 +69,9 @@ void VelocityVerlet::drift(MutableStateView s, RatesView a, double dt, std::size
   }
 }
 
-double VelocityVerlet::kick(MutableStateView s, RatesView a, RatesView b, double dt, std::size_t lo,
-                            std::size_t hi) {
+VelocityVerlet::KickResult VelocityVerlet::kick(MutableStateView s, RatesView a, RatesView b, double dt,
+                                                const double* x_ref, const double* y_ref, std::size_t lo,
+                                                std::size_t hi) {
   const double* __restrict x = s.x().data();
   const double* __restrict y = s.y().data();
   double* __restrict vx = s.vx().data();
@@ -83,15 +86,31 @@ double VelocityVerlet::kick(MutableStateView s, RatesView a, RatesView b, double
   const double half_dt = 0.5 * dt;
   // The finiteness check of the discs rides on this pass: 0 * v is 0 for every finite v and NaN
   // otherwise, so the sum stays 0 unless some disc went non-finite (then the kernel names it).
-  double non_finite = 0.0;
+  // With a displacement reference, the largest squared displacement since the last neighbour
+  // build rides along too (System::note_max_displacement2).
+  double non_finite = 0.0, max_d2 = 0.0;
+  if (x_ref) {
+    const double* __restrict x0 = x_ref;
+    const double* __restrict y0 = y_ref;
+#pragma omp simd reduction(+ : non_finite) reduction(max : max_d2)
+    for (std::size_t i = lo; i < hi; ++i) {  // v_{n+1} = v* + dt/2 (a_{n+1} - a_n)
+      vx[i] += half_dt * (bx[i] - ax[i]);
+      vy[i] += half_dt * (by[i] - ay[i]);
+      w[i] += half_dt * (bl[i] - al[i]);
+      non_finite += 0.0 * (x[i] + y[i] + vx[i] + vy[i] + w[i]);
+      const double dx = x[i] - x0[i], dy = y[i] - y0[i];
+      max_d2 = std::max(max_d2, dx * dx + dy * dy);
+    }
+  } else {
 #pragma omp simd reduction(+ : non_finite)
-  for (std::size_t i = lo; i < hi; ++i) {  // v_{n+1} = v* + dt/2 (a_{n+1} - a_n)
-    vx[i] += half_dt * (bx[i] - ax[i]);
-    vy[i] += half_dt * (by[i] - ay[i]);
-    w[i] += half_dt * (bl[i] - al[i]);
-    non_finite += 0.0 * (x[i] + y[i] + vx[i] + vy[i] + w[i]);
+    for (std::size_t i = lo; i < hi; ++i) {
+      vx[i] += half_dt * (bx[i] - ax[i]);
+      vy[i] += half_dt * (by[i] - ay[i]);
+      w[i] += half_dt * (bl[i] - al[i]);
+      non_finite += 0.0 * (x[i] + y[i] + vx[i] + vy[i] + w[i]);
+    }
   }
-  return non_finite;
+  return {non_finite, max_d2};
 }
 
 // The whole step in one parallel region (docs/performance.md "Two threads"): each thread drifts,
@@ -104,7 +123,9 @@ bool VelocityVerlet::advance_shared(System& sys, double dt, int threads) {
   const RatesView a = rates_[current_].view(), b = rates_[1 - current_].view();
   const double t1 = sys.time() + dt;
   constexpr std::size_t kLine = 8;  // one partial per 64-byte line
-  non_finite_.assign(static_cast<std::size_t>(threads) * kLine, 0.0);
+  non_finite_.assign(static_cast<std::size_t>(threads) * 2 * kLine, 0.0);
+  const double* x_ref = sys.reference_x();
+  const double* y_ref = sys.reference_y();
   bool complete = true;
 #pragma omp parallel num_threads(threads)
   {
@@ -116,13 +137,19 @@ bool VelocityVerlet::advance_shared(System& sys, double dt, int threads) {
       drift(s, a, dt, lo, hi);
 #pragma omp barrier
       sys.evaluate_and_commit_share(static_cast<int>(t), part, t1, b, a.slip().data(), dt, 0.5 * dt);
-      non_finite_[t * kLine] = kick(s, a, b, dt, lo, hi);
+      const KickResult k = kick(s, a, b, dt, x_ref, y_ref, lo, hi);
+      non_finite_[2 * t * kLine] = k.non_finite;
+      non_finite_[(2 * t + 1) * kLine] = k.max_d2;
     }
   }
   if (!complete) return false;
   report_ = sys.finish_shares(t1);
   double non_finite = 0.0;
-  for (int t = 0; t < threads; ++t) non_finite += non_finite_[static_cast<std::size_t>(t) * kLine];
+  max_d2_ = 0.0;
+  for (std::size_t t = 0; t < static_cast<std::size_t>(threads); ++t) {
+    non_finite += non_finite_[2 * t * kLine];
+    max_d2_ = std::max(max_d2_, non_finite_[(2 * t + 1) * kLine]);
+  }
   all_finite_ = non_finite == 0.0;
   return true;
 }
@@ -132,6 +159,7 @@ StepReport VelocityVerlet::finish(System& sys, double dt) {
   current_ = 1 - current_;
   ++stats_.force_evaluations;
   sys.finish_commit(t1, report_, all_finite_);
+  if (sys.reference_x()) sys.note_max_displacement2(max_d2_);
   ++stats_.steps;
   return {t1, 1};
 }

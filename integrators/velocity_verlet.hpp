@@ -28,12 +28,17 @@ class VelocityVerlet final : public Integrator {
  private:
   void prime(System& system);
   static void drift(MutableStateView s, RatesView a, double dt, std::size_t lo, std::size_t hi);
-  // Returns 0 when every disc of [lo, hi) is finite after the kick, NaN otherwise.
-  static double kick(MutableStateView s, RatesView a, RatesView b, double dt, std::size_t lo, std::size_t hi);
+  struct KickResult {
+    double non_finite;  // 0 when every disc of the range is finite after the kick, NaN otherwise
+    double max_d2;      // largest squared displacement from the reference (0 without one) [m^2]
+  };
+  static KickResult kick(MutableStateView s, RatesView a, RatesView b, double dt, const double* x_ref,
+                         const double* y_ref, std::size_t lo, std::size_t hi);
   bool advance_shared(System& system, double dt, int threads);
   StepReport finish(System& system, double dt);
   CommitReport report_;  // of the step in progress
   bool all_finite_ = true;
+  double max_d2_ = 0;
   std::vector<double> non_finite_;  // per-thread partials of the shared step
   Rates rates_[2];
   int current_ = 0;

@@ -156,7 +156,19 @@ bool NeighbourList::needs_rebuild(ConstStateView s) const {
 }
 
 void maintain_neighbours(System& sys, NeighbourList& nl) {
-  if (!nl.needs_rebuild(std::as_const(sys).state().view())) return;
+  const std::size_t n = sys.state().layout().discs;
+  // Keep the System's displacement reference that of this list (after a restore, say), so that an
+  // integrator's note of the largest displacement (Verlet measures it in its kick) can stand in
+  // for the pass of needs_rebuild(): the same criterion, the same decision.
+  if (nl.builds_ > 0 && nl.x_at_build_.size() == n && sys.displacement_reference_id() != nl.reference_id_) {
+    sys.set_displacement_reference(nl.x_at_build_, nl.y_at_build_);
+    nl.reference_id_ = sys.displacement_reference_id();
+  }
+  double d2 = 0;
+  const bool rebuild = nl.builds_ > 0 && sys.noted_max_displacement2(d2)
+                           ? nl.needs_rebuild_for(d2)
+                           : nl.needs_rebuild(std::as_const(sys).state().view());
+  if (!rebuild) return;
   // Every policy.every_builds builds (from the first on), large scenes are renumbered along a
   // space-filling curve before the list is built (docs/performance.md).
   const NeighbourList::ReorderPolicy& policy = nl.reorder_policy();
@@ -168,6 +180,8 @@ void maintain_neighbours(System& sys, NeighbourList& nl) {
   }
   const ConstStateView s = std::as_const(sys).state().view();
   sys.replace_pairs(nl.build(s, sys.kernel().discs(), sys.kernel().setup()));
+  sys.set_displacement_reference(nl.x_at_build_, nl.y_at_build_);
+  nl.reference_id_ = sys.displacement_reference_id();
 }
 
 }  // namespace drumdem

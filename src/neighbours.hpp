@@ -43,6 +43,8 @@ class NeighbourList {
   // True before the first build, when the disc count has changed, or when some disc has moved
   // more than skin/2 from where it was at the last build.
   bool needs_rebuild(ConstStateView s) const;
+  // The same decision from the largest squared displacement since the last build, measured elsewhere.
+  bool needs_rebuild_for(double max_d2_m2) const { return builds_ == 0 || !(max_d2_m2 <= 0.25 * skin_m_ * skin_m_); }
 
   std::uint64_t builds() const { return builds_; }
   double skin_m() const { return skin_m_; }
@@ -80,6 +82,8 @@ class NeighbourList {
   double cell_m_ = 0;
   std::vector<std::uint32_t> cell_of_disc_, cell_start_, sorted_;
   std::vector<std::uint32_t> partners_;  // scratch: the partners j > i of one disc
+  friend void maintain_neighbours(System&, NeighbourList&);
+  std::uint64_t reference_id_ = 0;  // the System's displacement reference that matches x_at_build_
 };
 
 // Rebuild the pair list of sys when nl says so (and on its first use); zeta and the contact history

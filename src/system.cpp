@@ -24,6 +24,14 @@ System::System(ForceKernel kernel, const std::vector<Disc>& discs, PairList pair
   last_commit_ = kernel_.commit(state_.view(), pairs_, history_, t_s_, ledger_);  // contacts present at t0
 }
 
+void System::set_displacement_reference(std::span<const double> x0, std::span<const double> y0) {
+  x_ref_.assign(x0.begin(), x0.end());
+  y_ref_.assign(y0.begin(), y0.end());
+  has_reference_ = x_ref_.size() == y_ref_.size();
+  ++reference_id_;
+  noted_step_ = ~std::uint64_t{0};
+}
+
 const ThreadPartition& System::partition(int threads) {
   if (partition_epoch_ != epoch_ || partition_.threads != threads) {
     partition_ = partition_pairs(pairs_, state_.layout().discs, threads);
@@ -127,6 +135,11 @@ void System::reorder_discs(const std::vector<std::uint32_t>& order) {
     for (std::size_t k = 0; k < n; ++k) block[k] = old[order[k]];
   }
   kernel_.permute_discs(order);
+  for (std::vector<double>* ref : {&x_ref_, &y_ref_})  // the reference follows its discs
+    if (ref->size() == n) {
+      old = *ref;
+      for (std::size_t k = 0; k < n; ++k) (*ref)[k] = old[order[k]];
+    }
   auto zeta = v.zeta();
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     std::uint32_t a = new_index[pairs_.i[p]], b = pairs_.j[p] < n ? new_index[pairs_.j[p]] : pairs_.j[p];
@@ -179,6 +192,8 @@ void System::restore(const SystemSnapshot& s) {
   evaluations_ = s.evaluations;
   epoch_ = s.epoch;
   partition_epoch_ = ~std::uint64_t{0};  // the snapshot's epoch may number another pair list
+  has_reference_ = false;                // the reference is the neighbour list's to set again
+  ++reference_id_;
   for (std::size_t k = 0; k < s.drums.size(); ++k)
     kernel_.set_drum_motion(k, s.drums[k].omega_rad_s, s.drums[k].spin_up_start_s, s.drums[k].spin_up_duration_s);
 }

@@ -2,6 +2,7 @@
 // What an integrator advances: the state, the pair list and its history, the kernel and the time.
 // Integrators see arrays and two calls, evaluate() and commit(); they never see a contact.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "src/contacts.hpp"
@@ -70,6 +71,27 @@ class System {
     last_commit_ = report;
   }
 
+  // The positions at the last neighbour build, kept so that an integrator can measure the largest
+  // displacement since then inside its own last pass over the discs (Verlet's kick) instead of a
+  // separate pass, and note it; maintain_neighbours then uses the note (docs/performance.md).
+  void set_displacement_reference(std::span<const double> x0, std::span<const double> y0);
+  std::uint64_t displacement_reference_id() const { return reference_id_; }
+  // The reference positions, or nullptr when none matches the disc count.
+  const double* reference_x() const { return x_ref_.size() == state_.layout().discs && has_reference_ ? x_ref_.data() : nullptr; }
+  const double* reference_y() const { return reference_x() ? y_ref_.data() : nullptr; }
+  // The largest squared displacement from the reference of the state after the step just finished.
+  void note_max_displacement2(double d2_m2) {
+    noted_d2_ = d2_m2;
+    noted_step_ = steps_;
+    noted_epoch_ = epoch_;
+  }
+  // The note, when it is of the current state (no step, restore or renumbering since).
+  bool noted_max_displacement2(double& d2_m2) const {
+    if (noted_step_ != steps_ || noted_epoch_ != epoch_ || !reference_x()) return false;
+    d2_m2 = noted_d2_;
+    return true;
+  }
+
   // Renumbers the discs: new disc k is old disc order[k] (a permutation). The state, the discs'
   // properties and the pair list follow; a disc pair whose indices come out descending is stored
   // ascending with its spring zeta negated (zeta lies along t = z x n, and n flips with the order).
@@ -114,6 +136,10 @@ class System {
   double t_s_ = 0;
   std::uint64_t steps_ = 0, epoch_ = 0;
   mutable std::uint64_t evaluations_ = 0;
+  std::vector<double> x_ref_, y_ref_;  // set_displacement_reference
+  bool has_reference_ = false;
+  std::uint64_t reference_id_ = 0, noted_step_ = ~std::uint64_t{0}, noted_epoch_ = ~std::uint64_t{0};
+  double noted_d2_ = 0;
   ThreadPartition partition_;  // of the pair list at partition_epoch_
   std::uint64_t partition_epoch_ = ~std::uint64_t{0};
 };

@@ -135,5 +135,44 @@ TEST(SharedStep, TwoThreadsAreDeterministicAndAgreeWithOneThread) {
   EXPECT_NEAR(two.ledger.wall_work_J, one.ledger.wall_work_J, 1e-9 * std::abs(one.ledger.wall_work_J));
 }
 
+// Verlet's kick measures the largest displacement since the last neighbour build (at one thread
+// and in the shared step); maintain_neighbours decides from that note exactly as from its own pass.
+TEST(SharedStep, TheKickNotesTheDisplacementThatDecidesRebuilds) {
+  const Dense scene;
+  for (const int threads : {1, 2}) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    System sys(ForceKernel(scene.setup, scene.species), scene.discs, PairList{});
+    NeighbourList nl(1e-3);
+    maintain_neighbours(sys, nl);
+    auto verlet = make_integrator("verlet");
+    int rebuilds = 0, crossings = 0;
+    for (int k = 0; k < 600; ++k) {
+      verlet->advance(sys, 2e-6);
+      double noted = -1;
+      ASSERT_TRUE(sys.noted_max_displacement2(noted)) << "step " << k;
+      const NeighbourList::Snapshot ref = nl.snapshot();
+      const auto v = sys.state().view();
+      double direct = 0;
+      for (std::size_t i = 0; i < scene.discs.size(); ++i)
+        direct = std::max(direct, std::pow(v.x()[i] - ref.x_at_build[i], 2) + std::pow(v.y()[i] - ref.y_at_build[i], 2));
+      ASSERT_NEAR(noted, direct, 1e-18) << "step " << k;
+      ASSERT_EQ(nl.needs_rebuild_for(noted), nl.needs_rebuild(v)) << "step " << k;
+      crossings += nl.needs_rebuild(v);
+      const std::uint64_t builds = nl.builds();
+      maintain_neighbours(sys, nl);
+      rebuilds += nl.builds() > builds;
+    }
+    omp_set_num_threads(before);
+    EXPECT_GT(rebuilds, 0) << threads << " threads";  // the run does cross the skin
+    EXPECT_EQ(rebuilds, crossings);
+    // a restored System has no note until the next step
+    const SystemSnapshot snap = sys.snapshot();
+    sys.restore(snap);
+    double d2 = 0;
+    EXPECT_FALSE(sys.noted_max_displacement2(d2));
+  }
+}
+
 }  // namespace
 }  // namespace drumdem
