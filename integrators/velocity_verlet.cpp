@@ -33,7 +33,7 @@ void VelocityVerlet::prime(System& sys) {
 }
 
 StepReport VelocityVerlet::advance(System& sys, double dt) {
-  if (!primed_ || epoch_ != sys.epoch() || primed_for_ != &sys) prime(sys);
+  if (!primed_ || primed_for_ != &sys || (epoch_ != sys.epoch() && !carry_rates(sys))) prime(sys);
   const int threads = sys.state().layout().pairs >= kParallelPairs ? omp_get_max_threads() : 1;
   if (threads > 1 && advance_shared(sys, dt, threads)) return finish(sys, dt);
   const auto s = sys.state().view();
@@ -111,6 +111,28 @@ VelocityVerlet::KickResult VelocityVerlet::kick(MutableStateView s, RatesView a,
     }
   }
   return {non_finite, max_d2};
+}
+
+// After a neighbour rebuild alone the cached rates stay valid: a_n is the same sum over the same
+// touching pairs in the same order (bitwise), and each pair's slip follows it (0 for a new pair,
+// which was apart). Saves the force evaluation of prime().
+bool VelocityVerlet::carry_rates(System& sys) {
+  const System::PairCarry& c = sys.last_pair_carry();
+  if (c.from_epoch != epoch_ || c.to_epoch != sys.epoch()) return false;
+  const Layout l = sys.state().layout();
+  Rates& a = rates_[current_];
+  if (a.layout().discs != l.discs || c.old_of_new.size() != l.pairs) return false;
+  for (const std::size_t p : c.old_of_new)  // a map restored from a checkpoint must fit these rates
+    if (p != System::PairCarry::kNewPair && p >= a.layout().pairs) return false;
+  Rates carried(l);
+  const RatesView from = a.view(), to = carried.view();
+  std::copy(a.buffer().begin(), a.buffer().begin() + 3 * static_cast<std::ptrdiff_t>(l.discs), carried.buffer().begin());
+  for (std::size_t q = 0; q < l.pairs; ++q)
+    to.slip()[q] = c.old_of_new[q] == System::PairCarry::kNewPair ? 0.0 : from.slip()[c.old_of_new[q]];
+  a = std::move(carried);
+  rates_[1 - current_].resize(l);
+  epoch_ = sys.epoch();
+  return true;
 }
 
 // The whole step in one parallel region (docs/performance.md "Two threads"): each thread drifts,

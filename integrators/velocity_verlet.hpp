@@ -27,6 +27,7 @@ class VelocityVerlet final : public Integrator {
 
  private:
   void prime(System& system);
+  bool carry_rates(System& system);
   static void drift(MutableStateView s, RatesView a, double dt, std::size_t lo, std::size_t hi);
   struct KickResult {
     double non_finite;  // 0 when every disc of the range is finite after the kick, NaN otherwise

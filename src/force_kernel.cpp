@@ -196,8 +196,9 @@ void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1,
     return zeta_of[p];
   };
   // the fused pass's running results, written to *part at the end
-  double damping_power = 0, wall_power = 0, friction = 0, worst = 0, failed_fraction = 0;
-  std::size_t contacts = 0, failed_pair = FusedPass::kNone;
+  // (few live values: the overlap check keeps only the worst fraction, and the contacts are
+  // counted after the loop; a failure is located afterwards, off the hot path)
+  double damping_power = 0, wall_power = 0, friction = 0, worst = 0;
   for (std::size_t p = p0; p < p1; ++p) {
     const std::uint32_t i = pi[p], j = pj[p];
     Geometry g;
@@ -249,12 +250,7 @@ void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1,
       // The integrator's zeta correction, then the commit rules of commit_pair, on this pair's
       // values while they are in registers (the same rules as commit_pair).
       const double fraction = g.xi * L->inv_r_min;  // xi / min(r_i, r_j): no division in the loop
-      if (fraction > limit && failed_pair == FusedPass::kNone) {
-        failed_pair = p;
-        failed_fraction = fraction;
-      }
       worst = std::max(worst, fraction);
-      ++contacts;
       if (!touching[p]) {  // onset: fix k_t from the impact normal speed (PHYSICS.md §5)
         touching[p] = 1;
         impact_speed[p] = std::max(g.vn, v_floor);
@@ -292,11 +288,9 @@ void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1,
     part->sums.wall_power_W += wall_power;
     part->sums.friction_J += friction;
     part->worst = std::max(part->worst, worst);
+    std::size_t contacts = 0;
+    for (std::size_t p = p0; p < p1; ++p) contacts += touching[p];
     part->contacts += contacts;
-    if (part->failed_pair == FusedPass::kNone) {
-      part->failed_pair = failed_pair;
-      part->failed_fraction = failed_fraction;
-    }
   }
 }
 
@@ -434,8 +428,9 @@ void ForceKernel::evaluate_and_commit_share(int thread, const ThreadPartition& p
   }
 }
 
-CommitReport ForceKernel::finish_shares(const PairList& pairs, double t_s, EnergyLedger& ledger) const {
-  return combine_parts(pairs, t_s, ledger);
+CommitReport ForceKernel::finish_shares(ConstStateView s, const PairList& pairs, double t_s,
+                                        EnergyLedger& ledger) const {
+  return combine_parts(s, pairs, t_s, ledger);
 }
 
 double ForceKernel::max_overlap_fraction(ConstStateView s, const PairList& pairs, double t_s) const {
@@ -494,19 +489,28 @@ CommitReport ForceKernel::evaluate_and_commit(MutableStateView s, const PairList
                   zeta_predict_gain, zeta_gain, &fused_parts_};
   const ConstStateView cs = s;
   with_capabilities([&]<bool F, bool D, bool C>() { evaluate_pairs<F, D, C, kCommitMode>(cs, pairs, h, t_s, out, &fused); });
-  return combine_parts(pairs, t_s, ledger);
+  return combine_parts(s, pairs, t_s, ledger);
 }
 
-CommitReport ForceKernel::combine_parts(const PairList& pairs, double t_s, EnergyLedger& ledger) const {
+CommitReport ForceKernel::combine_parts(ConstStateView s, const PairList& pairs, double t_s,
+                                         EnergyLedger& ledger) const {
   CommitReport report;
   CommitSums sums;
   for (const FusedPass::Part& part : fused_parts_) {  // thread order: deterministic for a thread count
-    if (part.failed_pair != FusedPass::kNone) overlap_failure(part.failed_pair, pairs, part.failed_fraction, t_s);
     report.max_overlap_fraction = std::max(report.max_overlap_fraction, part.worst);
     report.contacts += part.contacts;
     sums.damping_power_W += part.sums.damping_power_W;
     sums.wall_power_W += part.sums.wall_power_W;
     sums.friction_J += part.sums.friction_J;
+  }
+  if (report.max_overlap_fraction > setup_.contact.max_overlap_fraction) {
+    // the first pair beyond the limit, in pair order (the rare path: the run stops here)
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      Geometry g;
+      if (!geometry(s, discs_, setup_, pairs.i[p], pairs.j[p], t_s, g)) continue;
+      const double fraction = g.xi * law(pairs, p).inv_r_min;
+      if (fraction > setup_.contact.max_overlap_fraction) overlap_failure(p, pairs, fraction, t_s);
+    }
   }
   book(ledger, sums, t_s);
   return report;

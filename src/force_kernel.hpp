@@ -76,7 +76,7 @@ class ForceKernel {
   void evaluate_and_commit_share(int thread, const ThreadPartition& part, MutableStateView s, const PairList& pairs,
                                  ContactHistory& h, double t_s, RatesView out, const double* slip_before,
                                  double zeta_predict_gain, double zeta_gain) const;
-  CommitReport finish_shares(const PairList& pairs, double t_s, EnergyLedger& ledger) const;
+  CommitReport finish_shares(ConstStateView s, const PairList& pairs, double t_s, EnergyLedger& ledger) const;
   // Throws InstabilityError naming the first disc with a non-finite position or velocity.
   void check_discs(ConstStateView s, double t_s) const;
   CommitReport commit(MutableStateView s, const PairList& pairs, ContactHistory& h, double t_s,
@@ -105,7 +105,6 @@ class ForceKernel {
   };
   // The mutable history of the fused pass and its per-thread partial results.
   struct FusedPass {
-    static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
     double* zeta;
     double* k_t;
     double* inv_k_t;
@@ -116,8 +115,7 @@ class ForceKernel {
     struct Part {
       CommitSums sums;
       double worst = 0;
-      std::size_t contacts = 0, failed_pair = kNone;
-      double failed_fraction = 0;
+      std::size_t contacts = 0;
     };
     std::vector<Part>* parts;  // one per thread, combined in thread order (the kernel's scratch)
   };
@@ -148,7 +146,7 @@ class ForceKernel {
   PairLoop make_loop(const ConstStateView& s, const PairList& pairs, const ContactHistory& h, double t_s,
                      RatesView out, FusedPass* fused) const;
   void initialise_rates(RatesView out, std::size_t lo, std::size_t hi) const;  // gravity, no torque
-  CommitReport combine_parts(const PairList& pairs, double t_s, EnergyLedger& ledger) const;
+  CommitReport combine_parts(ConstStateView s, const PairList& pairs, double t_s, EnergyLedger& ledger) const;
   std::size_t share_stride() const { return (discs_.size() + 7) / 8 * 8; }  // 64-byte multiples
   static constexpr int kPlainMode = 0, kCommitMode = 1;
   // Calls f.template operator()<Friction, Damping, Clamp>() with the scene's capabilities as

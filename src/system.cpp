@@ -34,7 +34,7 @@ void System::set_displacement_reference(std::span<const double> x0, std::span<co
 
 const ThreadPartition& System::partition(int threads) {
   if (partition_epoch_ != epoch_ || partition_.threads != threads) {
-    partition_ = partition_pairs(pairs_, state_.layout().discs, threads);
+    partition_ = partition_pairs(pairs_, state_.layout().discs, threads, history_.touching.data());
     partition_epoch_ = epoch_;
   }
   return partition_;
@@ -82,6 +82,7 @@ void System::replace_pairs(PairList pairs) {
   state_.resize_pairs(pairs.size());
   auto zeta = state_.view().zeta();
   const std::size_t n_old = pairs_.size();
+  carry_.old_of_new.assign(pairs.size(), PairCarry::kNewPair);
   std::size_t a = 0;
   for (std::size_t b = 0; b < pairs.size(); ++b) {
     const std::size_t q = new_at(b);
@@ -92,6 +93,7 @@ void System::replace_pairs(PairList pairs) {
     std::size_t last = a;
     while (last + 1 < n_old && pair_key(pairs_, old_at(last + 1)) == key) ++last;
     const std::size_t p = old_at(last);
+    carry_.old_of_new[q] = p;
     zeta[q] = old_zeta[p];
     h.k_t[q] = history_.k_t[p];
     h.inv_k_t[q] = history_.inv_k_t[p];
@@ -100,7 +102,9 @@ void System::replace_pairs(PairList pairs) {
   }
   pairs_ = std::move(pairs);
   history_ = std::move(h);
+  carry_.from_epoch = epoch_;
   ++epoch_;
+  carry_.to_epoch = epoch_;
 }
 
 SystemSnapshot System::snapshot() const {
@@ -116,6 +120,7 @@ SystemSnapshot System::snapshot() const {
   s.epoch = epoch_;
   s.drums = kernel_.setup().drums;
   s.species = kernel_.discs().species;
+  s.carry = carry_;
   return s;
 }
 
@@ -191,6 +196,8 @@ void System::restore(const SystemSnapshot& s) {
   steps_ = s.steps;
   evaluations_ = s.evaluations;
   epoch_ = s.epoch;
+  carry_ = s.carry;
+  if (carry_.old_of_new.size() != l.pairs) carry_ = PairCarry{};  // not of this pair list: unusable
   partition_epoch_ = ~std::uint64_t{0};  // the snapshot's epoch may number another pair list
   has_reference_ = false;                // the reference is the neighbour list's to set again
   ++reference_id_;

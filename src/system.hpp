@@ -11,6 +11,13 @@
 
 namespace drumdem {
 
+// The last System::replace_pairs as a map from new to old pair index (see System::last_pair_carry).
+struct PairCarry {
+  static constexpr std::size_t kNewPair = static_cast<std::size_t>(-1);
+  std::uint64_t from_epoch = ~std::uint64_t{0}, to_epoch = ~std::uint64_t{0};
+  std::vector<std::size_t> old_of_new;
+};
+
 // Everything that evolves in a System, for checkpoints (src/drum/checkpoint.*): restoring it into
 // a System built from the same scene puts it back bit for bit.
 struct SystemSnapshot {
@@ -23,6 +30,7 @@ struct SystemSnapshot {
   std::uint64_t steps = 0, evaluations = 0, epoch = 0;
   std::vector<DrumWall> drums;  // the kernel's drum walls (their motion: omega, spin-up start, duration)
   std::vector<std::uint32_t> species;  // per disc, in the current (possibly reordered) disc order
+  PairCarry carry;  // the last rebuild's pair map: an integrator restored between it and its next step carries across it
 };
 
 class System {
@@ -62,7 +70,7 @@ class System {
   }
   CommitReport finish_shares(double t_s) {
     ++evaluations_;
-    return kernel_.finish_shares(pairs_, t_s, ledger_);
+    return kernel_.finish_shares(state_.view(), pairs_, t_s, ledger_);
   }
   void finish_commit(double t_s, const CommitReport& report, bool discs_known_finite = false) {
     if (!discs_known_finite) kernel_.check_discs(state_.view(), t_s);
@@ -99,6 +107,12 @@ class System {
   void reorder_discs(const std::vector<std::uint32_t>& order);
   // A new candidate-pair list (neighbour rebuild). zeta and history follow pair identity.
   void replace_pairs(PairList pairs);
+  // The last replace_pairs as a map from new to old pair index (kNewPair: not in the old list),
+  // for an integrator that carries its per-pair data across a rebuild instead of starting afresh
+  // (the forces do not depend on which apart pairs are listed). Valid for an integrator primed at
+  // epoch from_epoch when the System is now at to_epoch: that call was the only change since.
+  using PairCarry = drumdem::PairCarry;
+  const PairCarry& last_pair_carry() const { return carry_; }
   // A new rotation schedule of a drum wall; integrators start afresh (new epoch).
   void set_drum_motion(std::size_t drum, double omega_rad_s, double spin_up_start_s, double spin_up_duration_s) {
     kernel_.set_drum_motion(drum, omega_rad_s, spin_up_start_s, spin_up_duration_s);
@@ -136,6 +150,7 @@ class System {
   double t_s_ = 0;
   std::uint64_t steps_ = 0, epoch_ = 0;
   mutable std::uint64_t evaluations_ = 0;
+  PairCarry carry_;
   std::vector<double> x_ref_, y_ref_;  // set_displacement_reference
   bool has_reference_ = false;
   std::uint64_t reference_id_ = 0, noted_step_ = ~std::uint64_t{0}, noted_epoch_ = ~std::uint64_t{0};

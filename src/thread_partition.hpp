@@ -24,7 +24,11 @@ struct ThreadPartition {
 };
 
 // The partition of a pair list sorted by i (NeighbourList's order). A list not sorted by i is
-// valid too: it goes to thread 0 whole. Throws std::invalid_argument for threads < 1.
-ThreadPartition partition_pairs(const PairList& pairs, std::size_t discs, int threads);
+// valid too: it goes to thread 0 whole. With the contact flags of the pairs (touching, may be
+// null), the shares are balanced by cost: a touching pair weighs as much as kTouchingWeight pairs
+// found apart (docs/performance.md). Throws std::invalid_argument for threads < 1.
+inline constexpr std::size_t kTouchingWeight = 5;
+ThreadPartition partition_pairs(const PairList& pairs, std::size_t discs, int threads,
+                                const std::uint8_t* touching = nullptr);
 
 }  // namespace drumdem

@@ -48,6 +48,30 @@ struct Dense {
   }
 };
 
+// A Verlet run of a scene: the System, its neighbour list and the integrator.
+struct Sim {
+  System sys;
+  NeighbourList nl;
+  std::unique_ptr<Integrator> verlet = make_integrator("verlet");
+  Sim(const Dense& scene, double skin_m)
+      : sys(ForceKernel(scene.setup, scene.species), scene.discs, PairList{}), nl(skin_m) {
+    maintain_neighbours(sys, nl);
+  }
+  void steps(int k) {
+    for (int s = 0; s < k; ++s) {
+      verlet->advance(sys, 2e-6);
+      maintain_neighbours(sys, nl);
+    }
+  }
+};
+
+// OpenMP at `threads` threads for the life of the object.
+struct Threads {
+  int before = omp_get_max_threads();
+  explicit Threads(int threads) { omp_set_num_threads(threads); }
+  ~Threads() { omp_set_num_threads(before); }
+};
+
 // The state and ledger after `steps` Verlet steps with `threads` OpenMP threads.
 struct Outcome {
   std::vector<double> state;
@@ -55,18 +79,10 @@ struct Outcome {
   std::size_t pairs = 0;
 };
 Outcome run(const Dense& scene, int threads, int steps) {
-  const int before = omp_get_max_threads();
-  omp_set_num_threads(threads);
-  System sys(ForceKernel(scene.setup, scene.species), scene.discs, PairList{});
-  NeighbourList nl(1e-3);
-  maintain_neighbours(sys, nl);
-  auto verlet = make_integrator("verlet");
-  for (int k = 0; k < steps; ++k) {
-    verlet->advance(sys, 2e-6);
-    maintain_neighbours(sys, nl);
-  }
-  omp_set_num_threads(before);
-  return {sys.state().buffer(), sys.ledger(), sys.pairs().size()};
+  const Threads use(threads);
+  Sim sim(scene, 1e-3);
+  sim.steps(steps);
+  return {sim.sys.state().buffer(), sim.sys.ledger(), sim.sys.pairs().size()};
 }
 
 TEST(ThreadPartition, SharesEveryDiscAndPairOnceWithPairsOfOwnedDiscs) {
@@ -140,12 +156,11 @@ TEST(SharedStep, TwoThreadsAreDeterministicAndAgreeWithOneThread) {
 TEST(SharedStep, TheKickNotesTheDisplacementThatDecidesRebuilds) {
   const Dense scene;
   for (const int threads : {1, 2}) {
-    const int before = omp_get_max_threads();
-    omp_set_num_threads(threads);
-    System sys(ForceKernel(scene.setup, scene.species), scene.discs, PairList{});
-    NeighbourList nl(1e-3);
-    maintain_neighbours(sys, nl);
-    auto verlet = make_integrator("verlet");
+    const Threads use(threads);
+    Sim sim(scene, 1e-3);
+    System& sys = sim.sys;
+    NeighbourList& nl = sim.nl;
+    auto& verlet = sim.verlet;
     int rebuilds = 0, crossings = 0;
     for (int k = 0; k < 600; ++k) {
       verlet->advance(sys, 2e-6);
@@ -163,7 +178,6 @@ TEST(SharedStep, TheKickNotesTheDisplacementThatDecidesRebuilds) {
       maintain_neighbours(sys, nl);
       rebuilds += nl.builds() > builds;
     }
-    omp_set_num_threads(before);
     EXPECT_GT(rebuilds, 0) << threads << " threads";  // the run does cross the skin
     EXPECT_EQ(rebuilds, crossings);
     // a restored System has no note until the next step
@@ -172,6 +186,63 @@ TEST(SharedStep, TheKickNotesTheDisplacementThatDecidesRebuilds) {
     double d2 = 0;
     EXPECT_FALSE(sys.noted_max_displacement2(d2));
   }
+}
+
+// Verlet carries its cached rates across a neighbour rebuild (System::last_pair_carry) instead of
+// evaluating again: on one thread the trajectory is then bitwise independent of when the list is
+// rebuilt, i.e. of the skin (a scene below the renumbering threshold, so the disc order is fixed).
+TEST(SharedStep, VerletTrajectoryDoesNotDependOnTheSkin) {
+  Dense scene;
+  scene.discs.resize(1500);
+  scene.species.resize(1500);
+  const Threads use(1);
+  auto final_state = [&](double skin_m, std::uint64_t& builds) {
+    Sim sim(scene, skin_m);
+    sim.steps(1500);
+    builds = sim.nl.builds();
+    const auto& b = sim.sys.state().buffer();
+    return std::vector<double>(b.begin(), b.begin() + 5 * static_cast<std::ptrdiff_t>(scene.discs.size()));
+  };
+  std::uint64_t builds_fine = 0, builds_coarse = 0;
+  const std::vector<double> fine = final_state(3e-4, builds_fine), coarse = final_state(2e-3, builds_coarse);
+  EXPECT_GT(builds_fine, builds_coarse + 2);  // the schedules differ
+  EXPECT_EQ(fine, coarse);
+}
+
+// A System and its Verlet saved right after a rebuild (before the step that carries the rates
+// across it) and restored into fresh objects go on bitwise as the originals.
+TEST(SharedStep, RestoringBetweenARebuildAndTheNextStepCarriesTheSame) {
+  Dense scene;
+  scene.discs.resize(1500);
+  scene.species.resize(1500);
+  const Threads use(1);
+  Sim sim(scene, 3e-4);
+  System& sys = sim.sys;
+  NeighbourList& nl = sim.nl;
+  auto& verlet = sim.verlet;
+  const std::uint64_t builds = nl.builds();
+  for (int k = 0; k < 5000 && nl.builds() < builds + 2; ++k) sim.steps(1);  // up to the second rebuild
+  ASSERT_EQ(nl.builds(), builds + 2);
+  const SystemSnapshot snap = sys.snapshot();
+  const NeighbourList::Snapshot nl_snap = nl.snapshot();
+  std::vector<double> saved;
+  verlet->save_state(saved);
+  auto go_on = [&](System& s, NeighbourList& l, Integrator& it) {
+    for (int k = 0; k < 300; ++k) {
+      it.advance(s, 2e-6);
+      maintain_neighbours(s, l);
+    }
+    return s.state().buffer();
+  };
+  const std::vector<double> straight = go_on(sys, nl, *verlet);
+  System again(ForceKernel(scene.setup, scene.species), scene.discs, PairList{});
+  again.restore(snap);
+  NeighbourList nl2(3e-4);
+  nl2.restore(nl_snap);
+  auto verlet2 = make_integrator("verlet");
+  ASSERT_TRUE(verlet2->restore_state(again, saved));
+  const std::vector<double> resumed = go_on(again, nl2, *verlet2);
+  EXPECT_EQ(resumed, straight);
 }
 
 }  // namespace

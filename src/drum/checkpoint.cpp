@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -30,7 +31,8 @@ constexpr std::size_t kMagicSize = sizeof kMagic - 1;
 constexpr std::uint32_t kByteOrderMark = 0x01020304u;
 constexpr std::size_t kHeaderSize = kMagicSize + 4 + 4 + 8;
 constexpr std::size_t kChecksumSize = 8;
-constexpr const char* kAllowed = "allowed: a checkpoint written by this drumdem version (format version 1)";
+const std::string kAllowed = "allowed: a checkpoint written by this drumdem version (format version " +
+                             std::to_string(checkpoint_format_version) + ")";
 
 std::string hex(std::uint64_t v) {
   std::ostringstream os;
@@ -261,6 +263,10 @@ Writer system_section(const SystemSnapshot& s) {
     w.put(d.spin_up_duration_s);
   }
   w.put_vector(s.species);  // format 2: the disc order after space-filling-curve reorderings
+  w.put(s.carry.from_epoch);  // format 3: the last rebuild's pair map
+  w.put(s.carry.to_epoch);
+  std::vector<std::uint64_t> old_of_new(s.carry.old_of_new.begin(), s.carry.old_of_new.end());
+  w.put_vector(old_of_new);
   return w;
 }
 
@@ -304,6 +310,15 @@ SystemSnapshot get_system(Reader& r) {
   s.species = r.get_vector<std::uint32_t>();
   if (s.species.size() != layout.discs)
     r.fail("species of " + std::to_string(s.species.size()) + " discs for " + std::to_string(layout.discs) + " discs");
+  s.carry.from_epoch = r.get<std::uint64_t>();
+  s.carry.to_epoch = r.get<std::uint64_t>();
+  const std::vector<std::uint64_t> old_of_new = r.get_vector<std::uint64_t>();
+  if (!old_of_new.empty() && old_of_new.size() != layout.pairs)
+    r.fail("pair map of " + std::to_string(old_of_new.size()) + " entries for " + std::to_string(layout.pairs) + " pairs");
+  for (const std::uint64_t q : old_of_new)
+    if (q != PairCarry::kNewPair && q > std::numeric_limits<std::uint32_t>::max())
+      r.fail("pair map entry " + std::to_string(q) + " beyond any pair list");
+  s.carry.old_of_new.assign(old_of_new.begin(), old_of_new.end());
   r.expect_end();
   return s;
 }

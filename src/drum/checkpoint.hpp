@@ -27,7 +27,8 @@
 
 namespace drumdem::drum {
 
-inline constexpr std::uint32_t checkpoint_format_version = 2;  // 2: species per disc (reordering)
+// 2: species per disc (reordering); 3: the last rebuild's pair map (Verlet carries its rates across it)
+inline constexpr std::uint32_t checkpoint_format_version = 3;
 inline constexpr const char* checkpoint_file_name = "checkpoint.bin";
 
 enum class RunPhase : std::uint32_t { settling = 0, rotating = 1, finished = 2 };
