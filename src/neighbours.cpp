@@ -98,26 +98,35 @@ void NeighbourList::build_into(ConstStateView s, const DiscProperties& d, const 
   cell_start_[0] = 0;
 
   const auto n32 = static_cast<std::uint32_t>(n);
+  const double* const radius = d.radius_m.data();
   for (std::uint32_t i = 0; i < n32; ++i) {
-    const double xi = x[i], yi = y[i], ri = d.radius_m[i];
+    const double xi = x[i], yi = y[i], ri = radius[i];
     const std::size_t cx = cell_of_disc_[i] % cells_x_, cy = cell_of_disc_[i] / cells_x_;
     // Full 3x3 stencil with j > i (not the half stencil): each disc's partners then come out
     // together, so the list is sorted by i without a global sort.
-    partners_.clear();
-    for (std::size_t gy = cy > 0 ? cy - 1 : 0; gy <= std::min(cy + 1, cells_y_ - 1); ++gy) {
-      for (std::size_t gx = cx > 0 ? cx - 1 : 0; gx <= std::min(cx + 1, cells_x_ - 1); ++gx) {
-        const std::size_t c = gy * cells_x_ + gx;
-        for (std::uint32_t q = cell_start_[c]; q < cell_start_[c + 1]; ++q) {
-          const std::uint32_t j = sorted_[q];
-          if (j <= i) continue;
-          const double dx = xi - x[j], dy = yi - y[j];
-          const double reach = ri + d.radius_m[j] + skin_m_;
-          if (dx * dx + dy * dy < reach * reach) partners_.push_back(j);
-        }
+    // Branch-free test of each candidate (j > i and within reach are coin flips, and mispredicted
+    // branches were most of the build's time): every candidate is written, the count advances
+    // only for a partner.
+    const std::size_t gy0 = cy > 0 ? cy - 1 : 0, gy1 = std::min(cy + 1, cells_y_ - 1);
+    const std::size_t gx0 = cx > 0 ? cx - 1 : 0, gx1 = std::min(cx + 1, cells_x_ - 1);
+    std::size_t candidates = 0;
+    for (std::size_t gy = gy0; gy <= gy1; ++gy)
+      candidates += cell_start_[gy * cells_x_ + gx1 + 1] - cell_start_[gy * cells_x_ + gx0];
+    if (partners_.size() < candidates) partners_.resize(2 * candidates);
+    std::uint32_t* const partner = partners_.data();
+    std::size_t m = 0;
+    for (std::size_t gy = gy0; gy <= gy1; ++gy) {
+      // the cells gx0..gx1 of a row are consecutive in the counting sort: one run of discs
+      for (std::uint32_t q = cell_start_[gy * cells_x_ + gx0]; q < cell_start_[gy * cells_x_ + gx1 + 1]; ++q) {
+        const std::uint32_t j = sorted_[q];
+        const double dx = xi - x[j], dy = yi - y[j];
+        const double reach = ri + radius[j] + skin_m_;
+        partner[m] = j;
+        m += static_cast<std::size_t>((j > i) & (dx * dx + dy * dy < reach * reach));
       }
     }
-    std::sort(partners_.begin(), partners_.end());  // a handful of entries
-    for (const std::uint32_t j : partners_) out.add(i, j);
+    std::sort(partner, partner + m);  // a handful of entries
+    for (std::size_t k = 0; k < m; ++k) out.add(i, partner[k]);
     // Walls, flat first then drums: their partner indices n + w are above every disc's.
     for (std::size_t w = 0; w < k.flat_walls.size(); ++w) {
       const FlatWall& f = k.flat_walls[w];
@@ -126,8 +135,9 @@ void NeighbourList::build_into(ConstStateView s, const DiscProperties& d, const 
     }
     for (std::size_t w = 0; w < k.drums.size(); ++w) {
       const DrumWall& dr = k.drums[w];
-      const double rx = xi - dr.cx_m, ry = yi - dr.cy_m;
-      if (dr.radius_m - std::sqrt(rx * rx + ry * ry) < ri + skin_m_)
+      // R - |x - c| < r_i + skin, without a square root: |x - c|^2 > (R - r_i - skin)^2
+      const double rx = xi - dr.cx_m, ry = yi - dr.cy_m, inner = dr.radius_m - ri - skin_m_;
+      if (inner <= 0 || rx * rx + ry * ry > inner * inner)
         out.add(i, static_cast<std::uint32_t>(n + k.flat_walls.size() + w));
     }
   }
