@@ -60,6 +60,8 @@ void VelocityVerlet::drift(MutableStateView s, RatesView a, double dt, std::size
   const double* __restrict ay = a.ay().data();
   const double* __restrict al = a.alpha().data();
   const double half_dt2 = 0.5 * dt * dt;
+  // (GCC 12 does not vectorise this loop by itself: "no vectype for stmt")
+#pragma omp simd
   for (std::size_t i = lo; i < hi; ++i) {
     x[i] += dt * vx[i] + half_dt2 * ax[i];
     y[i] += dt * vy[i] + half_dt2 * ay[i];
