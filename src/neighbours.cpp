@@ -10,6 +10,8 @@
 #include <string>
 #include <utility>
 
+#include <omp.h>
+
 #include "src/error.hpp"
 #include "src/system.hpp"
 
@@ -97,9 +99,10 @@ void NeighbourList::build_into(ConstStateView s, const DiscProperties& d, const 
   for (std::size_t c = cells; c > 0; --c) cell_start_[c] = cell_start_[c - 1];  // ends back to starts
   cell_start_[0] = 0;
 
-  const auto n32 = static_cast<std::uint32_t>(n);
   const double* const radius = d.radius_m.data();
-  for (std::uint32_t i = 0; i < n32; ++i) {
+  // The pairs of discs [i0, i1) into `list`, with `partners` as scratch.
+  auto pairs_of = [&](std::uint32_t i0, std::uint32_t i1, PairList& list, std::vector<std::uint32_t>& partners) {
+  for (std::uint32_t i = i0; i < i1; ++i) {
     const double xi = x[i], yi = y[i], ri = radius[i];
     const std::size_t cx = cell_of_disc_[i] % cells_x_, cy = cell_of_disc_[i] / cells_x_;
     // Full 3x3 stencil with j > i (not the half stencil): each disc's partners then come out
@@ -112,8 +115,8 @@ void NeighbourList::build_into(ConstStateView s, const DiscProperties& d, const 
     std::size_t candidates = 0;
     for (std::size_t gy = gy0; gy <= gy1; ++gy)
       candidates += cell_start_[gy * cells_x_ + gx1 + 1] - cell_start_[gy * cells_x_ + gx0];
-    if (partners_.size() < candidates) partners_.resize(2 * candidates);
-    std::uint32_t* const partner = partners_.data();
+    if (partners.size() < candidates) partners.resize(2 * candidates);
+    std::uint32_t* const partner = partners.data();
     std::size_t m = 0;
     for (std::size_t gy = gy0; gy <= gy1; ++gy) {
       // the cells gx0..gx1 of a row are consecutive in the counting sort: one run of discs
@@ -126,19 +129,42 @@ void NeighbourList::build_into(ConstStateView s, const DiscProperties& d, const 
       }
     }
     std::sort(partner, partner + m);  // a handful of entries
-    for (std::size_t k = 0; k < m; ++k) out.add(i, partner[k]);
+    for (std::size_t k = 0; k < m; ++k) list.add(i, partner[k]);
     // Walls, flat first then drums: their partner indices n + w are above every disc's.
     for (std::size_t w = 0; w < k.flat_walls.size(); ++w) {
       const FlatWall& f = k.flat_walls[w];
       const double distance = (xi - f.x_m) * f.nx + (yi - f.y_m) * f.ny;
-      if (distance < ri + skin_m_) out.add(i, static_cast<std::uint32_t>(n + w));
+      if (distance < ri + skin_m_) list.add(i, static_cast<std::uint32_t>(n + w));
     }
     for (std::size_t w = 0; w < k.drums.size(); ++w) {
       const DrumWall& dr = k.drums[w];
       // R - |x - c| < r_i + skin, without a square root: |x - c|^2 > (R - r_i - skin)^2
       const double rx = xi - dr.cx_m, ry = yi - dr.cy_m, inner = dr.radius_m - ri - skin_m_;
       if (inner <= 0 || rx * rx + ry * ry > inner * inner)
-        out.add(i, static_cast<std::uint32_t>(n + k.flat_walls.size() + w));
+        list.add(i, static_cast<std::uint32_t>(n + k.flat_walls.size() + w));
+    }
+  }
+  };
+  const auto n32 = static_cast<std::uint32_t>(n);
+  const int threads = n >= kParallelBuildDiscs ? omp_get_max_threads() : 1;
+  if (threads <= 1) {
+    pairs_of(0, n32, out, partners_);
+  } else {
+    // Large scenes: each thread lists the pairs of a contiguous share of the discs; the shares
+    // concatenated in order are the same list, sorted by i.
+    pieces_.resize(static_cast<std::size_t>(threads));
+    scratch_partners_.resize(static_cast<std::size_t>(threads));
+#pragma omp parallel for schedule(static, 1) num_threads(threads)
+    for (int t = 0; t < threads; ++t) {
+      PairList& piece = pieces_[static_cast<std::size_t>(t)];
+      piece.clear();
+      pairs_of(static_cast<std::uint32_t>(n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads)),
+               static_cast<std::uint32_t>(n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads)),
+               piece, scratch_partners_[static_cast<std::size_t>(t)]);
+    }
+    for (const PairList& piece : pieces_) {
+      out.i.insert(out.i.end(), piece.i.begin(), piece.i.end());
+      out.j.insert(out.j.end(), piece.j.begin(), piece.j.end());
     }
   }
   last_pairs_ = out.size();

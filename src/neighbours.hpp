@@ -82,6 +82,10 @@ class NeighbourList {
   double cell_m_ = 0;
   std::vector<std::uint32_t> cell_of_disc_, cell_start_, sorted_;
   std::vector<std::uint32_t> partners_;  // scratch: the partners j > i of one disc
+  // Scenes of at least this many discs are listed by all OpenMP threads, a share of the discs each.
+  static constexpr std::size_t kParallelBuildDiscs = 2048;
+  std::vector<PairList> pieces_;                         // per-thread lists, concatenated in order
+  std::vector<std::vector<std::uint32_t>> scratch_partners_;  // per-thread partners_
   friend void maintain_neighbours(System&, NeighbourList&);
   std::uint64_t reference_id_ = 0;  // the System's displacement reference that matches x_at_build_
 };
