@@ -118,6 +118,20 @@ TEST(ThreadPartition, SharesEveryDiscAndPairOnceWithPairsOfOwnedDiscs) {
   EXPECT_THROW(partition_pairs(pairs, n, 0), std::invalid_argument);
 }
 
+TEST(ThreadPartition, TheNeighbourListBuiltByTwoThreadsIsTheOneOfOne) {
+  const Dense scene;
+  System sys(ForceKernel(scene.setup, scene.species), scene.discs, PairList{});
+  auto build = [&](int threads) {
+    const Threads use(threads);
+    NeighbourList nl(1e-3);
+    return nl.build(sys.state().view(), sys.kernel().discs(), sys.kernel().setup());
+  };
+  const PairList one = build(1), two = build(2);
+  ASSERT_GT(one.size(), 4096u);
+  EXPECT_EQ(one.i, two.i);
+  EXPECT_EQ(one.j, two.j);
+}
+
 TEST(ThreadPartition, AListNotSortedByDiscGoesToThreadZeroWhole) {
   PairList l;
   l.add(5, 6);
