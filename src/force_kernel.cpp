@@ -226,10 +226,14 @@ void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1,
     if (!touches) {  // apart: no slip; in the fused pass the history is cleared
       slip[p] = 0.0;
       if constexpr (Commit) {
-        zeta_of[p] = 0.0;
-        k_t_of[p] = 0.0;
-        inv_k_t_of[p] = 0.0;
-        touching[p] = 0;
+        // A pair not touching has zeta = k_t = 0 already (the commit keeps it so): writing only
+        // on separation leaves the lines of long-apart pairs clean, which saves memory traffic.
+        if (touching[p]) {
+          zeta_of[p] = 0.0;
+          k_t_of[p] = 0.0;
+          inv_k_t_of[p] = 0.0;
+          touching[p] = 0;
+        }
       }
       continue;
     }
