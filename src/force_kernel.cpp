@@ -182,7 +182,7 @@ void ForceKernel::pair_range(const PairLoop& in, std::size_t p0, std::size_t p1,
   const double* __restrict slip_before = in.slip_before;
   const PairLaw* __restrict laws = in.laws;
   const std::size_t n = in.n, columns = in.law_columns;
-  const double mu = in.mu, limit = in.limit, v_floor = in.v_floor;
+  const double mu = in.mu, v_floor = in.v_floor;
   const double predict_gain = in.zeta_predict_gain, zeta_gain = in.zeta_gain, t_s = in.t_s;
   // disc j's share goes to the output when this call owns j, else to the crossing buffers
   const std::size_t own_lo = cross.lo, own_span = cross.hi - cross.lo;
@@ -328,7 +328,6 @@ ForceKernel::PairLoop ForceKernel::make_loop(const ConstStateView& s, const Pair
   loop.law_columns = table_.columns();
   loop.n = discs_.size();
   loop.mu = setup_.contact.friction_mu;
-  loop.limit = setup_.contact.max_overlap_fraction;
   loop.v_floor = setup_.contact.impact_speed_floor_m_s;
   loop.t_s = t_s;
   return loop;

@@ -132,7 +132,7 @@ class ForceKernel {
     double zeta_predict_gain, zeta_gain;
     const PairLaw* laws;
     std::size_t law_columns, n;
-    double mu, limit, v_floor, t_s;
+    double mu, v_floor, t_s;
   };
   // Where a pair loop writes disc j's share: the output for j in [lo, hi), else the crossing
   // buffers fx, fy, tq (nullptr: the output, for every j).
