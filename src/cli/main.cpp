@@ -4,7 +4,6 @@
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
-#include <cstdlib>
 #include <iostream>
 
 #include "src/cli/commands.hpp"
@@ -12,9 +11,8 @@
 #include "src/error.hpp"
 
 int main(int argc, char** argv) {
-  // One thread unless asked (--threads N or OMP_NUM_THREADS): on the project's 2-vCPU machines
-  // two threads were measured slower than one for the S-type drum (docs/performance.md).
-  if (!std::getenv("OMP_NUM_THREADS")) omp_set_num_threads(1);
+  // Threads: --threads N, else OMP_NUM_THREADS, else OpenMP's default (every core). Steps of at
+  // least 4,096 candidate pairs are shared among them (docs/performance.md "Two threads").
   CLI::App app{"drumdem: DEM of binary disc mixtures in a rotating drum, and its verification"};
   app.require_subcommand(1);
   drumdem::cli::add_collide(app);
