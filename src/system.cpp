@@ -34,7 +34,7 @@ void System::set_displacement_reference(std::span<const double> x0, std::span<co
 
 const ThreadPartition& System::partition(int threads) {
   if (partition_epoch_ != epoch_ || partition_.threads != threads) {
-    partition_ = partition_pairs(pairs_, state_.layout().discs, threads, history_.touching.data());
+    partition_ = partition_pairs(pairs_, state_.layout().discs, threads);
     partition_epoch_ = epoch_;
   }
   return partition_;

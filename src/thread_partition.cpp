@@ -5,7 +5,7 @@
 
 namespace drumdem {
 
-ThreadPartition partition_pairs(const PairList& pairs, std::size_t discs, int threads, const std::uint8_t* touching) {
+ThreadPartition partition_pairs(const PairList& pairs, std::size_t discs, int threads) {
   if (threads < 1) throw std::invalid_argument("partition_pairs: threads must be >= 1");
   ThreadPartition part;
   part.threads = threads;
@@ -16,14 +16,9 @@ ThreadPartition partition_pairs(const PairList& pairs, std::size_t discs, int th
   part.disc_begin[0] = part.pair_begin[0] = 0;
   // A list not sorted by i (not from a NeighbourList) goes to thread 0 whole: always correct.
   const bool sorted = std::is_sorted(pairs.i.begin(), pairs.i.end());
-  // cumulative cost of the pairs before p
-  std::vector<std::size_t> cost(np + 1, 0);
-  for (std::size_t p = 0; p < np; ++p) cost[p + 1] = cost[p] + (touching && touching[p] ? kTouchingWeight : 1);
   for (std::size_t t = 1; t < tn && sorted; ++t) {
-    // The first disc of the share that starts near the cost fraction t / tn; a disc's pairs stay together.
-    const std::size_t at = static_cast<std::size_t>(
-        std::lower_bound(cost.begin() + 1, cost.end(), cost[np] * t / tn) - (cost.begin() + 1));
-    std::size_t d = np == 0 ? discs * t / tn : pairs.i[std::min(at, np - 1)];
+    // The first disc of the share that starts near pair np * t / tn; a disc's pairs stay together.
+    std::size_t d = np == 0 ? discs * t / tn : pairs.i[np * t / tn];
     d = std::clamp(d, part.disc_begin[t - 1], discs);
     part.disc_begin[t] = d;
     // pairs of thread t start at the first pair with i >= d (the list is sorted by i)

@@ -23,12 +23,11 @@ struct ThreadPartition {
   std::vector<std::vector<std::uint32_t>> crossing;
 };
 
-// The partition of a pair list sorted by i (NeighbourList's order). A list not sorted by i is
-// valid too: it goes to thread 0 whole. With the contact flags of the pairs (touching, may be
-// null), the shares are balanced by cost: a touching pair weighs as much as kTouchingWeight pairs
-// found apart (docs/performance.md). Throws std::invalid_argument for threads < 1.
-inline constexpr std::size_t kTouchingWeight = 5;
-ThreadPartition partition_pairs(const PairList& pairs, std::size_t discs, int threads,
-                                const std::uint8_t* touching = nullptr);
+// The partition of a pair list sorted by i (NeighbourList's order), shares balanced by pair
+// count. It depends on the pair list alone, so that a run restored from a checkpoint shares its
+// steps, and sums, exactly as the run that wrote it (weighting by the contacts of the moment
+// would not; and in the drum the pair split balanced the contacts within 1 % anyway). A list not
+// sorted by i is valid too: it goes to thread 0 whole. Throws std::invalid_argument for threads < 1.
+ThreadPartition partition_pairs(const PairList& pairs, std::size_t discs, int threads);
 
 }  // namespace drumdem

@@ -225,17 +225,28 @@ TEST(SharedStep, VerletTrajectoryDoesNotDependOnTheSkin) {
 
 // A System and its Verlet saved right after a rebuild (before the step that carries the rates
 // across it) and restored into fresh objects go on bitwise as the originals.
-TEST(SharedStep, RestoringBetweenARebuildAndTheNextStepCarriesTheSame) {
+// Also on two threads with the full scene (the shared step, whose partition must come out the
+// same after a restore, and disc renumbering every 16 builds), and saved 50 steps after the
+// rebuild (the partition of the restored run is then computed at another step than the original).
+class Restore : public ::testing::TestWithParam<std::pair<int, int>> {};
+
+TEST_P(Restore, AfterARebuildTheRunGoesOnBitForBit) {
+  const auto [threads, steps_after] = GetParam();
   Dense scene;
-  scene.discs.resize(1500);
-  scene.species.resize(1500);
-  const Threads use(1);
-  Sim sim(scene, 3e-4);
+  if (threads == 1) {
+    scene.discs.resize(1500);
+    scene.species.resize(1500);
+  }
+  const Threads use(threads);
+  const double skin = threads == 1 ? 3e-4 : 1e-3;  // the full scene needs 1 mm for 4,096 pairs
+  Sim sim(scene, skin);
   System& sys = sim.sys;
   NeighbourList& nl = sim.nl;
   auto& verlet = sim.verlet;
   const std::uint64_t builds = nl.builds();
   for (int k = 0; k < 5000 && nl.builds() < builds + 2; ++k) sim.steps(1);  // up to the second rebuild
+  ASSERT_EQ(nl.builds(), builds + 2);
+  sim.steps(steps_after);
   ASSERT_EQ(nl.builds(), builds + 2);
   const SystemSnapshot snap = sys.snapshot();
   const NeighbourList::Snapshot nl_snap = nl.snapshot();
@@ -251,13 +262,17 @@ TEST(SharedStep, RestoringBetweenARebuildAndTheNextStepCarriesTheSame) {
   const std::vector<double> straight = go_on(sys, nl, *verlet);
   System again(ForceKernel(scene.setup, scene.species), scene.discs, PairList{});
   again.restore(snap);
-  NeighbourList nl2(3e-4);
+  NeighbourList nl2(skin);
   nl2.restore(nl_snap);
   auto verlet2 = make_integrator("verlet");
   ASSERT_TRUE(verlet2->restore_state(again, saved));
   const std::vector<double> resumed = go_on(again, nl2, *verlet2);
+  if (threads > 1) ASSERT_GE(sys.pairs().size(), 4096u);  // the shared step was taken
   EXPECT_EQ(resumed, straight);
 }
+
+INSTANTIATE_TEST_SUITE_P(Threads, Restore,
+                         ::testing::Values(std::pair{1, 0}, std::pair{2, 0}, std::pair{2, 50}));
 
 }  // namespace
 }  // namespace drumdem
