@@ -5,5 +5,5 @@ target_link_libraries(bench_kernel PRIVATE drumdem_verification drumdem_integrat
 
 # Cost per particle-step against disc count (10^3 ... 10^6).
 add_executable(bench_scaling bench_scaling.cpp)
-target_link_libraries(bench_scaling PRIVATE drumdem_drum drumdem_integrators drumdem_core benchmark::benchmark
+target_link_libraries(bench_scaling PRIVATE drumdem_drum drumdem_verification drumdem_integrators drumdem_core benchmark::benchmark
                       drumdem_warnings)

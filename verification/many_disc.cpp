@@ -64,10 +64,10 @@ double area_for(std::size_t n, double fraction) {
 
 }  // namespace
 
-ManyDiscScene granular_gas(std::size_t n, std::uint64_t seed) {
+ManyDiscScene granular_gas(std::size_t n, std::uint64_t seed, double area_fraction) {
   ManyDiscScene s;
   s.name = "granular gas, " + std::to_string(n) + " discs";
-  const double radius = std::sqrt(area_for(n, 0.3) / std::numbers::pi);  // area fraction 0.3
+  const double radius = std::sqrt(area_for(n, area_fraction) / std::numbers::pi);
   s.setup = study_material(radius, 0.0);
   s.discs = random_discs_in_circle(s.setup.species, equal_areas(n), 0, 0, radius, -radius, seed, 0.05 * kSmall);
   std::mt19937_64 rng(seed + 1);

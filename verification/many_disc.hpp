@@ -22,7 +22,8 @@ struct ManyDiscScene {
   double energy_scale_J = 0;   // kinetic + potential above the drum bottom at the start
 };
 
-ManyDiscScene granular_gas(std::size_t discs, std::uint64_t seed = 7);
+// area_fraction: of the drum covered by discs (random sequential addition jams near 0.547).
+ManyDiscScene granular_gas(std::size_t discs, std::uint64_t seed = 7, double area_fraction = 0.3);
 ManyDiscScene loaded_pile(std::size_t discs, std::uint64_t seed = 7);
 
 struct ManyDiscRun {
