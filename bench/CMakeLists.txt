@@ -7,3 +7,8 @@ target_link_libraries(bench_kernel PRIVATE drumdem_verification drumdem_integrat
 add_executable(bench_scaling bench_scaling.cpp)
 target_link_libraries(bench_scaling PRIVATE drumdem_drum drumdem_verification drumdem_integrators drumdem_core benchmark::benchmark
                       drumdem_warnings)
+
+# The cache-line round trip between two threads (what the shared step's barriers cost).
+find_package(Threads REQUIRED)
+add_executable(core_latency core_latency.cpp)
+target_link_libraries(core_latency PRIVATE Threads::Threads drumdem_warnings)
