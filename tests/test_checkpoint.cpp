@@ -16,6 +16,10 @@
 #include <vector>
 
 #include "tests/test_helpers.hpp"
+#include "src/drum/drum_setup.hpp"
+#include "src/neighbours.hpp"
+#include "src/system.hpp"
+#include "integrators/integrator.hpp"
 #include "src/drum/checkpoint.hpp"
 #include "src/drum/drum_run.hpp"
 #include "src/drum/scene_io.hpp"
@@ -127,7 +131,7 @@ TEST(Checkpoint, CorruptFileIsRefusedByChecksum) {
   const std::string msg = input_error([&] { read_checkpoint(path); });
   EXPECT_NE(msg.find("checkpoint " + path + ": checksum mismatch (stored 0x"), std::string::npos) << msg;
   EXPECT_NE(msg.find("the file is corrupt"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("allowed: a checkpoint written by this drumdem version"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("allowed: a checkpoint written by drumdem (format versions"), std::string::npos) << msg;
   // The checksum itself flipped: the same refusal.
   bad = bytes;
   bad.back() = static_cast<char>(bad.back() ^ 0x01);
@@ -165,7 +169,36 @@ TEST(Checkpoint, WrongMagicOrVersionIsRefused) {
   std::memcpy(bad.data() + 11, &version, sizeof version);
   spit(path, bad);
   msg = input_error([&] { read_checkpoint(path); });
-  EXPECT_NE(msg.find("format version 99, this drumdem reads version " + std::to_string(drum::checkpoint_format_version)), std::string::npos) << msg;
+  EXPECT_NE(msg.find("format version 99, this drumdem reads versions " +
+                     std::to_string(drum::checkpoint_oldest_readable_version) + " to " +
+                     std::to_string(drum::checkpoint_format_version)),
+            std::string::npos)
+      << msg;
+}
+
+// (f) A format-2 checkpoint (written by the drumdem of before the pair map: tests/data, the small
+// test scene after 0.3 rotations) is read and goes on.
+TEST(Checkpoint, AFormatTwoCheckpointIsReadAndGoesOn) {
+  const Checkpoint c = read_checkpoint(std::string(DRUMDEM_TEST_DATA) + "/checkpoint_v2_small_test.bin");
+  EXPECT_EQ(c.integrator, "verlet");
+  EXPECT_TRUE(c.system.carry.old_of_new.empty());
+  const Scene scene = parse_scene(c.scene_toml, "checkpoint");
+  const std::vector<Disc> discs = initial_placement(scene, disc_counts(scene));
+  std::vector<std::uint32_t> species;
+  for (const Disc& d : discs) species.push_back(static_cast<std::uint32_t>(d.species));
+  System sys(ForceKernel(kernel_setup(scene), species), discs, PairList{});
+  sys.restore(c.system);
+  NeighbourList nl(c.neighbour_skin_m);
+  nl.restore(c.neighbours);
+  auto verlet = make_integrator(c.integrator);
+  ASSERT_TRUE(verlet->restore_state(sys, c.integrator_state));
+  const double t0 = sys.time();
+  for (int k = 0; k < 2000; ++k) {
+    verlet->advance(sys, time_step_s(scene, kernel_setup(scene)));
+    maintain_neighbours(sys, nl);
+  }
+  EXPECT_GT(sys.time(), t0);
+  EXPECT_LT(sys.last_commit().max_overlap_fraction, 0.2);
 }
 
 // (e) A scene that differs from the checkpoint's, given as --set or as a file.

@@ -31,7 +31,8 @@ constexpr std::size_t kMagicSize = sizeof kMagic - 1;
 constexpr std::uint32_t kByteOrderMark = 0x01020304u;
 constexpr std::size_t kHeaderSize = kMagicSize + 4 + 4 + 8;
 constexpr std::size_t kChecksumSize = 8;
-const std::string kAllowed = "allowed: a checkpoint written by this drumdem version (format version " +
+const std::string kAllowed = "allowed: a checkpoint written by drumdem (format versions " +
+                             std::to_string(checkpoint_oldest_readable_version) + " to " +
                              std::to_string(checkpoint_format_version) + ")";
 
 std::string hex(std::uint64_t v) {
@@ -270,7 +271,7 @@ Writer system_section(const SystemSnapshot& s) {
   return w;
 }
 
-SystemSnapshot get_system(Reader& r) {
+SystemSnapshot get_system(Reader& r, std::uint32_t version) {
   SystemSnapshot s;
   const auto discs = r.get<std::uint64_t>(), pairs = r.get<std::uint64_t>();
   if (discs > r.remaining() || pairs > r.remaining()) r.fail("a layout of " + std::to_string(discs) + " discs and " + std::to_string(pairs) + " pairs cannot fit");
@@ -310,6 +311,10 @@ SystemSnapshot get_system(Reader& r) {
   s.species = r.get_vector<std::uint32_t>();
   if (s.species.size() != layout.discs)
     r.fail("species of " + std::to_string(s.species.size()) + " discs for " + std::to_string(layout.discs) + " discs");
+  if (version < 3) {  // no pair map: the integrator starts afresh after a pending rebuild
+    r.expect_end();
+    return s;
+  }
   s.carry.from_epoch = r.get<std::uint64_t>();
   s.carry.to_epoch = r.get<std::uint64_t>();
   const std::vector<std::uint64_t> old_of_new = r.get_vector<std::uint64_t>();
@@ -401,9 +406,9 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
     whole.fail("truncated: " + std::to_string(bytes.size()) + " bytes, shorter than any checkpoint");
   whole.take(kMagicSize);
   const auto version = whole.get<std::uint32_t>();
-  if (version != checkpoint_format_version)
-    whole.fail("format version " + std::to_string(version) + ", this drumdem reads version " +
-               std::to_string(checkpoint_format_version));
+  if (version < checkpoint_oldest_readable_version || version > checkpoint_format_version)
+    whole.fail("format version " + std::to_string(version) + ", this drumdem reads versions " +
+               std::to_string(checkpoint_oldest_readable_version) + " to " + std::to_string(checkpoint_format_version));
   const auto bom = whole.get<std::uint32_t>();
   if (bom != kByteOrderMark) whole.fail("byte-order mark " + hex(bom) + " (written on a machine of another byte order?)");
   const auto total = whole.get<std::uint64_t>();
@@ -433,7 +438,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
     } else if (tag == "RUN_") {
       c.run = get_run(r);
     } else if (tag == "SYST") {
-      c.system = get_system(r);
+      c.system = get_system(r, version);
     } else if (tag == "NBRS") {
       c.neighbour_skin_m = r.get<double>();
       c.neighbours.builds = r.get<std::uint64_t>();

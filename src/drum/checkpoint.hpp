@@ -29,6 +29,9 @@ namespace drumdem::drum {
 
 // 2: species per disc (reordering); 3: the last rebuild's pair map (Verlet carries its rates across it)
 inline constexpr std::uint32_t checkpoint_format_version = 3;
+// Version 2 files are read too (without the pair map: a resumed Verlet run then evaluates its
+// rates once more after a pending rebuild, and goes on from there).
+inline constexpr std::uint32_t checkpoint_oldest_readable_version = 2;
 inline constexpr const char* checkpoint_file_name = "checkpoint.bin";
 
 enum class RunPhase : std::uint32_t { settling = 0, rotating = 1, finished = 2 };
