@@ -88,29 +88,19 @@ VelocityVerlet::KickResult VelocityVerlet::kick(MutableStateView s, RatesView a,
   const double half_dt = 0.5 * dt;
   // The finiteness check of the discs rides on this pass: 0 * v is 0 for every finite v and NaN
   // otherwise, so the sum stays 0 unless some disc went non-finite (then the kernel names it).
-  // With a displacement reference, the largest squared displacement since the last neighbour
-  // build rides along too (System::note_max_displacement2).
+  // The largest squared displacement from the last neighbour build rides along too
+  // (System::note_max_displacement2); without a reference the positions are their own (0).
+  const double* __restrict x0 = x_ref ? x_ref : x;
+  const double* __restrict y0 = x_ref ? y_ref : y;
   double non_finite = 0.0, max_d2 = 0.0;
-  if (x_ref) {
-    const double* __restrict x0 = x_ref;
-    const double* __restrict y0 = y_ref;
 #pragma omp simd reduction(+ : non_finite) reduction(max : max_d2)
-    for (std::size_t i = lo; i < hi; ++i) {  // v_{n+1} = v* + dt/2 (a_{n+1} - a_n)
-      vx[i] += half_dt * (bx[i] - ax[i]);
-      vy[i] += half_dt * (by[i] - ay[i]);
-      w[i] += half_dt * (bl[i] - al[i]);
-      non_finite += 0.0 * (x[i] + y[i] + vx[i] + vy[i] + w[i]);
-      const double dx = x[i] - x0[i], dy = y[i] - y0[i];
-      max_d2 = std::max(max_d2, dx * dx + dy * dy);
-    }
-  } else {
-#pragma omp simd reduction(+ : non_finite)
-    for (std::size_t i = lo; i < hi; ++i) {
-      vx[i] += half_dt * (bx[i] - ax[i]);
-      vy[i] += half_dt * (by[i] - ay[i]);
-      w[i] += half_dt * (bl[i] - al[i]);
-      non_finite += 0.0 * (x[i] + y[i] + vx[i] + vy[i] + w[i]);
-    }
+  for (std::size_t i = lo; i < hi; ++i) {  // v_{n+1} = v* + dt/2 (a_{n+1} - a_n)
+    vx[i] += half_dt * (bx[i] - ax[i]);
+    vy[i] += half_dt * (by[i] - ay[i]);
+    w[i] += half_dt * (bl[i] - al[i]);
+    non_finite += 0.0 * (x[i] + y[i] + vx[i] + vy[i] + w[i]);
+    const double dx = x[i] - x0[i], dy = y[i] - y0[i];
+    max_d2 = std::max(max_d2, dx * dx + dy * dy);
   }
   return {non_finite, max_d2};
 }

@@ -388,6 +388,12 @@ void ForceKernel::evaluate_pairs(ConstStateView s, const PairList& pairs, const 
   }
 }
 
+ForceKernel::FusedPass ForceKernel::fused_pass(MutableStateView s, ContactHistory& h, const double* slip_before,
+                                              double zeta_predict_gain, double zeta_gain) const {
+  return {s.zeta().data(), h.k_t.data(),  h.inv_k_t.data(), h.impact_speed_m_s.data(), h.touching.data(),
+          slip_before,     zeta_predict_gain, zeta_gain,    &fused_parts_};
+}
+
 void ForceKernel::prepare_shares(const ThreadPartition& part) const {
   const auto tn = static_cast<std::size_t>(part.threads);
   const std::size_t stride = share_stride();
@@ -402,8 +408,7 @@ void ForceKernel::evaluate_and_commit_share(int thread, const ThreadPartition& p
                                             double zeta_gain) const {
   const auto t = static_cast<std::size_t>(thread);
   const std::size_t lo = part.disc_begin[t], hi = part.disc_begin[t + 1], stride = share_stride();
-  FusedPass fused{s.zeta().data(), h.k_t.data(), h.inv_k_t.data(), h.impact_speed_m_s.data(), h.touching.data(),
-                  slip_before, zeta_predict_gain, zeta_gain, &fused_parts_};
+  FusedPass fused = fused_pass(s, h, slip_before, zeta_predict_gain, zeta_gain);
   const ConstStateView cs = s;
   const PairLoop loop = make_loop(cs, pairs, h, t_s, out, &fused);
   initialise_rates(out, lo, hi);
@@ -431,20 +436,13 @@ void ForceKernel::evaluate_and_commit_share(int thread, const ThreadPartition& p
   }
 }
 
-CommitReport ForceKernel::finish_shares(ConstStateView s, const PairList& pairs, double t_s,
-                                        EnergyLedger& ledger) const {
-  return combine_parts(s, pairs, t_s, ledger);
-}
 
 double ForceKernel::max_overlap_fraction(ConstStateView s, const PairList& pairs, double t_s) const {
-  const std::size_t n = discs_.size();
   double worst = 0;
   for (std::size_t p = 0; p < pairs.size(); ++p) {
-    const std::uint32_t i = pairs.i[p], j = pairs.j[p];
     Geometry g;
-    if (!geometry(s, discs_, setup_, i, j, t_s, g)) continue;
-    const double r_min = j < n ? std::min(discs_.radius_m[i], discs_.radius_m[j]) : discs_.radius_m[i];
-    worst = std::max(worst, g.xi / r_min);
+    if (!geometry(s, discs_, setup_, pairs.i[p], pairs.j[p], t_s, g)) continue;
+    worst = std::max(worst, g.xi * law(pairs, p).inv_r_min);  // xi / min(r_i, r_j), as every path
   }
   return worst;
 }
@@ -488,15 +486,14 @@ void ForceKernel::book(EnergyLedger& ledger, const CommitSums& sums, double t_s)
 CommitReport ForceKernel::evaluate_and_commit(MutableStateView s, const PairList& pairs, ContactHistory& h,
                                               double t_s, RatesView out, const double* slip_before,
                                               double zeta_predict_gain, double zeta_gain, EnergyLedger& ledger) const {
-  FusedPass fused{s.zeta().data(), h.k_t.data(), h.inv_k_t.data(), h.impact_speed_m_s.data(), h.touching.data(), slip_before,
-                  zeta_predict_gain, zeta_gain, &fused_parts_};
+  FusedPass fused = fused_pass(s, h, slip_before, zeta_predict_gain, zeta_gain);
   const ConstStateView cs = s;
   with_capabilities([&]<bool F, bool D, bool C>() { evaluate_pairs<F, D, C, kCommitMode>(cs, pairs, h, t_s, out, &fused); });
-  return combine_parts(s, pairs, t_s, ledger);
+  return finish_shares(s, pairs, t_s, ledger);
 }
 
-CommitReport ForceKernel::combine_parts(ConstStateView s, const PairList& pairs, double t_s,
-                                         EnergyLedger& ledger) const {
+CommitReport ForceKernel::finish_shares(ConstStateView s, const PairList& pairs, double t_s,
+                                        EnergyLedger& ledger) const {
   CommitReport report;
   CommitSums sums;
   for (const FusedPass::Part& part : fused_parts_) {  // thread order: deterministic for a thread count
@@ -548,7 +545,6 @@ CommitReport ForceKernel::combine_parts(ConstStateView s, const PairList& pairs,
 
 CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, ContactHistory& h,
                                  double t_s, EnergyLedger& ledger) const {
-  const std::size_t n = discs_.size();
   check_discs(s, t_s);
   const bool clamp = setup_.contact.end == EndCriterion::force;
   CommitReport report;
@@ -565,10 +561,9 @@ CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, Cont
       continue;
     }
     const PairLaw& L = law(pairs, p);
-    const double r_min = j < n ? std::min(discs_.radius_m[i], discs_.radius_m[j]) : discs_.radius_m[i];
     double fn = contact::normal_force(L.k_n, L.eta_n, g.xi, g.vn);
     if (clamp) fn = std::max(fn, 0.0);
-    commit_pair(p, pairs, g.xi / r_min, g.vn, fn, L.k_n * g.xi * std::sqrt(g.xi), t_s, s, h, report, sums);
+    commit_pair(p, pairs, g.xi * L.inv_r_min, g.vn, fn, L.k_n * g.xi * std::sqrt(g.xi), t_s, s, h, report, sums);
   }
   book(ledger, sums, t_s);
   return report;

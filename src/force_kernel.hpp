@@ -146,7 +146,8 @@ class ForceKernel {
   PairLoop make_loop(const ConstStateView& s, const PairList& pairs, const ContactHistory& h, double t_s,
                      RatesView out, FusedPass* fused) const;
   void initialise_rates(RatesView out, std::size_t lo, std::size_t hi) const;  // gravity, no torque
-  CommitReport combine_parts(ConstStateView s, const PairList& pairs, double t_s, EnergyLedger& ledger) const;
+  FusedPass fused_pass(MutableStateView s, ContactHistory& h, const double* slip_before, double zeta_predict_gain,
+                       double zeta_gain) const;
   std::size_t share_stride() const { return (discs_.size() + 7) / 8 * 8; }  // 64-byte multiples
   static constexpr int kPlainMode = 0, kCommitMode = 1;
   // Calls f.template operator()<Friction, Damping, Clamp>() with the scene's capabilities as

@@ -267,7 +267,9 @@ TEST_P(Restore, AfterARebuildTheRunGoesOnBitForBit) {
   auto verlet2 = make_integrator("verlet");
   ASSERT_TRUE(verlet2->restore_state(again, saved));
   const std::vector<double> resumed = go_on(again, nl2, *verlet2);
-  if (threads > 1) ASSERT_GE(sys.pairs().size(), 4096u);  // the shared step was taken
+  if (threads > 1) {
+    ASSERT_GE(sys.pairs().size(), 4096u);  // the shared step was taken
+  }
   EXPECT_EQ(resumed, straight);
 }
 
