@@ -1,6 +1,11 @@
 # The drum simulation: scenes and what runs them.
 add_library(drumdem_drum
   scene_io.cpp
+  scene_text.cpp
+  scene_reader.cpp
+  scene_overrides.cpp
+  scene_writer.cpp
+  scene_validate.cpp
   drum_setup.cpp
   observables.cpp
   drum_run.cpp
