@@ -30,11 +30,11 @@ void add_run(CLI::App& app) {
   sub->add_option("--resume", args->options.resume_dir,
                   "continue the run whose checkpoint.bin is in DIR (the scene comes from the checkpoint; a scene "
                   "file or --set given as well must agree with it); see docs/checkpoint.md");
-  sub->add_flag("--quiet", args->quiet, "no progress bar");
+  sub->add_flag("--quiet", args->quiet, "print errors, warnings and the final one-line result only");
   sub->add_option("--integrator", args->integrator, "time integrator (same as --set integrator=NAME)");
   sub->add_option("--threads", args->threads, "OpenMP threads (default 1, or OMP_NUM_THREADS)")->check(CLI::Range(1, 1024));
   sub->callback([args, out] {
-    args->options.progress = !args->quiet;
+    args->options.quiet = args->quiet;
     if (!args->integrator.empty()) args->overrides.push_back("integrator=" + args->integrator);
     if (args->threads > 0) omp_set_num_threads(args->threads);
     if (!args->options.resume_dir.empty()) {

@@ -8,7 +8,13 @@ add_library(drumdem_drum
   scene_validate.cpp
   drum_setup.cpp
   observables.cpp
+  drum_context.cpp
+  drum_settle.cpp
+  drum_rotate.cpp
+  drum_samples.cpp
+  drum_summary.cpp
   drum_run.cpp
+  stop_signals.cpp
   bench.cpp
   checkpoint.cpp
 )

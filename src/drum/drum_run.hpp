@@ -15,12 +15,17 @@ namespace drumdem::drum {
 
 // Checkpoints (docs/checkpoint.md): OUT/checkpoint.bin is written at the start of the rotation,
 // every output.checkpoint_every_rotations (0 = only these other occasions), at the end, when
-// stop_after_steps stops the run, and on SIGINT/SIGTERM. A SIGINT or SIGTERM during the run (settling
-// included) writes the checkpoint, leaves timeseries.csv complete to that moment and throws
-// RunInterrupted; the drumdem executable then exits with status 128 + signal (130, 143).
+// stop_after_steps stops the run, and on SIGINT/SIGTERM/SIGHUP. Such a signal during the run
+// (settling included) writes the checkpoint, leaves timeseries.csv complete to that moment and
+// throws RunInterrupted; the drumdem executable then exits with status 128 + signal (130 SIGINT,
+// 143 SIGTERM, 129 SIGHUP).
 struct RunOptions {
   std::string out_dir = "drumdem-out";
-  bool progress = true;        // progress bar on stderr
+  // Messages on stderr. quiet: errors, warnings and the final one-line result only. Otherwise the
+  // resolved scene, the phases, and progress: the live bar when stderr is a terminal and progress
+  // is true, else one line per output.sample_every_rotations.
+  bool quiet = false;
+  bool progress = true;
   // Non-empty: continue the run whose checkpoint.bin is in this folder. The scene passed to
   // run_drum must equal the checkpoint's (else InputError naming the first differing key); with
   // the same thread count the continued run is bit-identical to one that never stopped.
@@ -30,13 +35,13 @@ struct RunOptions {
   std::uint64_t stop_after_steps = 0;
 };
 
-// A run stopped by SIGINT or SIGTERM after writing its checkpoint.
+// A run stopped by SIGINT, SIGTERM or SIGHUP after writing its checkpoint.
 class RunInterrupted : public std::runtime_error {
  public:
   RunInterrupted(int signal_number, const std::string& message)
       : std::runtime_error(message), signal_(signal_number) {}
   int signal_number() const { return signal_; }
-  int exit_status() const { return 128 + signal_; }  // the shell's convention: 130 SIGINT, 143 SIGTERM
+  int exit_status() const { return 128 + signal_; }  // the shell's convention: 130 SIGINT, 143 SIGTERM, 129 SIGHUP
 
  private:
   int signal_;

@@ -46,8 +46,9 @@ std::string format_duration_s(double seconds) {
   return buf;
 }
 
-Progress::Progress(double total_units, std::string unit_name, bool force_plain)
+Progress::Progress(double total_units, std::string unit_name, bool force_plain, double line_every_units)
     : total_(total_units),
+      line_every_(line_every_units > 0 && std::isfinite(line_every_units) ? line_every_units : 1.0),
       unit_(std::move(unit_name)),
       terminal_(!force_plain && ::isatty(2) == 1),
       start_(Clock::now()),
@@ -76,8 +77,8 @@ void Progress::update(double done_units, double sim_time_s, double steps_per_s) 
     }
     return;
   }
-  const long whole = static_cast<long>(std::floor(done_units + 1e-9));
-  if (whole > units_reported_) print_unit_line(whole);
+  const long lines = static_cast<long>(std::floor(done_units / line_every_ + 1e-9));
+  if (lines > lines_printed_) print_unit_line(lines);
 }
 
 void Progress::finish() {
@@ -98,13 +99,14 @@ void Progress::draw_terminal_line() {
   drawn_ = true;
 }
 
-void Progress::print_unit_line(long unit) {
+void Progress::print_unit_line(long lines) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%ld/%g %s  t = %.3f s  %.3g steps/s  elapsed %s  ETA %s\n", unit, total_,
+  std::snprintf(buf, sizeof buf, "%g/%g %s  t = %.3f s  %.3g steps/s  elapsed %s  ETA %s\n",
+                static_cast<double>(lines) * line_every_, total_,
                 unit_.c_str(), sim_time_s_, steps_per_s_, format_duration_s(elapsed_s()).c_str(),
                 format_duration_s(eta_s()).c_str());
   write_stderr(buf);
-  units_reported_ = unit;
+  lines_printed_ = lines;
 }
 
 }  // namespace drumdem::output

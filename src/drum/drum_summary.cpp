@@ -1,0 +1,108 @@
+// Step 4 of a drum run: what a person looks at, and the summary (drum_phases.hpp).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "src/drum/drum_phases.hpp"
+#include "src/output/atomic_output.hpp"
+#include "src/output/timeseries_plot.hpp"
+
+namespace drumdem::drum {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct MeanSe {
+  double mean = 0, standard_error = 0;
+  std::size_t samples = 0;
+};
+
+MeanSe mean_se(const std::vector<double>& v) {
+  MeanSe m;
+  m.samples = v.size();
+  if (v.empty()) return m;
+  for (double x : v) m.mean += x;
+  m.mean /= static_cast<double>(v.size());
+  if (v.size() > 1) {
+    double ss = 0;
+    for (double x : v) ss += (x - m.mean) * (x - m.mean);
+    m.standard_error = std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
+  }
+  return m;
+}
+
+nlohmann::json to_json(const MeanSe& m) {
+  return nlohmann::json{{"mean", m.mean}, {"standard_error", m.standard_error}, {"samples", m.samples}};
+}
+
+}  // namespace
+
+double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
+                 std::chrono::steady_clock::time_point wall_start) {
+  const Scene& scene = run.scene;
+  const RunCounters& rc = run.rc;
+  const std::vector<std::string>& names = run.species_names;
+  const std::string& out_dir = run.options.out_dir;
+  const double rot = rc.rotations;
+  const std::size_t discs = run.sys.state().layout().discs;
+
+  record.finish(rot);
+  try {
+    output::plot_timeseries(record.csv_path(), (fs::path(out_dir) / "timeseries.png").string(), names);
+  } catch (const std::exception& e) {
+    std::cerr << "drumdem run: warning: no time-series plot: " << e.what() << "\n";
+  }
+  const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  nlohmann::json summary;
+  summary["scene"] = scene.name;
+  summary["discs"] = discs;
+  summary["counts"] = run.counts;
+  summary["species"] = names;
+  summary["dt_s"] = run.dt_s;
+  summary["rotations"] = rot;
+  summary["simulated_time_s"] = run.sys.time();
+  summary["steps"] = rc.steps;
+  summary["wall_seconds"] = wall_seconds;
+  summary["particle_steps_per_s"] =
+      loop.seconds > 0 ? static_cast<double>(loop.steps * discs) / loop.seconds : 0;
+  summary["settled_fill_height_m"] = rc.settled_fill_height_m;
+  summary["settled_fill_height_over_D"] = rc.settled_fill_height_m / scene.drum.diameter_m;
+  summary["chi_baseline_mixed_fill"] = rc.chi_baseline;
+  // The samples of the window: the last summary_last_rotations (the mixed-fill sample excluded).
+  const double window = std::min(scene.output.summary_last_rotations, rot);
+  std::vector<double> chi;
+  std::vector<std::vector<double>> h(names.size()), spin(names.size()), orbital(names.size());
+  for (const Observables& o : rc.samples) {
+    if (o.rotations < rot - window - 1e-9 || o.rotations <= 0) continue;
+    chi.push_back(o.chi);
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      h[k].push_back(o.species[k].h_m);
+      spin[k].push_back(o.species[k].spin_rad_s);
+      orbital[k].push_back(o.species[k].orbital_rad_s);
+    }
+  }
+  summary["window_rotations"] = window;
+  summary["chi"] = to_json(mean_se(chi));
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    summary["h_m"][names[k]] = to_json(mean_se(h[k]));
+    summary["omega_rad_s"][names[k]] = to_json(mean_se(spin[k]));
+    summary["orbital_rad_s"][names[k]] = to_json(mean_se(orbital[k]));
+  }
+  summary["standard_error_note"] = "standard error of the samples in the window, treated as independent";
+  output::write_text_atomically((fs::path(out_dir) / "summary.json").string(), summary.dump(2) + "\n");
+
+  const IntegratorStats st = run.integrator->stats();
+  run.log << "drumdem run: integrator " << run.integrator->info().name << ": " << st.steps << " steps, "
+          << st.rejected_steps << " rejected, " << st.force_evaluations << " force evaluations; "
+          << run.neighbours.builds() << " neighbour-list builds\n";
+  std::cerr << "drumdem run: " << rot << " rotations in " << wall_seconds << " s; chi = " << mean_se(chi).mean
+            << " (mixed-fill baseline " << rc.chi_baseline << "); outputs in " << out_dir << "\n";
+  return wall_seconds;
+}
+
+}  // namespace drumdem::drum
