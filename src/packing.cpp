@@ -1,3 +1,4 @@
+// Initial placements of discs (packing.hpp): random sequential addition, and rows.
 #include "src/packing.hpp"
 
 #include <algorithm>
@@ -41,6 +42,12 @@ class Random {
   std::mt19937_64 g_;
 };
 
+// Fisher–Yates from the back, with Random::below: portable across standard libraries.
+template <class T>
+void shuffle(std::vector<T>& v, Random& rng) {
+  for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng.below(i)]);
+}
+
 // Where the centre of a disc of radius r with clearance g may go: a box, or a circle above a height.
 struct Region {
   bool circle = false;
@@ -50,9 +57,7 @@ struct Region {
 
   double area_m2() const {
     if (!circle) return (x1 - x0) * (y1 - y0);
-    // Circular segment above y_min: R^2 acos(u) - (R u) sqrt(R^2 - (R u)^2), u = (y_min - cy)/R.
-    const double u = std::clamp((y_min - cy) / radius, -1.0, 1.0);
-    return radius * radius * (std::acos(u) - u * std::sqrt(1 - u * u));
+    return circular_segment_area_m2(radius, std::clamp(cy + radius - y_min, 0.0, 2 * radius));  // above y_min
   }
   // Bounding rectangle of the admissible centres; false when there are none.
   bool centre_bounds(double r, double gap, double& lx, double& ly, double& hx, double& hy) const {
@@ -131,7 +136,7 @@ std::vector<Disc> place(const Region& region, const std::vector<Species>& specie
   std::vector<Disc> out;
   if (n == 0) return out;
   Random rng(seed);
-  for (std::size_t k = n - 1; k > 0; --k) std::swap(label[k], label[rng.below(k + 1)]);
+  shuffle(label, rng);
 
   const double fraction = disc_area / region.area_m2();
   if (fraction > hexagonal_fraction)
@@ -206,6 +211,12 @@ std::vector<Disc> place(const Region& region, const std::vector<Species>& specie
 
 }  // namespace
 
+double circular_segment_area_m2(double r, double h) {
+  // r^2 acos(d/r) - d sqrt(r^2 - d^2), d = r - h the chord's distance from the centre
+  const double d = r - h;
+  return r * r * std::acos(d / r) - d * std::sqrt(std::max(0.0, r * r - d * d));
+}
+
 std::vector<Disc> random_discs_in_box(const std::vector<Species>& species, const std::vector<std::size_t>& counts,
                                       double x0_m, double y0_m, double x1_m, double y1_m, std::uint64_t seed,
                                       double min_gap_m) {
@@ -228,6 +239,39 @@ std::vector<Disc> random_discs_in_circle(const std::vector<Species>& species,
   region.circle = true;
   region.cx = cx_m, region.cy = cy_m, region.radius = radius_m, region.y_min = y_min_m;
   return place(region, species, counts, seed, min_gap_m);
+}
+
+std::vector<Disc> discs_in_rows_in_circle(const std::vector<Species>& species, const std::vector<std::size_t>& counts,
+                                          double radius_m, std::uint64_t seed) {
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < counts.size(); ++k) order.insert(order.end(), counts[k], k);
+  Random rng(seed);
+  shuffle(order, rng);
+  double r_max = 0;
+  for (const Species& sp : species) r_max = std::max(r_max, sp.radius_m);
+  const double gap = 0.02 * r_max, row = 2 * r_max + gap, big_r = radius_m - gap;
+  std::vector<Disc> discs;
+  discs.reserve(order.size());
+  std::size_t next = 0;
+  for (double y = big_r - r_max; y > -big_r + r_max && next < order.size(); y -= row) {
+    double cursor = -std::sqrt(std::max(0.0, big_r * big_r - y * y));
+    while (next < order.size()) {
+      const double r = species[order[next]].radius_m;
+      const double x = cursor + r;
+      // a smaller disc sits at a random height inside its row
+      const double dy = (r_max - r) * (2.0 * rng.uniform() - 1.0);
+      const double lim = big_r - r;
+      if (x * x + (y + dy) * (y + dy) > lim * lim) {
+        if (x > 0) break;  // past the right end of the chord: next row
+        cursor += gap;     // left end still outside the circle: move right
+        continue;
+      }
+      discs.push_back(Disc{x, y + dy, 0, 0, 0, order[next]});
+      cursor = x + r + gap;
+      ++next;
+    }
+  }
+  return discs;
 }
 
 }  // namespace drumdem

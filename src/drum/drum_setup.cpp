@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <random>
 #include <sstream>
 
 #include "src/contact_law.hpp"
 #include "src/error.hpp"
+#include "src/packing.hpp"
 #include "src/pair_table.hpp"
 #include "verification/reference_solver.hpp"
 
@@ -66,51 +66,30 @@ KernelSetup kernel_setup(const Scene& s) {
 
 double fill_area_m2(const Scene& s) {
   // circular segment of height h = f D below the chord (f > 0.5 includes the centre)
-  const double r = drum_radius_m(s), h = s.fill.height_fraction * s.drum.diameter_m, d = r - h;
-  return r * r * std::acos(d / r) - d * std::sqrt(std::max(0.0, r * r - d * d));
+  return circular_segment_area_m2(drum_radius_m(s), s.fill.height_fraction * s.drum.diameter_m);
+}
+
+double fill_disc_count(const Scene& s, std::size_t species) {
+  const SpeciesSpec& sp = s.species[species];
+  return sp.volume_fraction * (s.fill.packing_fraction * fill_area_m2(s)) / (std::numbers::pi * sp.radius_m * sp.radius_m);
 }
 
 std::vector<std::size_t> disc_counts(const Scene& s) {
-  const double disc_area = s.fill.packing_fraction * fill_area_m2(s);
   std::vector<std::size_t> n;
-  for (const SpeciesSpec& sp : s.species)
-    n.push_back(static_cast<std::size_t>(std::llround(sp.volume_fraction * disc_area / (std::numbers::pi * sp.radius_m * sp.radius_m))));
+  for (std::size_t k = 0; k < s.species.size(); ++k)
+    n.push_back(static_cast<std::size_t>(std::llround(fill_disc_count(s, k))));
   return n;
 }
 
 std::vector<Disc> initial_placement(const Scene& s, const std::vector<std::size_t>& counts) {
-  std::vector<std::uint32_t> order;
-  for (std::size_t k = 0; k < counts.size(); ++k) order.insert(order.end(), counts[k], static_cast<std::uint32_t>(k));
-  std::mt19937_64 rng(s.fill.seed);
-  // Fisher–Yates with the raw generator output: portable across standard libraries
-  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
-  double r_max = 0;
-  for (const SpeciesSpec& sp : s.species) r_max = std::max(r_max, sp.radius_m);
-  const double gap = 0.02 * r_max, row = 2 * r_max + gap, big_r = drum_radius_m(s) - gap;
-  std::vector<Disc> discs;
-  discs.reserve(order.size());
-  std::size_t next = 0;
-  for (double y = big_r - r_max; y > -big_r + r_max && next < order.size(); y -= row) {
-    double cursor = -std::sqrt(std::max(0.0, big_r * big_r - y * y));
-    while (next < order.size()) {
-      const double r = s.species[order[next]].radius_m;
-      const double x = cursor + r;
-      // a smaller disc sits at a random height inside its row
-      const double dy = (r_max - r) * (2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0);
-      const double lim = big_r - r;
-      if (x * x + (y + dy) * (y + dy) > lim * lim) {
-        if (x > 0) break;  // past the right end of the chord: next row
-        cursor += gap;     // left end still outside the drum: move right
-        continue;
-      }
-      discs.push_back(Disc{x, y + dy, 0, 0, 0, order[next]});
-      cursor = x + r + gap;
-      ++next;
-    }
-  }
-  if (next < order.size()) {
+  std::vector<Species> species;
+  for (const SpeciesSpec& sp : s.species) species.push_back(Species{sp.name, sp.radius_m, sp.density_kg_m3, 0});
+  std::vector<Disc> discs = discs_in_rows_in_circle(species, counts, drum_radius_m(s), s.fill.seed);
+  std::size_t wanted = 0;
+  for (const std::size_t c : counts) wanted += c;
+  if (discs.size() < wanted) {
     std::ostringstream os;
-    os << "the fill cannot fit: " << order.size() << " discs are needed but only " << next
+    os << "the fill cannot fit: " << wanted << " discs are needed but only " << discs.size()
        << " could be placed overlap-free in the drum; allowed: a smaller fill.height_fraction or packing_fraction";
     reject("fill.packing_fraction", s.fill.packing_fraction, os.str());
   }

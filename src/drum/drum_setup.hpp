@@ -18,12 +18,15 @@ double drum_radius_m(const Scene& s);
 KernelSetup kernel_setup(const Scene& s);
 
 // Disc counts per species: fill area (circular segment of height fraction * D) times the
-// packing fraction, shared by volume fraction (PHYSICS.md §11: equal volumes).
+// packing fraction, shared by volume fraction (PHYSICS.md §11: equal volumes); disc_counts
+// rounds fill_disc_count to the nearest integer.
 std::vector<std::size_t> disc_counts(const Scene& s);
+double fill_disc_count(const Scene& s, std::size_t species);
 double fill_area_m2(const Scene& s);
 
 // Overlap-free, randomly mixed placement in rows from the top of the drum down, the drum at
-// rest; the discs then fall and settle under gravity. Throws InputError when the fill cannot fit.
+// rest (discs_in_rows_in_circle, src/packing.hpp); the discs then fall and settle under
+// gravity. Throws InputError when the fill cannot fit.
 std::vector<Disc> initial_placement(const Scene& s, const std::vector<std::size_t>& counts);
 
 // Smallest contact duration over all pairs (disc–disc and disc–wall) at the scene's impact speed,

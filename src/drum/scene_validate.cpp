@@ -5,11 +5,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <string>
 #include <vector>
 
 #include "integrators/integrator.hpp"
+#include "src/drum/drum_setup.hpp"
 #include "src/drum/scene_text.hpp"
 #include "src/error.hpp"
 
@@ -54,11 +54,6 @@ void valid_name(const std::string& key, const std::string& name, std::vector<std
 bool is_colour(const std::string& c) {
   return c.size() == 7 && c[0] == '#' &&
          std::all_of(c.begin() + 1, c.end(), [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)); });
-}
-
-// Area of the circular segment of height h in a circle of radius r: the fill at rest.
-double segment_area_m2(double r, double h) {
-  return r * r * std::acos((r - h) / r) - (r - h) * std::sqrt(2 * r * h - h * h);
 }
 
 void validate_drum(const Scene& s) {
@@ -141,12 +136,10 @@ void validate_fill_fits(const Scene& s) {
     reject("fill.height_fraction", s.fill.height_fraction,
            "the fill height " + number_text(height) + " m must be at least one diameter of the largest disc (" +
                number_text(2 * largest) + " m)");
-  const double disc_area = s.fill.packing_fraction * segment_area_m2(radius, height);
   for (std::size_t i = 0; i < s.species.size(); ++i) {
-    const SpeciesSpec& sp = s.species[i];
-    const double count = disc_area * sp.volume_fraction / (std::numbers::pi * sp.radius_m * sp.radius_m);
+    const double count = fill_disc_count(s, i);
     if (count < 1)
-      reject("species[" + std::to_string(i) + "].volume_fraction", sp.volume_fraction,
+      reject("species[" + std::to_string(i) + "].volume_fraction", s.species[i].volume_fraction,
              "gives " + number_text(count) + " discs in the fill; at least 1 disc per species is needed");
   }
 }
