@@ -32,6 +32,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_subdirectory(src)
 add_subdirectory(src/output)
+add_subdirectory(src/bench)
 add_subdirectory(integrators)
 add_subdirectory(verification)
 add_subdirectory(src/drum)

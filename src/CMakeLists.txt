@@ -1,4 +1,5 @@
-# The model: contact law, state, force kernel, system, neighbour search, initial packings.
+# The model: contact law, state, force kernel, system, neighbour search, initial packings,
+# the restitution-to-damping calibration.
 add_library(drumdem_core
   model.cpp
   pair_table.cpp
@@ -8,6 +9,7 @@ add_library(drumdem_core
   disc_order.cpp
   neighbours.cpp
   packing.cpp
+  calibration.cpp
 )
 target_include_directories(drumdem_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumdem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE drumdem_warnings)

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "src/cli/commands.hpp"
-#include "src/drum/bench.hpp"
+#include "src/bench/bench_harness.hpp"
 #include "src/drum/scene_io.hpp"
 
 namespace drumdem::cli {
@@ -13,7 +13,7 @@ namespace {
 struct BenchArgs {
   std::string scene_path;
   std::vector<std::string> overrides;
-  drum::BenchOptions options;
+  bench::BenchOptions options;
   bool json = false;
   std::string integrator;
 };
@@ -24,7 +24,8 @@ void add_bench(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("bench", "per-step cost of a scene in established flow (no scene: S-type)");
   sub->add_option("scene", a->scene_path, "scene file (TOML)");
   sub->add_option("--set", a->overrides, "override a scene key (repeatable)");
-  sub->add_option("--threads", a->options.threads, "OpenMP threads (default 1, or OMP_NUM_THREADS)")->check(CLI::Range(1, 1024));
+  sub->add_option("--threads", a->options.threads, "OpenMP threads (default: OMP_NUM_THREADS, else every core)")
+      ->check(CLI::Range(1, 1024));
   sub->add_option("--steps", a->options.steps, "timed steps per repeat (default 20000)")->check(CLI::Range(1, 1000000000));
   sub->add_option("--repeats", a->options.repeats, "repeats; the median is reported (default 3)")->check(CLI::Range(1, 1000));
   sub->add_option("--cache", a->options.cache_dir, "folder of prepared states (default ~/.cache/drumdem)");
@@ -34,7 +35,7 @@ void add_bench(CLI::App& app) {
     if (!a->integrator.empty()) a->overrides.push_back("integrator=" + a->integrator);
     const drum::Scene scene = drum::load_scene(a->scene_path, a->overrides);
     a->options.quiet = a->json;
-    const drum::BenchResult r = drum::run_bench(scene, a->options);
+    const bench::BenchResult r = bench::run_bench(scene, a->options);
     nlohmann::json j = {{"scene", r.scene_name},
                         {"integrator", r.integrator},
                         {"particle_steps_per_s", r.particle_steps_per_s},
@@ -48,6 +49,7 @@ void add_bench(CLI::App& app) {
                         {"bytes_per_disc", r.bytes_per_disc},
                         {"energy_residual", r.energy_residual},
                         {"cache_hit", r.cache_hit},
+                        {"prepared_state", bench::to_string(r.prepared)},
                         {"cache_file", r.cache_file},
                         {"breakdown",
                          {{"force_ns_per_particle_step", r.force_ns},
@@ -68,7 +70,7 @@ void add_bench(CLI::App& app) {
     std::printf("  breakdown [ns/particle-step]: force %.2f, commit %.2f, integrate %.2f, neighbours %.2f, "
                 "observers %.3f\n", r.force_ns, r.commit_ns, r.integrate_ns, r.neighbour_ns, r.observer_ns);
     std::printf("  memory %.0f bytes per disc; energy residual of the timed run %.2e; prepared state %s (%s)\n",
-                r.bytes_per_disc, r.energy_residual, r.cache_file.c_str(), r.cache_hit ? "cached" : "new");
+                r.bytes_per_disc, r.energy_residual, r.cache_file.c_str(), bench::to_string(r.prepared));
   });
 }
 

@@ -32,7 +32,8 @@ void add_run(CLI::App& app) {
                   "file or --set given as well must agree with it); see docs/checkpoint.md");
   sub->add_flag("--quiet", args->quiet, "print errors, warnings and the final one-line result only");
   sub->add_option("--integrator", args->integrator, "time integrator (same as --set integrator=NAME)");
-  sub->add_option("--threads", args->threads, "OpenMP threads (default 1, or OMP_NUM_THREADS)")->check(CLI::Range(1, 1024));
+  sub->add_option("--threads", args->threads, "OpenMP threads (default: OMP_NUM_THREADS, else every core)")
+      ->check(CLI::Range(1, 1024));
   sub->callback([args, out] {
     args->options.quiet = args->quiet;
     if (!args->integrator.empty()) args->overrides.push_back("integrator=" + args->integrator);

@@ -15,11 +15,10 @@ add_library(drumdem_drum
   drum_summary.cpp
   drum_run.cpp
   stop_signals.cpp
-  bench.cpp
   checkpoint.cpp
 )
 target_include_directories(drumdem_drum PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumdem_drum
   PUBLIC drumdem_integrators drumdem_core tomlplusplus::tomlplusplus
-  PRIVATE drumdem_verification drumdem_output nlohmann_json::nlohmann_json
+  PRIVATE drumdem_output nlohmann_json::nlohmann_json
   PRIVATE drumdem_warnings)

@@ -5,11 +5,11 @@
 #include <numbers>
 #include <sstream>
 
+#include "src/calibration.hpp"
 #include "src/contact_law.hpp"
 #include "src/error.hpp"
 #include "src/packing.hpp"
 #include "src/pair_table.hpp"
-#include "verification/reference_solver.hpp"
 
 namespace drumdem::drum {
 
@@ -27,9 +27,12 @@ std::size_t material_index(const Scene& s, const std::string& name, const std::s
   reject(key, "\"" + name + "\"", "must name a material of [[materials]]");
 }
 
-// A of a material given by restitution: the reference e_n of two equal discs of the smallest
-// species made of it (PHYSICS.md §11: "two small discs meeting head-on at 1 m/s rebound with 0.9").
-double solve_a(const Scene& s, const MaterialSpec& m) {
+// A of a material given by restitution (docs/scenes.md [[materials]]): the restitution of two
+// equal discs of the smallest species made of it meeting head-on at restitution_speed_m_s
+// (PHYSICS.md §11: "two small discs meeting head-on at 1 m/s rebound with 0.9"), solved by the
+// model's calibration (src/calibration.hpp).
+double solve_a(const Scene& s, std::size_t material) {
+  const MaterialSpec& m = s.materials[material];
   const SpeciesSpec* smallest = nullptr;
   for (const SpeciesSpec& sp : s.species)
     if (sp.material == m.name && (!smallest || sp.radius_m < smallest->radius_m)) smallest = &sp;
@@ -38,17 +41,24 @@ double solve_a(const Scene& s, const MaterialSpec& m) {
   const double y = contact::plane_modulus(m.youngs_modulus_pa, m.poisson_ratio);
   const double k_n = contact::hertz_stiffness(y, y, contact::effective_radius(smallest->radius_m, smallest->radius_m));
   const double mass = smallest->density_kg_m3 * std::numbers::pi * smallest->radius_m * smallest->radius_m * s.drum.thickness_m;
-  return verification::solve_dissipation_for_restitution(0.5 * mass, k_n, m.restitution_speed_m_s, *m.restitution,
-                                                         s.contact.end);
+  try {
+    return calibration::dissipation_for_restitution_s(0.5 * mass, k_n, m.restitution_speed_m_s, *m.restitution,
+                                                      s.contact.end);
+  } catch (const std::exception& e) {  // a restitution beyond the calibration's range, an overflow
+    reject("materials[" + std::to_string(material) + "].restitution", *m.restitution,
+           std::string("cannot be calibrated: ") + e.what());
+  }
 }
 }  // namespace
 
 KernelSetup kernel_setup(const Scene& s) {
   KernelSetup k;
   k.thickness_m = s.drum.thickness_m;
-  for (const MaterialSpec& m : s.materials)
+  for (std::size_t i = 0; i < s.materials.size(); ++i) {
+    const MaterialSpec& m = s.materials[i];
     k.materials.push_back(Material{m.name, m.youngs_modulus_pa, m.poisson_ratio,
-                                   m.dissipation_a_s ? *m.dissipation_a_s : solve_a(s, m)});
+                                   m.dissipation_a_s ? *m.dissipation_a_s : solve_a(s, i)});
+  }
   for (std::size_t i = 0; i < s.species.size(); ++i) {
     const SpeciesSpec& sp = s.species[i];
     k.species.push_back(Species{sp.name, sp.radius_m, sp.density_kg_m3,

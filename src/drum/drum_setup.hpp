@@ -13,7 +13,7 @@ namespace drumdem::drum {
 double drum_omega_rad_s(const Scene& s);
 double drum_radius_m(const Scene& s);
 
-// Materials with A solved from the restitution where given (reference solution, two equal
+// Materials with A solved from the restitution where given (src/calibration.hpp: two equal
 // discs of the smallest species using that material, head-on at restitution_speed_m_s).
 KernelSetup kernel_setup(const Scene& s);
 

@@ -1,16 +1,18 @@
 #pragma once
 // drumdem bench: the per-step cost of a drum scene in established flow, with a breakdown, for
 // users benchmarking their own scenes. The prepared state (settled, spun up, one rotation of
-// flow) is cached as a checkpoint keyed by the resolved scene, so a repeated benchmark starts at once.
+// flow) is cached as a checkpoint keyed by the resolved scene (prepared_state.hpp), so a repeated
+// benchmark starts at once.
 #include <cstdint>
 #include <string>
 
+#include "src/bench/prepared_state.hpp"
 #include "src/drum/scene.hpp"
 
-namespace drumdem::drum {
+namespace drumdem::bench {
 
 struct BenchOptions {
-  int threads = 0;              // 0: as set (drumdem's default is 1, or OMP_NUM_THREADS)
+  int threads = 0;              // 0: as set (OMP_NUM_THREADS, else OpenMP's default: every core)
   std::uint64_t steps = 20000;  // timed steps
   int repeats = 3;              // the median of the repeats is reported
   std::string cache_dir;        // default: $XDG_CACHE_HOME/drumdem or ~/.cache/drumdem
@@ -29,9 +31,10 @@ struct BenchResult {
   // step); neighbour maintenance; observers (one sample a rotation, as a share of each step)
   double force_ns = 0, commit_ns = 0, integrate_ns = 0, neighbour_ns = 0, observer_ns = 0;
   std::string scene_name, integrator, cache_file;
-  bool cache_hit = false;
+  bool cache_hit = false;       // prepared == cached
+  Preparation prepared = Preparation::fresh;
 };
 
-BenchResult run_bench(const Scene& scene, const BenchOptions& options);
+BenchResult run_bench(const drum::Scene& scene, const BenchOptions& options);
 
-}  // namespace drumdem::drum
+}  // namespace drumdem::bench

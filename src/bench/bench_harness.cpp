@@ -1,27 +1,27 @@
-#include "src/drum/bench.hpp"
+// drumdem bench (bench_harness.hpp): the timed steps of a prepared state, and the parts timed alone.
+#include "src/bench/bench_harness.hpp"
 
 #include <malloc.h>
 #include <omp.h>
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
-#include <filesystem>
-#include <iostream>
+#include <cmath>
+#include <numbers>
 
 #include "integrators/integrator.hpp"
 #include "src/drum/checkpoint.hpp"
-#include "src/drum/drum_run.hpp"
 #include "src/drum/drum_setup.hpp"
 #include "src/drum/observables.hpp"
-#include "src/drum/scene_io.hpp"
 #include "src/neighbours.hpp"
 #include "src/system.hpp"
 
-namespace drumdem::drum {
+namespace drumdem::bench {
+
+using namespace drum;
+
 namespace {
 
-namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -31,50 +31,9 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
-std::string cache_folder(const BenchOptions& o) {
-  if (!o.cache_dir.empty()) return o.cache_dir;
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/drumdem";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/drumdem";
-  return "/tmp/drumdem-cache";
-}
-
 // Heap bytes in use (glibc mallinfo2): the difference around a run is everything the
 // simulation allocated: state, rates, pair list, history, neighbour cells, kernel scratch.
 double heap_in_use() { return static_cast<double>(mallinfo2().uordblks); }
-
-// The prepared state: the scene run through settling, spin-up and one rotation of flow.
-Checkpoint prepared_state(const Scene& scene, const BenchOptions& o, BenchResult& r) {
-  Scene prep = scene;
-  const double spin_rotations = std::abs(drum_omega_rad_s(scene)) * scene.drum.spin_up_s / (4 * M_PI);
-  prep.output.rotations = spin_rotations + 1.0;
-  prep.output.summary_last_rotations = prep.output.rotations;
-  prep.output.sample_every_rotations = prep.output.rotations;
-  prep.output.snapshot_rotations.clear();
-  prep.output.vtk = false;
-  prep.output.checkpoint_every_rotations = 0;
-  const std::string key = to_toml(prep);
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a64(key.data(), key.size())));
-  const fs::path dir = fs::path(cache_folder(o)) / ("bench-" + std::string(hex));
-  r.cache_file = (dir / checkpoint_file_name).string();
-  if (fs::exists(r.cache_file)) {
-    try {
-      Checkpoint c = read_checkpoint(r.cache_file);
-      if (c.scene_toml == key) {
-        r.cache_hit = true;
-        return c;
-      }
-    } catch (const std::exception& e) {
-      std::cerr << "drumdem bench: cached state unusable (" << e.what() << "), preparing it again\n";
-    }
-  }
-  if (!o.quiet) std::cerr << "drumdem bench: preparing established flow (cached in " << dir.string() << ")\n";
-  RunOptions ro;
-  ro.out_dir = dir.string();
-  ro.progress = !o.quiet;
-  run_drum(prep, ro);
-  return read_checkpoint(r.cache_file);
-}
 
 }  // namespace
 
@@ -84,7 +43,11 @@ BenchResult run_bench(const Scene& scene, const BenchOptions& o) {
   r.threads = omp_get_max_threads();
   r.scene_name = scene.name;
   r.integrator = scene.integrator;
-  const Checkpoint ck = prepared_state(scene, o, r);
+  const PreparedState prepared = prepared_state(scene, o.cache_dir, o.quiet);
+  const Checkpoint& ck = prepared.checkpoint;
+  r.cache_file = prepared.file;
+  r.prepared = prepared.how;
+  r.cache_hit = prepared.how == Preparation::cached;
   const KernelSetup setup = kernel_setup(scene);
   const std::vector<Disc> discs = initial_placement(scene, disc_counts(scene));
   std::vector<std::uint32_t> species;
@@ -141,7 +104,7 @@ BenchResult run_bench(const Scene& scene, const BenchOptions& o) {
     t1 = Clock::now();
     for (int k = 0; k < 20; ++k) observe(sys, 0.0);
     // observers run once per sample; with one sample per rotation their share per step is this / steps per rotation
-    const double steps_per_rotation = 2 * M_PI / std::max(1e-12, std::abs(drum_omega_rad_s(scene))) / dt;
+    const double steps_per_rotation = 2 * std::numbers::pi / std::max(1e-12, std::abs(drum_omega_rad_s(scene))) / dt;
     observer.push_back(1e9 * seconds_since(t1) / (20 * static_cast<double>(sys.state().layout().discs)) / steps_per_rotation);
   }
   r.particle_steps_per_s = median(rates);
@@ -154,4 +117,4 @@ BenchResult run_bench(const Scene& scene, const BenchOptions& o) {
   return r;
 }
 
-}  // namespace drumdem::drum
+}  // namespace drumdem::bench

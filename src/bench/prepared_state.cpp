@@ -1,0 +1,120 @@
+// The prepared states of drumdem bench (prepared_state.hpp).
+#include "src/bench/prepared_state.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <numbers>
+#include <optional>
+
+#include "src/drum/drum_run.hpp"
+#include "src/drum/drum_setup.hpp"
+#include "src/drum/scene_writer.hpp"
+
+namespace drumdem::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using drum::Checkpoint;
+using drum::RunPhase;
+
+constexpr const char* kPreparedFile = "prepared.bin";
+
+// A finished run of this scene: the phase says so and the drum has turned the rotations asked.
+bool finished(const Checkpoint& c, const std::string& scene_toml) {
+  return c.scene_toml == scene_toml && c.run.phase == RunPhase::finished && c.run.rotations >= c.run.rotations_target;
+}
+
+// The checkpoint at path if it is readable and of this scene, else nullopt (a note on stderr for
+// an unreadable one).
+std::optional<Checkpoint> checkpoint_of_scene(const std::string& path, const std::string& scene_toml) {
+  if (!fs::exists(path)) return std::nullopt;
+  try {
+    Checkpoint c = drum::read_checkpoint(path);
+    if (c.scene_toml == scene_toml) return c;
+  } catch (const std::exception& e) {
+    std::cerr << "drumdem bench: cached state unusable (" << e.what() << "), preparing it again\n";
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+const char* to_string(Preparation p) {
+  switch (p) {
+    case Preparation::cached: return "cached";
+    case Preparation::resumed: return "resumed";
+    case Preparation::fresh: return "new";
+  }
+  return "?";
+}
+
+std::string default_cache_folder() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/drumdem";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/drumdem";
+  return "/tmp/drumdem-cache";
+}
+
+drum::Scene preparation_scene(const drum::Scene& scene) {
+  drum::Scene prep = scene;
+  // turns during the linear spin-up of duration T to omega: omega T / (2 (2 pi))
+  const double spin_rotations = std::abs(drum::drum_omega_rad_s(scene)) * scene.drum.spin_up_s / (4 * std::numbers::pi);
+  prep.output.rotations = spin_rotations + 1.0;
+  prep.output.summary_last_rotations = prep.output.rotations;
+  prep.output.sample_every_rotations = prep.output.rotations;
+  prep.output.snapshot_rotations.clear();
+  prep.output.vtk = false;
+  prep.output.checkpoint_every_rotations = 0;
+  return prep;
+}
+
+PreparedState prepared_state(const drum::Scene& scene, const std::string& cache_dir, bool quiet) {
+  const drum::Scene prep = preparation_scene(scene);
+  const std::string key = drum::to_toml(prep);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(drum::fnv1a64(key.data(), key.size())));
+  const fs::path dir = fs::path(cache_dir.empty() ? default_cache_folder() : cache_dir) / ("bench-" + std::string(hex));
+  PreparedState out;
+  out.file = (dir / kPreparedFile).string();
+  if (auto c = checkpoint_of_scene(out.file, key); c && finished(*c, key)) {
+    out.checkpoint = std::move(*c);
+    out.how = Preparation::cached;
+    return out;
+  }
+
+  // The preparation run in dir: resumed from its checkpoint when one of this scene is there.
+  const std::string work = (dir / drum::checkpoint_file_name).string();
+  std::optional<Checkpoint> last = checkpoint_of_scene(work, key);
+  if (!last || !finished(*last, key)) {
+    drum::RunOptions ro;
+    ro.out_dir = dir.string();
+    ro.quiet = quiet;
+    if (last) {
+      ro.resume_dir = ro.out_dir;
+      out.how = Preparation::resumed;
+      if (!quiet)
+        std::cerr << "drumdem bench: resuming the interrupted preparation in " << dir.string() << " at t = "
+                  << last->system.t_s << " s\n";
+    } else if (!quiet) {
+      std::cerr << "drumdem bench: preparing established flow (cached in " << dir.string() << ")\n";
+    }
+    last.reset();
+    try {
+      drum::run_drum(prep, ro);
+    } catch (const drum::RunInterrupted& e) {  // "interrupted by SIGTERM at t = ... steps; checkpoint ..."
+      const std::string what = e.what();
+      throw drum::RunInterrupted(e.signal_number(), what.substr(0, what.find(';')) + "; the preparation's checkpoint is in " +
+                                                        dir.string() + ": the next drumdem bench of this scene resumes it");
+    }
+    last = drum::read_checkpoint(work);
+    if (!finished(*last, key))
+      throw std::runtime_error("drumdem bench: the preparation in " + dir.string() + " did not finish");
+  }
+  drum::write_checkpoint(out.file, *last);  // atomic: a prepared.bin is always a whole, finished one
+  out.checkpoint = std::move(*last);
+  return out;
+}
+
+}  // namespace drumdem::bench
