@@ -1,13 +1,17 @@
-// Bad input through the real executable: exit status 2, a message naming the key and the value,
-// and no output file written.
+// The real executable: bad input gets exit status 2, a message naming the key and the value, and
+// no output file written; `run` says (and uses) its thread count, and --quiet keeps it quiet.
 #include <gtest/gtest.h>
+#include <omp.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/test_helpers.hpp"
 
@@ -18,8 +22,9 @@ struct Result {
   std::string output;
 };
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(DRUMDEM_EXE) + " " + args + " 2>&1";
+// drumdem with args (after `prefix`, e.g. an environment setting), stdout and stderr together.
+Result run(const std::string& args, const std::string& prefix = "", const std::string& more_args = "") {
+  const std::string cmd = prefix + " " + std::string(DRUMDEM_EXE) + " " + args + " " + more_args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -107,6 +112,77 @@ TEST(Cli, JsonOutputHasTheSchemaNames) {
   for (const char* key : {"\"P1\"", "\"P7\"", "\"t_c\"", "\"e_n\"", "\"xi_max\"", "\"reference\"", "\"energy\"",
                           "\"momentum_error\"", "\"e_t\"", "\"v_s_final\""})
     EXPECT_NE(j.find(key), std::string::npos) << key;
+}
+
+// ---- run: threads, --quiet, progress -------------------------------------------------------
+
+// A run of a few milliseconds of simulated time: no settling, 0.02 rotations sampled every 0.005.
+std::string quick_run(const std::string& name) {
+  const std::string out = ::testing::TempDir() + "quick_run_" + name;
+  std::filesystem::remove_all(out);
+  return "run " + std::string(DRUMDEM_SCENES) + "/small_test.toml --set fill.settle_max_s=0 --set output.rotations=0.02 " +
+         "--set output.sample_every_rotations=0.005 --set output.summary_last_rotations=0.01 --out " + out;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+TEST(Cli, ThreadsHelpSaysEveryCoreByDefault) {
+  for (const char* command : {"run", "bench"}) {
+    const Result r = run(std::string(command) + " --help");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto at = r.output.find("--threads");
+    ASSERT_NE(at, std::string::npos) << r.output;
+    const std::string help = r.output.substr(at, r.output.find('\n', r.output.find('\n', at) + 1) - at);
+    EXPECT_NE(help.find("OMP_NUM_THREADS, else every core"), std::string::npos) << help;
+    EXPECT_EQ(help.find("default 1"), std::string::npos) << help;
+  }
+}
+
+// As the help says: every core (OpenMP's count of processors) unless OMP_NUM_THREADS or --threads.
+TEST(Cli, RunUsesEveryCoreUnlessTold) {
+  const Result every = run("", "env -u OMP_NUM_THREADS", quick_run("every"));
+  ASSERT_EQ(every.status, 0) << every.output;
+  EXPECT_NE(every.output.find(", " + std::to_string(omp_get_num_procs()) + " thread(s)"), std::string::npos)
+      << every.output;
+  const Result env = run("", "OMP_NUM_THREADS=1", quick_run("env"));
+  EXPECT_NE(env.output.find(", 1 thread(s)"), std::string::npos) << env.output;
+  const Result flag = run("", "env -u OMP_NUM_THREADS", quick_run("flag") + " --threads 1");
+  EXPECT_NE(flag.output.find(", 1 thread(s)"), std::string::npos) << flag.output;
+}
+
+// --quiet: errors, warnings and the final one-line result only.
+TEST(Cli, QuietRunPrintsTheResultLineOnly) {
+  const Result r = run(quick_run("quiet") + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::vector<std::string> lines = lines_of(r.output);
+  ASSERT_EQ(lines.size(), 1u) << r.output;
+  EXPECT_EQ(lines[0].rfind("drumdem run: 0.02", 0), 0u) << r.output;
+  EXPECT_NE(lines[0].find("rotations in"), std::string::npos) << r.output;
+}
+
+// Without --quiet and with stderr not a terminal (here a pipe): the resolved scene, then at most
+// one progress line per sample (every 0.005 rotations), never a redrawn bar.
+TEST(Cli, RunToAPipePrintsAtMostOneProgressLinePerSample) {
+  const Result r = run(quick_run("pipe"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("---- resolved scene ----"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find('\r'), std::string::npos) << r.output;
+  std::vector<double> done;
+  for (const std::string& l : lines_of(r.output))
+    if (l.find("/0.02 rotations") != std::string::npos) done.push_back(std::stod(l));
+  ASSERT_GE(done.size(), 1u) << r.output;
+  EXPECT_LE(done.size(), 4u) << r.output;
+  for (std::size_t k = 0; k < done.size(); ++k) {
+    EXPECT_NEAR(std::remainder(done[k], 0.005), 0.0, 1e-12) << done[k];  // at a sample
+    if (k > 0) {
+      EXPECT_GT(done[k], done[k - 1]);
+    }
+  }
 }
 
 }  // namespace

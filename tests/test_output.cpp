@@ -334,6 +334,25 @@ TEST(Progress, PlainModePrintsOneLinePerWholeUnit) {
   EXPECT_EQ(out.find('\r'), std::string::npos);
 }
 
+// A drum run's progress to a log: one line per sample (line_every_units = the sample interval) at
+// most; updates that skip a sample print the latest one only.
+TEST(Progress, PlainModePrintsAtMostOneLinePerSample) {
+  ::testing::internal::CaptureStderr();
+  {
+    Progress p(1, "rotations", /*force_plain=*/true, /*line_every_units=*/0.25);
+    for (const double done : {0.1, 0.26, 0.3, 0.74, 0.76, 0.9, 1.0}) p.update(done, done, 1e5);
+  }
+  const std::string out = ::testing::internal::GetCapturedStderr();
+  std::istringstream lines(out);
+  std::vector<std::string> got;
+  for (std::string l; std::getline(lines, l);) got.push_back(l);
+  ASSERT_EQ(got.size(), 4u) << out;
+  EXPECT_EQ(got[0].rfind("0.25/1 rotations  t = 0.260 s", 0), 0u) << got[0];
+  EXPECT_EQ(got[1].rfind("0.5/1 rotations  t = 0.740 s", 0), 0u) << got[1];
+  EXPECT_EQ(got[2].rfind("0.75/1 rotations  t = 0.760 s", 0), 0u) << got[2];
+  EXPECT_EQ(got[3].rfind("1/1 rotations  t = 1.000 s", 0), 0u) << got[3];
+}
+
 TEST(Progress, DurationsReadAsAPersonWritesThem) {
   EXPECT_EQ(format_duration_s(0.42), "0.4s");
   EXPECT_EQ(format_duration_s(42), "42s");
