@@ -4,14 +4,18 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "src/calibration.hpp"
+#include "src/contact_law.hpp"
 #include "src/drum/drum_run.hpp"
 #include "src/drum/drum_setup.hpp"
 #include "src/drum/observables.hpp"
 #include "src/drum/scene_io.hpp"
 #include "src/error.hpp"
+#include "tests/test_helpers.hpp"
 
 namespace drumdem::drum {
 namespace {
@@ -37,6 +41,21 @@ TEST(DrumSetup, CountsFollowFillAndEqualAreas) {
   EXPECT_EQ(n[0] + n[1], 3620u);  // the disc count quoted for the study's scene
   const double area_b = static_cast<double>(n[0]) * 1.5e-3 * 1.5e-3, area_s = static_cast<double>(n[1]) * 1e-6;
   EXPECT_NEAR(area_b / area_s, 1.0, 2e-3);  // equal volumes
+}
+
+// A material given by restitution gets the A of the model's calibration for two discs of the
+// smallest species head-on at restitution_speed_m_s; one beyond the calibration names its key.
+TEST(DrumSetup, RestitutionIsCalibratedAndAnUnreachableOneNamesTheKey) {
+  Scene s;  // S-type: restitution 0.9 at 1 m/s, smallest discs r = 1 mm, rho = 1000, delta = 1 mm
+  const double y = contact::plane_modulus(1e7, 0.3);
+  const double k_n = contact::hertz_stiffness(y, y, contact::effective_radius(1e-3, 1e-3));
+  const double m = 1000 * std::numbers::pi * 1e-3 * 1e-3 * 1e-3;
+  EXPECT_EQ(kernel_setup(s).materials[0].dissipation_a_s,
+            calibration::dissipation_for_restitution_s(0.5 * m, k_n, 1.0, 0.9, EndCriterion::overlap));
+  s.materials[0].restitution = 0.5 * calibration::normal_collision(calibration::kMaxDamping, EndCriterion::overlap).restitution;
+  const std::string msg = drumdem::testing::input_error([&] { kernel_setup(s); });
+  EXPECT_NE(msg.find("materials[0].restitution = "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("not reachable"), std::string::npos) << msg;
 }
 
 class Placement : public ::testing::TestWithParam<double> {};

@@ -29,7 +29,7 @@ std::size_t material_index(const Scene& s, const std::string& name, const std::s
 
 // A of a material given by restitution (docs/scenes.md [[materials]]): the restitution of two
 // equal discs of the smallest species made of it meeting head-on at restitution_speed_m_s
-// (PHYSICS.md §11: "two small discs meeting head-on at 1 m/s rebound with 0.9"), solved by the
+// (the default: two small discs meeting head-on at 1 m/s rebound with 0.9), solved by the
 // model's calibration (src/calibration.hpp).
 double solve_a(const Scene& s, std::size_t material) {
   const MaterialSpec& m = s.materials[material];

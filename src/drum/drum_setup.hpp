@@ -9,7 +9,7 @@
 
 namespace drumdem::drum {
 
-// Wall angular velocity [rad/s], counter-clockwise positive (PHYSICS.md §11: the study turns clockwise).
+// Wall angular velocity [rad/s], counter-clockwise positive (the study turns clockwise: docs/scenes.md [drum]).
 double drum_omega_rad_s(const Scene& s);
 double drum_radius_m(const Scene& s);
 
@@ -18,7 +18,7 @@ double drum_radius_m(const Scene& s);
 KernelSetup kernel_setup(const Scene& s);
 
 // Disc counts per species: fill area (circular segment of height fraction * D) times the
-// packing fraction, shared by volume fraction (PHYSICS.md §11: equal volumes); disc_counts
+// packing fraction, shared by volume fraction (the study: equal volumes); disc_counts
 // rounds fill_disc_count to the nearest integer.
 std::vector<std::size_t> disc_counts(const Scene& s);
 double fill_disc_count(const Scene& s, std::size_t species);

@@ -9,15 +9,26 @@ void on_stop_signal(int sig) { stop_signal = sig; }
 
 }  // namespace
 
-StopSignals::StopSignals() {
-  stop_signal = 0;
+namespace {
+
+// Catches sig (the disposition found is kept in `old`), unless keep_ignored and it is ignored.
+void catch_signal(int sig, struct sigaction& old, bool keep_ignored) {
+  sigaction(sig, nullptr, &old);
+  if (keep_ignored && old.sa_handler == SIG_IGN) return;
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESTART;  // writes in progress go on
-  sigaction(SIGINT, &sa, &old_int_);
-  sigaction(SIGTERM, &sa, &old_term_);
-  sigaction(SIGHUP, &sa, &old_hup_);
+  sigaction(sig, &sa, nullptr);
+}
+
+}  // namespace
+
+StopSignals::StopSignals() {
+  stop_signal = 0;
+  catch_signal(SIGINT, old_int_, false);
+  catch_signal(SIGTERM, old_term_, false);
+  catch_signal(SIGHUP, old_hup_, true);  // nohup ignores it: the user wants the run to go on
 }
 
 StopSignals::~StopSignals() {

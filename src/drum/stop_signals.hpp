@@ -3,7 +3,8 @@
 // limit) and SIGHUP (the terminal or the SSH session closed). While a StopSignals lives they only
 // set a flag; the step loop looks at it after every step, writes a checkpoint and stops with
 // RunInterrupted (docs/checkpoint.md), and drumdem exits with 128 + signal (130, 143, 129).
-// The previous handlers come back when the StopSignals is destroyed.
+// A SIGHUP ignored when the StopSignals is made stays ignored (`nohup drumdem run` goes on after
+// a hang-up). The previous handlers come back when the StopSignals is destroyed.
 #include <csignal>
 #include <string>
 
