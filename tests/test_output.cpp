@@ -315,38 +315,35 @@ TEST_F(OutputTest, LogLogPlotNamesABadField) {
 
 // ---- progress --------------------------------------------------------------------------------
 
-TEST(Progress, PlainModePrintsOneLinePerWholeUnit) {
+// The lines a Progress in plain mode writes to stderr for the given updates (done, done * t_per_unit).
+std::vector<std::string> plain_lines(Progress&& p, const std::vector<double>& updates, double t_per_unit) {
   ::testing::internal::CaptureStderr();
-  {
-    Progress p(3, "rotations", /*force_plain=*/true);
-    for (const double done : {0.2, 0.5, 0.99, 1.0, 1.4, 2.6, 2.9, 3.0}) p.update(done, 0.4 * done, 1.5e5);
-    p.finish();
-  }
+  for (const double done : updates) p.update(done, t_per_unit * done, 1.5e5);
+  p.finish();
   const std::string out = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(out.find('\r'), std::string::npos);
   std::istringstream lines(out);
   std::vector<std::string> got;
   for (std::string l; std::getline(lines, l);) got.push_back(l);
-  ASSERT_EQ(got.size(), 3u) << out;
+  return got;
+}
+
+TEST(Progress, PlainModePrintsOneLinePerWholeUnit) {
+  const std::vector<std::string> got =
+      plain_lines(Progress(3, "rotations", /*force_plain=*/true), {0.2, 0.5, 0.99, 1.0, 1.4, 2.6, 2.9, 3.0}, 0.4);
+  ASSERT_EQ(got.size(), 3u);
   EXPECT_EQ(got[0].rfind("1/3 rotations  t = 0.400 s  1.5e+05 steps/s", 0), 0u) << got[0];
   EXPECT_EQ(got[1].rfind("2/3 rotations  t = 1.040 s", 0), 0u) << got[1];
   EXPECT_EQ(got[2].rfind("3/3 rotations  t = 1.200 s", 0), 0u) << got[2];
   EXPECT_NE(got[2].find("ETA 0.0s"), std::string::npos) << got[2];
-  EXPECT_EQ(out.find('\r'), std::string::npos);
 }
 
 // A drum run's progress to a log: one line per sample (line_every_units = the sample interval) at
 // most; updates that skip a sample print the latest one only.
 TEST(Progress, PlainModePrintsAtMostOneLinePerSample) {
-  ::testing::internal::CaptureStderr();
-  {
-    Progress p(1, "rotations", /*force_plain=*/true, /*line_every_units=*/0.25);
-    for (const double done : {0.1, 0.26, 0.3, 0.74, 0.76, 0.9, 1.0}) p.update(done, done, 1e5);
-  }
-  const std::string out = ::testing::internal::GetCapturedStderr();
-  std::istringstream lines(out);
-  std::vector<std::string> got;
-  for (std::string l; std::getline(lines, l);) got.push_back(l);
-  ASSERT_EQ(got.size(), 4u) << out;
+  const std::vector<std::string> got = plain_lines(Progress(1, "rotations", /*force_plain=*/true, /*line_every_units=*/0.25),
+                                                   {0.1, 0.26, 0.3, 0.74, 0.76, 0.9, 1.0}, 1.0);
+  ASSERT_EQ(got.size(), 4u);
   EXPECT_EQ(got[0].rfind("0.25/1 rotations  t = 0.260 s", 0), 0u) << got[0];
   EXPECT_EQ(got[1].rfind("0.5/1 rotations  t = 0.740 s", 0), 0u) << got[1];
   EXPECT_EQ(got[2].rfind("0.75/1 rotations  t = 0.760 s", 0), 0u) << got[2];

@@ -52,7 +52,7 @@ TEST(StopSignals, CatchSighupSigtermSigintAndRestoreTheHandlers) {
 // phase with timeseries.csv complete to it, and a resume that finishes.
 TEST(StopSignals, SighupWritesACheckpointAndTheRunResumes) {
   const std::string dir = fresh_test_dir("sighup"), log = dir + ".log";
-  const pid_t pid = spawn_drumdem({"run", small_scene, "--set", "fill.settle_max_s=0.02", "--set", "output.rotations=1",
+  const pid_t pid = spawn_drumdem({"run", small_scene, "--set", "fill.settle_max_s=0.02", "--set", "output.rotations=0.5",
                                    "--quiet", "--out", dir},
                                   log);
   ASSERT_GT(pid, 0);
@@ -63,7 +63,7 @@ TEST(StopSignals, SighupWritesACheckpointAndTheRunResumes) {
   EXPECT_NE(slurp(log).find("interrupted by SIGHUP"), std::string::npos) << slurp(log);
   const Checkpoint c = read_checkpoint(dir + "/checkpoint.bin");
   EXPECT_EQ(c.run.phase, RunPhase::rotating);
-  EXPECT_LT(c.run.rotations, 1.0);
+  EXPECT_LT(c.run.rotations, 0.5);
   EXPECT_EQ(fs::file_size(dir + "/timeseries.csv"), c.run.csv_bytes);
 
   const pid_t resume = spawn_drumdem({"run", "--resume", dir, "--quiet"}, dir + "/resume.log");
