@@ -1,6 +1,6 @@
 // drumdem: the command line. Exit status: 0 success, 2 bad input (nothing written),
-// 3 numerical breakdown during a run, 128 + signal (130 SIGINT, 143 SIGTERM) for a run stopped by
-// that signal after writing its checkpoint (docs/checkpoint.md), 1 anything else.
+// 3 numerical breakdown during a run, 128 + signal (130 SIGINT, 143 SIGTERM, 129 SIGHUP) for a run
+// stopped by that signal after writing its checkpoint (docs/checkpoint.md), 1 anything else.
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
