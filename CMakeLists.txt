@@ -21,7 +21,6 @@ if(DRUMDEM_NATIVE)
   target_compile_options(drumdem_warnings INTERFACE -march=native)
 endif()
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(GSL 2.7 REQUIRED)

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "integrators/integrator.hpp"
+#include "integrators/verlet_step.hpp"
 #include "src/neighbours.hpp"
 #include "src/system.hpp"
 #include "verification/many_disc.hpp"
@@ -68,9 +69,9 @@ BENCHMARK(commit_only);
 
 void fused_evaluate_and_commit(benchmark::State& state) {
   Fixture f(pile().setup);
-  Rates r(f.sys->state().layout());
-  const std::vector<double> slip_before(f.sys->pairs().size(), 0.0);
-  for (auto _ : state) f.sys->evaluate_and_commit(f.sys->time(), r.view(), slip_before.data(), 0.0, 0.0);
+  Rates r(f.sys->state().layout()), before(f.sys->state().layout());
+  VerletStep fused;
+  for (auto _ : state) fused.evaluate_and_commit(*f.sys, 0.0, before.view(), r.view());
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(f.discs()));
 }
 BENCHMARK(fused_evaluate_and_commit);

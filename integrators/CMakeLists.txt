@@ -2,6 +2,7 @@
 add_library(drumdem_integrators
   registry.cpp
   velocity_verlet.cpp
+  verlet_step.cpp
   gear.cpp
   arkode_erk.cpp
   odeint_steppers.cpp

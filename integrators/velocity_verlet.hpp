@@ -1,5 +1,8 @@
 #pragma once
+// Velocity Verlet, the integrator of the drum runs: the scheme, the cached rates and checkpoints
+// here; its fast step (drift, fused evaluate-and-commit pass, kick) in integrators/verlet_step.*.
 #include "integrators/integrator.hpp"
+#include "integrators/verlet_step.hpp"
 
 namespace drumdem {
 
@@ -12,8 +15,8 @@ namespace drumdem {
 //   v_{n+1}   = v_n + dt/2 (a_n + a_{n+1})
 //   zeta_{n+1} = zeta_n + dt/2 (s_n + s_{n+1})        (trapezoid), then commit (Coulomb projection)
 // The force evaluation at x_{n+1}, the zeta correction and the commit are one pass over the
-// pairs (System::evaluate_and_commit): the Coulomb cap and the onset speed use F_n and V_n at v*,
-// an O(dt^2) difference from F_n at v_{n+1}.
+// pairs (VerletStep): the Coulomb cap and the onset speed use F_n and V_n at v*, an O(dt^2)
+// difference from F_n at v_{n+1}.
 // One force evaluation per step; the rates are cached between steps and recomputed when the
 // System's epoch changes (new pair list).
 class VelocityVerlet final : public Integrator {
@@ -28,19 +31,7 @@ class VelocityVerlet final : public Integrator {
  private:
   void prime(System& system);
   bool carry_rates(System& system);
-  static void drift(MutableStateView s, RatesView a, double dt, std::size_t lo, std::size_t hi);
-  struct KickResult {
-    double non_finite;  // 0 when every disc of the range is finite after the kick, NaN otherwise
-    double max_d2;      // largest squared displacement from the reference (0 without one) [m^2]
-  };
-  static KickResult kick(MutableStateView s, RatesView a, RatesView b, double dt, const double* x_ref,
-                         const double* y_ref, std::size_t lo, std::size_t hi);
-  bool advance_shared(System& system, double dt, int threads);
-  StepReport finish(System& system, double dt);
-  CommitReport report_;  // of the step in progress
-  bool all_finite_ = true;
-  double max_d2_ = 0;
-  std::vector<double> non_finite_;  // per-thread partials of the shared step
+  VerletStep step_;
   Rates rates_[2];
   int current_ = 0;
   bool primed_ = false;

@@ -3,6 +3,7 @@ add_library(drumdem_core
   model.cpp
   pair_table.cpp
   force_kernel.cpp
+  kernel_commit.cpp
   system.cpp
   thread_partition.cpp
   disc_order.cpp
@@ -10,4 +11,4 @@ add_library(drumdem_core
   packing.cpp
 )
 target_include_directories(drumdem_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(drumdem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE drumdem_warnings)
+target_link_libraries(drumdem_core PUBLIC OpenMP::OpenMP_CXX PRIVATE drumdem_warnings)

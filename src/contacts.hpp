@@ -1,6 +1,6 @@
 #pragma once
-// The candidate pairs of a scene and the per-pair history that is not integrated (DESIGN.md
-// "Contact history is state": zeta lives in the State, k_t and the contact flag live here).
+// The candidate pairs of a scene, the per-pair history that is not integrated (zeta is in the
+// State; k_t and the contact flag are here) and the energy a commit books.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -35,6 +35,22 @@ struct ContactHistory {
   static double inverse_stiffness(double k) { return k > 0 ? 1.0 / k : 0.0; }
 };
 
+// What one commit adds up over its pairs (or over a thread's share of them).
+struct CommitSums {
+  double damping_power_W = 0;  // (F_n - k_n xi^1.5) V_n over the contacts
+  double wall_power_W = 0;     // power of the moving walls on the discs
+  double friction_J = 0;       // spring energy removed by the truncations
+  double worst_fraction = 0;   // largest xi / min(r_i, r_j)
+  std::size_t contacts = 0;    // touching pairs after the commit
+  void add(const CommitSums& o) {
+    damping_power_W += o.damping_power_W;
+    wall_power_W += o.wall_power_W;
+    friction_J += o.friction_J;
+    worst_fraction = worst_fraction > o.worst_fraction ? worst_fraction : o.worst_fraction;
+    contacts += o.contacts;
+  }
+};
+
 // Energy that leaves or enters through dissipation and moving walls, accumulated at commits.
 struct EnergyLedger {
   double damping_J = 0;    // dissipated in the normal dashpot (and the lost spring energy of a force-criterion release)
@@ -43,6 +59,20 @@ struct EnergyLedger {
   // power at the last commit, for the trapezoid rule
   double damping_power_W = 0, wall_power_W = 0, last_t_s = 0;
   bool started = false;
+  // Books a commit at t_s: the friction loss as it is, the powers by the trapezoid rule since the
+  // last commit (docs/model.md "Energy and momentum budgets").
+  void book(const CommitSums& sums, double t_s) {
+    friction_J += sums.friction_J;
+    if (started) {
+      const double dt = t_s - last_t_s;
+      damping_J += 0.5 * dt * (damping_power_W + sums.damping_power_W);
+      wall_work_J += 0.5 * dt * (wall_power_W + sums.wall_power_W);
+    }
+    damping_power_W = sums.damping_power_W;
+    wall_power_W = sums.wall_power_W;
+    last_t_s = t_s;
+    started = true;
+  }
 };
 
 }  // namespace drumdem

@@ -52,8 +52,8 @@ void NeighbourList::build_into(ConstStateView s, const DiscProperties& d, const 
   out.i.reserve(last_pairs_ + last_pairs_ / 8 + 16);
   out.j.reserve(last_pairs_ + last_pairs_ / 8 + 16);
   ++builds_;
-  x_at_build_.assign(x.begin(), x.end());
-  y_at_build_.assign(y.begin(), y.end());
+  at_build_->x_m.assign(x.begin(), x.end());
+  at_build_->y_m.assign(y.begin(), y.end());
   if (n == 0) return;
 
   // Bounding box of the centres: no fixed domain, so discs that leave a wall are still found.
@@ -172,13 +172,13 @@ void NeighbourList::build_into(ConstStateView s, const DiscProperties& d, const 
 
 bool NeighbourList::needs_rebuild(ConstStateView s) const {
   const std::size_t n = s.layout.discs;
-  if (builds_ == 0 || x_at_build_.size() != n) return true;
+  if (builds_ == 0 || at_build_->x_m.size() != n) return true;
   // Largest displacement > skin/2: the criterion that keeps the list complete (see the header).
   const double limit2 = 0.25 * skin_m_ * skin_m_;
   const double* __restrict x = s.x().data();
   const double* __restrict y = s.y().data();
-  const double* __restrict x0 = x_at_build_.data();
-  const double* __restrict y0 = y_at_build_.data();
+  const double* __restrict x0 = at_build_->x_m.data();
+  const double* __restrict y0 = at_build_->y_m.data();
   // One vectorised pass (no early exit): a NaN position makes the maximum NaN, which also asks
   // for a rebuild (and the build then reports the disc).
   double worst = 0.0, nan = 0.0;
@@ -192,18 +192,17 @@ bool NeighbourList::needs_rebuild(ConstStateView s) const {
 }
 
 void maintain_neighbours(System& sys, NeighbourList& nl) {
-  const std::size_t n = sys.state().layout().discs;
-  // Keep the System's displacement reference that of this list (after a restore, say), so that an
-  // integrator's note of the largest displacement (Verlet measures it in its kick) can stand in
-  // for the pass of needs_rebuild(): the same criterion, the same decision.
-  if (nl.builds_ > 0 && nl.x_at_build_.size() == n && sys.displacement_reference_id() != nl.reference_id_) {
-    sys.set_displacement_reference(nl.x_at_build_, nl.y_at_build_);
-    nl.reference_id_ = sys.displacement_reference_id();
+  // The System watches this list's positions at the last build (after a restore, or with another
+  // list, it watched others: an integrator's note then measured from those is of no use), so that
+  // the note of the largest displacement (Verlet measures it in its kick) can stand in for the pass
+  // of needs_rebuild(): the same criterion, the same decision.
+  NeighbourWatch& watch = sys.neighbour_watch();
+  if (watch.at_build != nl.at_build_.p) {
+    watch.at_build = nl.at_build_.p;
+    watch.max_d2_m2.reset();
   }
-  double d2 = 0;
-  const bool rebuild = nl.builds_ > 0 && sys.noted_max_displacement2(d2)
-                           ? nl.needs_rebuild_for(d2)
-                           : nl.needs_rebuild(std::as_const(sys).state().view());
+  const bool rebuild = nl.builds_ > 0 && watch.max_d2_m2 ? nl.needs_rebuild_for(*watch.max_d2_m2)
+                                                         : nl.needs_rebuild(std::as_const(sys).state().view());
   if (!rebuild) return;
   // Every policy.every_builds builds (from the first on), large scenes are renumbered along a
   // space-filling curve before the list is built (docs/performance.md).
@@ -215,9 +214,7 @@ void maintain_neighbours(System& sys, NeighbourList& nl) {
     sys.reorder_discs(morton_order(std::as_const(sys).state().view(), 2 * r_max + nl.skin_m()));
   }
   const ConstStateView s = std::as_const(sys).state().view();
-  sys.replace_pairs(nl.build(s, sys.kernel().discs(), sys.kernel().setup()));
-  sys.set_displacement_reference(nl.x_at_build_, nl.y_at_build_);
-  nl.reference_id_ = sys.displacement_reference_id();
+  sys.replace_pairs(nl.build(s, sys.kernel().discs(), sys.kernel().setup()));  // the build updates the shared positions
 }
 
 }  // namespace drumdem

@@ -13,6 +13,8 @@
 // relies on the order for its linear merge of old and new pairs.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "src/contacts.hpp"
@@ -22,6 +24,25 @@
 namespace drumdem {
 
 class System;
+
+// The positions of the discs at the last neighbour build. Stored once: the neighbour list's,
+// shared with its System (NeighbourWatch) by maintain_neighbours.
+struct PositionsAtBuild {
+  std::vector<double> x_m, y_m;
+};
+
+// What an integrator and the neighbour list share between builds (System::neighbour_watch): the
+// positions at the last build, and the largest squared displacement from them, which an
+// integrator may measure in its own last pass over the discs (Verlet's kick) and note after its
+// step, so that maintain_neighbours decides without a pass of its own (docs/performance.md).
+struct NeighbourWatch {
+  std::shared_ptr<PositionsAtBuild> at_build;  // set by maintain_neighbours
+  std::optional<double> max_d2_m2;             // the note [m^2]; the System clears it when it changes the state
+  // The positions at the last build when they are of `discs` discs, else nullptr.
+  const PositionsAtBuild* reference(std::size_t discs) const {
+    return at_build && at_build->x_m.size() == discs && at_build->y_m.size() == discs ? at_build.get() : nullptr;
+  }
+};
 
 class NeighbourList {
  public:
@@ -61,12 +82,12 @@ class NeighbourList {
     std::size_t last_pairs = 0;
     std::vector<double> x_at_build, y_at_build;
   };
-  Snapshot snapshot() const { return {builds_, last_pairs_, x_at_build_, y_at_build_}; }
+  Snapshot snapshot() const { return {builds_, last_pairs_, at_build_->x_m, at_build_->y_m}; }
   void restore(const Snapshot& s) {
     builds_ = s.builds;
     last_pairs_ = s.last_pairs;
-    x_at_build_ = s.x_at_build;
-    y_at_build_ = s.y_at_build;
+    at_build_->x_m = s.x_at_build;
+    at_build_->y_m = s.y_at_build;
   }
 
  private:
@@ -74,8 +95,20 @@ class NeighbourList {
   ReorderPolicy reorder_;
   std::uint64_t builds_ = 0;
   std::size_t last_pairs_ = 0;  // size of the last list, to reserve the next
-  // positions at the last build, for needs_rebuild()
-  std::vector<double> x_at_build_, y_at_build_;
+  // The positions at the last build (needs_rebuild()), shared with the System; a copy of the list
+  // copies them.
+  struct Shared {
+    std::shared_ptr<PositionsAtBuild> p = std::make_shared<PositionsAtBuild>();
+    Shared() = default;
+    Shared(const Shared& o) : p(std::make_shared<PositionsAtBuild>(*o.p)) {}
+    Shared& operator=(const Shared& o) {
+      if (this != &o) p = std::make_shared<PositionsAtBuild>(*o.p);
+      return *this;
+    }
+    Shared(Shared&&) noexcept = default;
+    Shared& operator=(Shared&&) noexcept = default;
+    PositionsAtBuild* operator->() const { return p.get(); }
+  } at_build_;
   // Cell list as a counting sort: discs of cell c are sorted_[cell_start_[c] .. cell_start_[c+1]),
   // in increasing disc index.
   std::size_t cells_x_ = 0, cells_y_ = 0;
@@ -87,7 +120,6 @@ class NeighbourList {
   std::vector<PairList> pieces_;                         // per-thread lists, concatenated in order
   std::vector<std::vector<std::uint32_t>> scratch_partners_;  // per-thread partners_
   friend void maintain_neighbours(System&, NeighbourList&);
-  std::uint64_t reference_id_ = 0;  // the System's displacement reference that matches x_at_build_
 };
 
 // Rebuild the pair list of sys when nl says so (and on its first use); zeta and the contact history

@@ -24,9 +24,8 @@ PairLaw make_law(const Material& mi, const Material& mj, double r_i, double r_j,
                  double m_j, const ContactSettings& c) {
   using namespace contact;
   PairLaw law;
-  law.r_eff_m = effective_radius(r_i, r_j);
   law.k_n = hertz_stiffness(plane_modulus(mi.youngs_modulus_pa, mi.poisson_ratio),
-                            plane_modulus(mj.youngs_modulus_pa, mj.poisson_ratio), law.r_eff_m);
+                            plane_modulus(mj.youngs_modulus_pa, mj.poisson_ratio), effective_radius(r_i, r_j));
   law.eta_n = damping_coefficient(pair_dissipation(mi, mj), law.k_n);
   law.m_eff_kg = effective_mass(m_i, m_j);
   law.kt_factor = tangential_factor(c.c_tn, law.m_eff_kg, law.k_n);
@@ -49,12 +48,12 @@ PairTable::PairTable(const std::vector<Material>& materials, const std::vector<S
     for (const Species& sj : species)
       laws_[a * columns_ + col++] = make_law(materials[si.material], materials[sj.material], si.radius_m,
                                              sj.radius_m, m_i, disc_mass(sj, thickness_m), contact);
-    for (const FlatWall& w : flat_walls)  // flat wall: R_j = inf, m_j = inf
+    for (const FlatWall& flat : flat_walls)  // flat wall: R_j = inf, m_j = inf
       laws_[a * columns_ + col++] =
-          make_law(materials[si.material], materials[w.material], si.radius_m, inf, m_i, inf, contact);
-    for (const DrumWall& d : drums)  // concave wall: R_j = -R_drum, m_j = inf
-      laws_[a * columns_ + col++] = make_law(materials[si.material], materials[d.material], si.radius_m,
-                                             -d.radius_m, m_i, inf, contact);
+          make_law(materials[si.material], materials[flat.material], si.radius_m, inf, m_i, inf, contact);
+    for (const DrumWall& drum : drums)  // concave wall: R_j = -R_drum, m_j = inf
+      laws_[a * columns_ + col++] = make_law(materials[si.material], materials[drum.material], si.radius_m,
+                                             -drum.radius_m, m_i, inf, contact);
   }
 }
 

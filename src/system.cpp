@@ -24,25 +24,24 @@ System::System(ForceKernel kernel, const std::vector<Disc>& discs, PairList pair
   last_commit_ = kernel_.commit(state_.view(), pairs_, history_, t_s_, ledger_);  // contacts present at t0
 }
 
-void System::set_displacement_reference(std::span<const double> x0, std::span<const double> y0) {
-  x_ref_.assign(x0.begin(), x0.end());
-  y_ref_.assign(y0.begin(), y0.end());
-  has_reference_ = x_ref_.size() == y_ref_.size();
-  ++reference_id_;
-  noted_step_ = ~std::uint64_t{0};
+void System::evaluate(ConstStateView s, double t_s, RatesView out) const {
+  ++evaluations_;
+  const int threads = pair_pass_threads(pairs_.size());
+  kernel_.evaluate(s, pairs_, history_, t_s, out, threads > 1 ? &shares(threads) : nullptr);
 }
 
-const ThreadPartition& System::partition(int threads) {
-  if (partition_epoch_ != epoch_ || partition_.threads != threads) {
-    partition_ = partition_pairs(pairs_, state_.layout().discs, threads);
-    partition_epoch_ = epoch_;
+PairShares& System::shares(int threads) const {
+  if (shares_epoch_ != epoch_ || shares_.threads() != threads) {
+    shares_.set(partition_pairs(pairs_, state_.layout().discs, threads), state_.layout().discs);
+    shares_epoch_ = epoch_;
   }
-  return partition_;
+  return shares_;
 }
 
 CommitReport System::commit(double t_s) {
   t_s_ = t_s;
   ++steps_;
+  watch_.max_d2_m2.reset();
   last_commit_ = kernel_.commit(state_.view(), pairs_, history_, t_s_, ledger_);
   return last_commit_;
 }
@@ -102,6 +101,7 @@ void System::replace_pairs(PairList pairs) {
   }
   pairs_ = std::move(pairs);
   history_ = std::move(h);
+  watch_.max_d2_m2.reset();
   carry_.from_epoch = epoch_;
   ++epoch_;
   carry_.to_epoch = epoch_;
@@ -140,11 +140,13 @@ void System::reorder_discs(const std::vector<std::uint32_t>& order) {
     for (std::size_t k = 0; k < n; ++k) block[k] = old[order[k]];
   }
   kernel_.permute_discs(order);
-  for (std::vector<double>* ref : {&x_ref_, &y_ref_})  // the reference follows its discs
-    if (ref->size() == n) {
-      old = *ref;
-      for (std::size_t k = 0; k < n; ++k) (*ref)[k] = old[order[k]];
-    }
+  if (watch_.at_build)  // the positions at the last build follow their discs (the list's too: they are shared)
+    for (std::vector<double>* at : {&watch_.at_build->x_m, &watch_.at_build->y_m})
+      if (at->size() == n) {
+        old = *at;
+        for (std::size_t k = 0; k < n; ++k) (*at)[k] = old[order[k]];
+      }
+  watch_.max_d2_m2.reset();
   auto zeta = v.zeta();
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     std::uint32_t a = new_index[pairs_.i[p]], b = pairs_.j[p] < n ? new_index[pairs_.j[p]] : pairs_.j[p];
@@ -198,9 +200,8 @@ void System::restore(const SystemSnapshot& s) {
   epoch_ = s.epoch;
   carry_ = s.carry;
   if (carry_.old_of_new.size() != l.pairs) carry_ = PairCarry{};  // not of this pair list: unusable
-  partition_epoch_ = ~std::uint64_t{0};  // the snapshot's epoch may number another pair list
-  has_reference_ = false;                // the reference is the neighbour list's to set again
-  ++reference_id_;
+  shares_epoch_ = ~std::uint64_t{0};  // the snapshot's epoch may number another pair list
+  watch_ = NeighbourWatch{};          // the neighbour list's to set again
   for (std::size_t k = 0; k < s.drums.size(); ++k)
     kernel_.set_drum_motion(k, s.drums[k].omega_rad_s, s.drums[k].spin_up_start_s, s.drums[k].spin_up_duration_s);
 }

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
+
+#include <omp.h>
 
 namespace drumdem {
 
@@ -36,6 +39,31 @@ ThreadPartition partition_pairs(const PairList& pairs, std::size_t discs, int th
     c.erase(std::unique(c.begin(), c.end()), c.end());
   }
   return part;
+}
+
+int pair_pass_threads(std::size_t pairs) { return pairs >= kParallelPairs ? omp_get_max_threads() : 1; }
+
+void PairShares::set(ThreadPartition part, std::size_t discs) {
+  part_ = std::move(part);
+  stride_ = (discs + 7) / 8 * 8;
+  const std::size_t size = static_cast<std::size_t>(part_.threads) * 3 * stride_;
+  if (buffers_.size() != size) buffers_.assign(size, 0.0);  // else all zero already
+}
+
+void PairShares::gather(std::size_t t, double* ax, double* ay, double* alpha) {
+  const std::size_t lo = part_.disc_begin[t], hi = part_.disc_begin[t + 1];
+  for (std::size_t u = 0; u < static_cast<std::size_t>(part_.threads); ++u) {
+    if (u == t) continue;
+    const auto& c = part_.crossing[u];
+    double* const b = crossing(u);
+    for (auto it = std::lower_bound(c.begin(), c.end(), static_cast<std::uint32_t>(lo)); it != c.end() && *it < hi;
+         ++it) {
+      ax[*it] += b[*it];
+      ay[*it] += b[stride_ + *it];
+      alpha[*it] += b[2 * stride_ + *it];
+      b[*it] = b[stride_ + *it] = b[2 * stride_ + *it] = 0.0;
+    }
+  }
 }
 
 }  // namespace drumdem

@@ -43,8 +43,11 @@ TEST(ContactLaw, CoulombCapAndTruncation) {
   EXPECT_DOUBLE_EQ(contact::tangential_force(kt, 1.0, mu, fn), -mu * fn);     // slip, capped
   EXPECT_DOUBLE_EQ(contact::tangential_force(kt, -1.0, mu, fn), mu * fn);
   EXPECT_DOUBLE_EQ(contact::tangential_force(kt, 1.0, mu, -0.3), 0.0);       // attractive F_n: no friction
-  EXPECT_DOUBLE_EQ(contact::truncate_spring(kt, 1.0, mu, fn), mu * fn / kt);
-  EXPECT_DOUBLE_EQ(contact::truncate_spring(kt, 1e-6, mu, fn), 1e-6);
+  EXPECT_DOUBLE_EQ(contact::truncate_spring(1 / kt, 1.0, mu, fn), mu * fn / kt);
+  EXPECT_DOUBLE_EQ(contact::truncate_spring(1 / kt, -1.0, mu, fn), -mu * fn / kt);
+  EXPECT_EQ(contact::truncate_spring(1 / kt, 1e-6, mu, fn), 1e-6);  // stick: untouched
+  EXPECT_EQ(contact::truncate_spring(1 / kt, 1.0, mu, -0.3), 0.0);  // attractive F_n: no spring
+  EXPECT_EQ(contact::truncate_spring(0.0, 1e-6, mu, fn), 0.0);      // no spring (k_t = 0, 1/k_t stored as 0)
 }
 
 // A kernel with two discs pressed together, for forces under prescribed kinematics.

@@ -178,8 +178,8 @@ TEST(SharedStep, TheKickNotesTheDisplacementThatDecidesRebuilds) {
     int rebuilds = 0, crossings = 0;
     for (int k = 0; k < 600; ++k) {
       verlet->advance(sys, 2e-6);
-      double noted = -1;
-      ASSERT_TRUE(sys.noted_max_displacement2(noted)) << "step " << k;
+      ASSERT_TRUE(sys.neighbour_watch().max_d2_m2.has_value()) << "step " << k;
+      const double noted = *sys.neighbour_watch().max_d2_m2;
       const NeighbourList::Snapshot ref = nl.snapshot();
       const auto v = sys.state().view();
       double direct = 0;
@@ -197,8 +197,7 @@ TEST(SharedStep, TheKickNotesTheDisplacementThatDecidesRebuilds) {
     // a restored System has no note until the next step
     const SystemSnapshot snap = sys.snapshot();
     sys.restore(snap);
-    double d2 = 0;
-    EXPECT_FALSE(sys.noted_max_displacement2(d2));
+    EXPECT_FALSE(sys.neighbour_watch().max_d2_m2.has_value());
   }
 }
 

@@ -169,7 +169,7 @@ CollisionOutcome run_collision(const CollisionCase& c, const CollisionOptions& o
 
   auto sample = [&] {
     const PairKinematics k = sys.kernel().kinematics(sys.state().view(), sys.pairs(), 0, sys.time());
-    return Sample{sys.time(), k.xi_m, k.xi_dot_m_s, k.force_n};
+    return Sample{sys.time(), k.xi_m, k.vn_m_s, k.force_n};
   };
   const bool force_end = c.end == EndCriterion::force;
   std::optional<double> t_start, t_max, t_end;

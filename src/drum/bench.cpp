@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "integrators/integrator.hpp"
+#include "integrators/verlet_step.hpp"
 #include "src/drum/checkpoint.hpp"
 #include "src/drum/drum_run.hpp"
 #include "src/drum/drum_setup.hpp"
@@ -128,15 +129,15 @@ BenchResult run_bench(const Scene& scene, const BenchOptions& o) {
     // The parts, timed alone on the final state (the state is thrown away after this repeat):
     // the pure force evaluation, and the fused evaluate-and-commit pass that Verlet runs; the
     // difference is the cost of the commit rules inside that pass.
-    Rates out(sys.state().layout());
-    const std::vector<double> slip_before(sys.pairs().size(), 0.0);
+    Rates out(sys.state().layout()), before(sys.state().layout());
+    VerletStep fused;
     const int reps = 200;
     const double per = reps * static_cast<double>(sys.state().layout().discs);
     auto t1 = Clock::now();
     for (int k = 0; k < reps; ++k) sys.evaluate(sys.state().view(), sys.time(), out.view());
     force.push_back(1e9 * seconds_since(t1) / per);
     t1 = Clock::now();
-    for (int k = 0; k < reps; ++k) sys.evaluate_and_commit(sys.time(), out.view(), slip_before.data(), 0.0, 0.0);
+    for (int k = 0; k < reps; ++k) fused.evaluate_and_commit(sys, 0.0, before.view(), out.view());
     commit.push_back(std::max(0.0, 1e9 * seconds_since(t1) / per - force.back()));
     t1 = Clock::now();
     for (int k = 0; k < 20; ++k) observe(sys, 0.0);
