@@ -210,13 +210,13 @@ struct ArkodeErk::Impl {
     const double L = radius.empty() ? 1.0 : *std::min_element(radius.begin(), radius.end());
     length_scale = L;
     const double U = cfg.speed_scale_m_s, a = cfg.options.abs_tol;
-    const MutableStateView w{layout, N_VGetArrayPointer(atol.get())};
-    std::fill(w.x().begin(), w.x().end(), a * L);
-    std::fill(w.y().begin(), w.y().end(), a * L);
-    std::fill(w.vx().begin(), w.vx().end(), a * U);
-    std::fill(w.vy().begin(), w.vy().end(), a * U);
-    std::fill(w.spin().begin(), w.spin().end(), a * U / L);
-    std::fill(w.zeta().begin(), w.zeta().end(), a * L);
+    const MutableStateView tol{layout, N_VGetArrayPointer(atol.get())};
+    std::fill(tol.x().begin(), tol.x().end(), a * L);
+    std::fill(tol.y().begin(), tol.y().end(), a * L);
+    std::fill(tol.vx().begin(), tol.vx().end(), a * U);
+    std::fill(tol.vy().begin(), tol.vy().end(), a * U);
+    std::fill(tol.spin().begin(), tol.spin().end(), a * U / L);
+    std::fill(tol.zeta().begin(), tol.zeta().end(), a * L);
   }
 
   void create(System& s) {

@@ -1,6 +1,6 @@
 #pragma once
 // SUNDIALS ARKODE ERKStep (explicit Runge–Kutta) behind the Integrator interface
-// (DESIGN.md "Integrators"; Reynolds et al., ARKODE User Guide v6.4, ERKStep C interface).
+// (Reynolds et al., ARKODE User Guide v6.4, ERKStep C interface).
 //
 // The ODE is the System's flat state y = [x | y | vx | vy | spin | zeta] (src/state.hpp) with
 //   dy/dt = [vx | vy | ax | ay | alpha | slip],

@@ -7,7 +7,7 @@
 namespace drumdem {
 
 std::unique_ptr<Integrator> make_velocity_verlet();
-// Gear predictor–corrector for x'' = f, with `values` = 5 or 6 Nordsieck values (PHYSICS.md §7).
+// Gear predictor–corrector for x'' = f, with `values` = 5 or 6 Nordsieck values (integrators/gear.hpp).
 std::unique_ptr<Integrator> make_gear(int values);
 // SUNDIALS ARKODE ERKStep: adaptive (rtol/atol) or, with options.fixed_step, one step of dt.
 std::unique_ptr<Integrator> make_arkode_erk(const IntegratorOptions& options);

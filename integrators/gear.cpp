@@ -9,7 +9,7 @@
 namespace drumdem {
 namespace {
 
-// Second-order corrector, velocity-dependent forces (PHYSICS.md §7; Gear 1971; A&T 1987 App. E).
+// Second-order corrector, velocity-dependent forces (Gear 1971; A&T 1987 App. E; integrators/gear.hpp).
 constexpr double kSecond5[5] = {19.0 / 90.0, 3.0 / 4.0, 1.0, 1.0 / 2.0, 1.0 / 12.0};
 constexpr double kSecond6[6] = {3.0 / 20.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0};
 // First-order corrector (Gear 1971; A&T 1987 App. E).

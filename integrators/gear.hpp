@@ -1,5 +1,5 @@
 #pragma once
-// Gear predictor–corrector, 5 or 6 Nordsieck values (PHYSICS.md §7; Gear 1971, Numerical Initial
+// Gear predictor–corrector, 5 or 6 Nordsieck values (Gear 1971, Numerical Initial
 // Value Problems in ODEs, Prentice-Hall; Allen & Tildesley 1987, Computer Simulation of Liquids,
 // App. E and program F.2; Pöschel & Schwager 2005, Computational Granular Dynamics, Springer).
 //
@@ -15,7 +15,7 @@
 //             first order:  D = dt slip  - z1,  z_k += d_k D
 //   write x, y, v = r1/dt, spin = theta1/dt, zeta = z0 into the State and commit(t+dt).
 //
-// Second-order coefficients c_k: the velocity-dependent-force variants (PHYSICS.md §7), because the
+// Second-order coefficients c_k: the velocity-dependent-force variants (docs/integrators.md), because the
 // Kuwabara–Kono dashpot and the tangential spring's slip depend on velocity:
 //   5 values: 19/90, 3/4, 1, 1/2, 1/12         (19/120 for position-only forces; A&T F.2 `gear.f`;
 //                                                19/90 in the Pöschel–Schwager-style granular code)

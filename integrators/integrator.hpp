@@ -1,7 +1,8 @@
 #pragma once
-// One interface for every time integrator (DESIGN.md "Integrators"). One virtual call per step,
-// never per contact; an integrator sees the System's flat state and two calls, evaluate() and
-// commit(), and knows nothing of contacts.
+// One interface for every time integrator. One virtual call per step, never per contact; an
+// integrator sees the System's flat state and the calls of src/system.hpp (evaluate at trial
+// states, the overlap check, commit, or an evaluate-and-commit pass of its own), and knows
+// nothing of contacts.
 #include <cstdint>
 #include <memory>
 #include <string>

@@ -24,7 +24,7 @@
 // with q would need the kernel inside f, i.e. a second force evaluation per stage.
 // Symplecticity and order: for an elastic, frictionless pair (P5) g depends on q only, the system is
 // Hamiltonian and separable, and the scheme is the symplectic 4th-order SB3A method. The dashpot
-// (eta_n sqrt(xi) xi_dot), the tangential spring (-k_t zeta, zeta in p) and the slip (in p) make g
+// (eta_n sqrt(xi) vn), the tangential spring (-k_t zeta, zeta in p) and the slip (in p) make g
 // depend on p: each kick is then an explicit Euler step of p' = g(q, p) at fixed q, the method is no
 // longer symplectic, and its order in the p-dependent terms drops to ONE (the second-order condition
 // sum_l b_l sum_{k<l} b_k = 1/2 fails: it equals (1 - sum b_l^2)/2 with sum b_l^2 = 0.425). Measured

@@ -28,12 +28,12 @@ struct VerletPass {
     slip[p] = 0.0;
     if (h.touching[p]) pair::clear_history(h, p);
   }
-  template <bool Friction>
+  template <bool Friction, bool Damping>
   [[gnu::always_inline]] void contact(std::size_t p, const PairLaw& law, const pair::Geometry& g,
                                       const pair::NormalForce& f, bool wall, double spring, double v_floor_m_s) {
     slip[p] = Friction ? g.vs_m_s : 0.0;
     // zeta_{n+1} = zeta* + dt/2 (s_{n+1} - s_n), the trapezoid rule, then the commit rules
-    pair::commit_contact<Friction>(law, g, f, wall, spring + half_dt_s * (g.vs_m_s - slip_before[p]), v_floor_m_s, h,
+    pair::commit_contact<Friction, Damping>(law, g, f, wall, spring + half_dt_s * (g.vs_m_s - slip_before[p]), v_floor_m_s, h,
                                    p, sums);
   }
 };

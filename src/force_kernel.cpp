@@ -22,7 +22,7 @@ struct EvaluatePass {
   [[gnu::always_inline]] double k_t(std::size_t p) const { return k_t_of[p]; }
   [[gnu::always_inline]] double spring(std::size_t p) const { return zeta[p]; }
   [[gnu::always_inline]] void apart(std::size_t p) const { slip[p] = 0.0; }
-  template <bool Friction>
+  template <bool Friction, bool Damping>
   [[gnu::always_inline]] void contact(std::size_t p, const PairLaw&, const pair::Geometry& g, const pair::NormalForce&,
                                       bool, double, double) const {
     slip[p] = Friction ? g.vs_m_s : 0.0;

@@ -24,10 +24,10 @@ struct CommitPass {
   [[gnu::always_inline]] double k_t(std::size_t p) const { return h.k_t[p]; }
   [[gnu::always_inline]] double spring(std::size_t p) const { return h.zeta[p]; }
   [[gnu::always_inline]] void apart(std::size_t p) const { pair::clear_history(h, p); }
-  template <bool Friction>
+  template <bool Friction, bool Damping>
   [[gnu::always_inline]] void contact(std::size_t p, const PairLaw& law, const pair::Geometry& g,
                                       const pair::NormalForce& f, bool wall, double spring, double v_floor_m_s) {
-    pair::commit_contact<Friction>(law, g, f, wall, spring, v_floor_m_s, h, p, sums);
+    pair::commit_contact<Friction, Damping>(law, g, f, wall, spring, v_floor_m_s, h, p, sums);
   }
 };
 

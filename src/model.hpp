@@ -28,7 +28,7 @@ struct Species {
   std::size_t material = 0;  // index into the material list
 };
 
-// Settings of the contact law shared by every pair (PHYSICS.md §5).
+// Settings of the contact law shared by every pair (docs/model.md "Tangential force").
 struct ContactSettings {
   double friction_mu = 0.5;
   double c_tn = 3.21;                 // t_n constant: 3.21 as printed, or 3.2180654597 exact
@@ -43,7 +43,7 @@ struct FlatWall {
   std::size_t material = 0;
 };
 
-// The concave drum wall of infinite mass, rotating about its centre (PHYSICS.md §1, §11).
+// The concave drum wall of infinite mass, rotating about its centre (docs/model.md "Bodies").
 // omega(t) rises linearly from 0 at spin_up_start_s to omega_rad_s over spin_up_duration_s.
 struct DrumWall {
   double cx_m = 0, cy_m = 0, radius_m = 0.1;

@@ -130,18 +130,18 @@ void NeighbourList::build_into(ConstStateView s, const DiscProperties& d, const 
     }
     std::sort(partner, partner + m);  // a handful of entries
     for (std::size_t k = 0; k < m; ++k) list.add(i, partner[k]);
-    // Walls, flat first then drums: their partner indices n + w are above every disc's.
-    for (std::size_t w = 0; w < k.flat_walls.size(); ++w) {
-      const FlatWall& f = k.flat_walls[w];
+    // Walls, flat first then drums: their partner indices n + wall are above every disc's.
+    for (std::size_t wall = 0; wall < k.flat_walls.size(); ++wall) {
+      const FlatWall& f = k.flat_walls[wall];
       const double distance = (xi - f.x_m) * f.nx + (yi - f.y_m) * f.ny;
-      if (distance < ri + skin_m_) list.add(i, static_cast<std::uint32_t>(n + w));
+      if (distance < ri + skin_m_) list.add(i, static_cast<std::uint32_t>(n + wall));
     }
-    for (std::size_t w = 0; w < k.drums.size(); ++w) {
-      const DrumWall& dr = k.drums[w];
+    for (std::size_t drum = 0; drum < k.drums.size(); ++drum) {
+      const DrumWall& dr = k.drums[drum];
       // R - |x - c| < r_i + skin, without a square root: |x - c|^2 > (R - r_i - skin)^2
       const double rx = xi - dr.cx_m, ry = yi - dr.cy_m, inner = dr.radius_m - ri - skin_m_;
       if (inner <= 0 || rx * rx + ry * ry > inner * inner)
-        list.add(i, static_cast<std::uint32_t>(n + k.flat_walls.size() + w));
+        list.add(i, static_cast<std::uint32_t>(n + k.flat_walls.size() + drum));
     }
   }
   };

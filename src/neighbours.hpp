@@ -1,5 +1,5 @@
 #pragma once
-// Candidate pairs by a cell list with a Verlet skin (DESIGN.md "Neighbours"; Allen & Tildesley 1987,
+// Candidate pairs by a cell list with a Verlet skin (Allen & Tildesley 1987,
 // Computer Simulation of Liquids, §5.3.1 Verlet list and §5.3.2 cell (link) list).
 //
 // A pair is a candidate when its surface gap is below the skin: discs i < j with centre distance

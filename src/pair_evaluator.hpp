@@ -150,7 +150,7 @@ struct HistoryArrays {
 //  - the spring is truncated to the Coulomb cap (Cundall & Strack 1979), the spring energy that
 //    removes is summed as friction, and the power of a moving wall through the spring is summed.
 // (A later option such as an untruncated spring changes only the truncation here.)
-template <bool Friction>
+template <bool Friction, bool Damping>
 [[gnu::always_inline]] inline void commit_contact(const PairLaw& law, const Geometry& g, const NormalForce& f,
                                                   bool wall, double zeta_m, double v_floor_m_s,
                                                   const HistoryArrays& h, std::size_t p, CommitSums& sums) {
@@ -161,10 +161,12 @@ template <bool Friction>
     h.k_t[p] = Friction ? contact::tangential_stiffness(law.kt_factor, h.impact_speed_m_s[p]) : 0.0;
     h.inv_k_t[p] = ContactHistory::inverse_stiffness(h.k_t[p]);
   }
-  sums.damping_power_W += (f.f_n_N - contact::normal_elastic_force(law.k_n, g.xi_m, f.sqrt_xi)) * g.vn_m_s;
+  if constexpr (Damping)  // without a dashpot F_n is its elastic part (the clamp never acts): nothing dissipated
+    sums.damping_power_W += (f.f_n_N - contact::normal_elastic_force(law.k_n, g.xi_m, f.sqrt_xi)) * g.vn_m_s;
   if constexpr (Friction) {
     const double k_t = h.k_t[p], truncated = contact::truncate_spring(h.inv_k_t[p], zeta_m, law.mu, f.f_n_N);
-    sums.friction_J += 0.5 * k_t * (zeta_m * zeta_m - truncated * truncated);
+    // 1/2 k_t (zeta^2 - truncated^2), factored: exactly 0 in stick, whatever the compiler fuses
+    sums.friction_J += 0.5 * k_t * ((zeta_m - truncated) * (zeta_m + truncated));
     h.zeta[p] = truncated;
     if (wall) sums.wall_power_W += k_t * truncated * g.wall_speed_m_s;  // -F_t R Omega, F_t = -k_t zeta
   } else {

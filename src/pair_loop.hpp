@@ -65,7 +65,7 @@ void with_capabilities(const Capabilities& c, F&& f) {
 //   bool committed(p), double k_t(p)          the pair's history, for its tangential stiffness
 //   double spring(p)                          the spring length the force sees
 //   void apart(p)                             the pair does not touch
-//   void contact<Friction>(p, law, g, f, wall, spring, v_floor)   a touching pair, after F_n
+//   void contact<Friction, Damping>(p, law, g, f, wall, spring, v_floor)   a touching pair, after F_n
 // Everything the loop reads is held in locals (registers): read through a struct in memory, each
 // store would make the compiler reload it (docs/performance.md).
 template <bool Friction, bool Damping, bool Clamp, class Pass>
@@ -113,7 +113,7 @@ template <bool Friction, bool Damping, bool Clamp, class Pass>
     if constexpr (Friction && Pass::kForces)
       f_t = contact::tangential_force(pair::contact_stiffness(pass.committed(p), pass.k_t(p), *law, g.vn_m_s, v_floor),
                                       spring, law->mu, f.f_n_N);
-    pass.template contact<Friction>(p, *law, g, f, wall, spring, v_floor);
+    pass.template contact<Friction, Damping>(p, *law, g, f, wall, spring, v_floor);
     if constexpr (Pass::kForces) {
       const pair::PairForce F = pair::pair_force(g, f.f_n_N, f_t);
       ax[i] += F.fx_N * inv_m[i];

@@ -1,6 +1,6 @@
 #pragma once
 // The integrated variables of a scene in one flat buffer, so that a general ODE integrator
-// (ARKODE, Boost.Odeint) can wrap it without copies (DESIGN.md "Contact history is state").
+// (ARKODE, Boost.Odeint) can wrap it without copies: the contact history zeta is state too.
 // Layout: [x | y | vx | vy | spin | zeta], n discs and p candidate pairs; zeta is the tangential
 // spring of each pair of the pair list (0 while the pair is apart). Only p changes, at rebuilds.
 // The time derivative uses the same layout: [vx | vy | ax | ay | alpha | slip].

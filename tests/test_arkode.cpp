@@ -14,7 +14,7 @@
 //   P5 elastic head-on: e_n 5.40, t_c 2.13, xi_max 2.46  (bands [4.5, 6], [1.9, 2.8], [2.2, 2.9])
 //   P1 damped head-on:  e_n 1.28, t_c 1.41, xi_max 1.60  (bands [1.1, 1.8], [1.2, 2], [1.3, 2])
 // The nominal order 4 is not reached: the Kuwabara–Kono force is non-analytic at contact onset
-// (xi^(3/2), and sqrt(xi) xi' for the dashpot), PHYSICS.md §8; t_c and xi_max also carry the
+// (xi^(3/2), and sqrt(xi) xi' for the dashpot; Danby et al. 2013, Comput. Chem. Eng. 58, 211); t_c and xi_max also carry the
 // event-location interpolation error. P1 needs n ~ 10 for e_n error 1e-3, n ~ 65 for 1e-4.
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 //   [gear5 2.38 2.45 2.45, gear6 2.53 2.50 2.50]: the t^(3/2) onset of the Hertz force perturbs the
 //   Nordsieck values by O(dt^3.5) and v = r1/dt turns that into O(dt^2.5).
 //  damped head-on P1: t_c, xi_max at order 1.5 [1.52 1.56 / 1.57 1.58] (the t^(1/2) onset of the
-//   dashpot, PHYSICS.md §8); e_n at 1.0-2.0 only [1.32 / 1.17]: its error changes sign near t_c/50.
+//   dashpot; Danby et al. 2013, Comput. Chem. Eng. 58, 211); e_n at 1.0-2.0 only [1.32 / 1.17]: its error changes sign near t_c/50.
 //  public cases P1..P8 at t_c/50 (gear5 and gear6): the foundation tolerances, t_c and xi_max 5e-4
 //   relative, e_n 3e-4 absolute, e_t and v_s_final/v_s0 1e-2, xi_end 1e-3 relative, linear momentum
 //   1e-12; the energy budget closes to 1e-3 [worst P7 9.3e-4]; Gear is not symplectic, so the elastic

@@ -8,7 +8,7 @@
 //                                        (header comment of odeint_steppers.hpp)
 //   odeint-adaptive, fixed_step (dopri5) P5: t_c 2.56, xi_max 2.50, e_n 2.50
 //                                        P1, P2: t_c 1.62, xi_max 1.60
-//   Both are limited by the non-analytic contact onset (xi^(3/2) force, sqrt(xi) dashpot; PHYSICS.md §8),
+//   Both are limited by the non-analytic contact onset (xi^(3/2) force, sqrt(xi) dashpot; Danby et al. 2013),
 //   not by their nominal order.
 //   odeint-adaptive (controlled): on P1 with outputs every t_c/20, |e_n error| ~ 2 rel_tol for
 //   rel_tol = 1e-6 ... 1e-9 (abs_tol = 1e-4 rel_tol [m]); t_c and xi_max are then limited by the

@@ -3,7 +3,7 @@
 //  elastic head-on (P5): t_c and xi_max converge at order 2; e_n at order 3.5 (the error of the
 //   rebound speed is set by the t^(3/2) force onset);
 //  damped head-on (P1, P2): t_c at order ~2; e_n at order 1.5–2 (the sqrt(xi) dashpot term is
-//   non-analytic at contact onset; PHYSICS.md §8).
+//   non-analytic at contact onset; Danby et al. 2013, Comput. Chem. Eng. 58, 211).
 #include <gtest/gtest.h>
 
 #include <cstdio>
