@@ -4,63 +4,39 @@
 // and damping, contacts that begin, last, slide and end, and is run under both end criteria, on
 // one thread and shared among two.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <string>
 
 #include "integrators/integrator.hpp"
 #include "integrators/verlet_step.hpp"
 #include "src/neighbours.hpp"
-#include "src/packing.hpp"
 #include "src/system.hpp"
+#include "tests/kernel_scenes.hpp"
 
 namespace drumdem {
 namespace {
 
 constexpr double kDt = 2e-6;
 
+using testing::Threads;
+
+// The stirred drum (tests/kernel_scenes.hpp) with a floor across its lower part (flat-wall pairs
+// too) and the given end criterion.
 KernelSetup drum_setup(EndCriterion end) {
-  KernelSetup k;
-  k.materials = {{"disc", 1e7, 0.3, 2e-6}};
-  k.species = {{"small", 1e-3, 1000, 0}, {"big", 1.5e-3, 1000, 0}};
-  k.contact.friction_mu = 0.5;
+  KernelSetup k = testing::stirred_drum_setup();
   k.contact.end = end;
-  FlatWall floor;  // a floor across the drum's lower part: flat-wall pairs too
+  FlatWall floor;
   floor.y_m = -0.06;
   k.flat_walls.push_back(floor);
-  DrumWall drum;
-  drum.radius_m = 0.1;
-  drum.omega_rad_s = -15.7;  // a turning wall: wall pairs do work
-  k.drums.push_back(drum);
-  k.gravity_y_m_s2 = -9.8;
   return k;
 }
 
-// OpenMP at `threads` threads for the life of the object.
-struct Threads {
-  int before = omp_get_max_threads();
-  explicit Threads(int threads) { omp_set_num_threads(threads); }
-  ~Threads() { omp_set_num_threads(before); }
-};
-
-// 3,400 discs above the floor in a 200 mm drum, stirred (more than the 4,096 pairs from which the
-// passes are shared among threads), after 300 Verlet steps.
+// The stirred drum above the floor, spinning too, after 300 Verlet steps.
 System drum_state(EndCriterion end) {
-  const KernelSetup setup = drum_setup(end);
-  std::vector<Disc> discs = random_discs_in_circle(setup.species, {2400, 1000}, 0, 0, 0.1, -0.06, 11, 2e-5);
-  std::vector<std::uint32_t> species;
-  std::mt19937_64 rng(5);
-  std::normal_distribution<double> v(0.0, 0.3);
-  for (Disc& d : discs) {
-    d.vx_m_s = v(rng);
-    d.vy_m_s = v(rng);
-    d.spin_rad_s = 100 * v(rng);
-    species.push_back(static_cast<std::uint32_t>(d.species));
-  }
-  System sys(ForceKernel(setup, species), discs, PairList{});
+  const testing::StirredDrum scene(drum_setup(end), -0.06, 30.0);
+  System sys(ForceKernel(scene.setup, scene.species), scene.discs, PairList{});
   NeighbourList nl(1e-3);
   maintain_neighbours(sys, nl);
   auto verlet = make_integrator("verlet");

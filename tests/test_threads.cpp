@@ -6,47 +6,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 #include "integrators/integrator.hpp"
 #include "src/neighbours.hpp"
-#include "src/packing.hpp"
 #include "src/system.hpp"
 #include "src/thread_partition.hpp"
+#include "tests/kernel_scenes.hpp"
 
 namespace drumdem {
 namespace {
 
-KernelSetup dense_setup() {
-  KernelSetup k;
-  k.materials = {{"disc", 1e7, 0.3, 2e-6}};
-  k.species = {{"small", 1e-3, 1000, 0}, {"big", 1.5e-3, 1000, 0}};
-  k.contact.friction_mu = 0.5;
-  DrumWall wall;
-  wall.radius_m = 0.1;
-  wall.omega_rad_s = -15.7;  // a turning wall: wall pairs do work
-  k.drums.push_back(wall);
-  k.gravity_y_m_s2 = -9.8;
-  return k;
-}
-
-// 3,400 discs packed in a 200 mm drum (area fraction 0.46) and stirred: more than the 4,096 pairs from which steps
-// are shared among threads.
-struct Dense {
-  KernelSetup setup = dense_setup();
-  std::vector<Disc> discs;
-  std::vector<std::uint32_t> species;
-  Dense() {
-    discs = random_discs_in_circle(setup.species, {2400, 1000}, 0, 0, 0.1, -0.1, 11, 2e-5);
-    std::mt19937_64 rng(5);
-    std::normal_distribution<double> v(0.0, 0.3);
-    for (Disc& d : discs) {
-      d.vx_m_s = v(rng);
-      d.vy_m_s = v(rng);
-      species.push_back(static_cast<std::uint32_t>(d.species));
-    }
-  }
-};
+using testing::Threads;
+using Dense = testing::StirredDrum;
 
 // A Verlet run of a scene: the System, its neighbour list and the integrator.
 struct Sim {
@@ -63,13 +34,6 @@ struct Sim {
       maintain_neighbours(sys, nl);
     }
   }
-};
-
-// OpenMP at `threads` threads for the life of the object.
-struct Threads {
-  int before = omp_get_max_threads();
-  explicit Threads(int threads) { omp_set_num_threads(threads); }
-  ~Threads() { omp_set_num_threads(before); }
 };
 
 // The state and ledger after `steps` Verlet steps with `threads` OpenMP threads.
