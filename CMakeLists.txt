@@ -29,12 +29,16 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# MPI (Debian: libopenmpi-dev, openmpi-bin) only for `drumdem sweep --mpi`; without it the sweep's
+# local pool and SLURM arrays still work, and --mpi says the build has none.
+find_package(MPI COMPONENTS CXX)
 
 add_subdirectory(src)
 add_subdirectory(src/output)
 add_subdirectory(integrators)
 add_subdirectory(verification)
 add_subdirectory(src/drum)
+add_subdirectory(src/sweep)
 add_subdirectory(src/cli)
 
 if(DRUMDEM_BUILD_TESTS)

@@ -9,6 +9,7 @@ packages=(
   build-essential cmake pkg-config libcairo2-dev gnuplot-nox python3-vtk9
   libeigen3-dev libsundials-dev libboost-dev libgsl-dev
   libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

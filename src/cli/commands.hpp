@@ -9,4 +9,5 @@ void add_run(CLI::App& app);
 void add_workprecision(CLI::App& app);
 void add_stress(CLI::App& app);
 void add_bench(CLI::App& app);
+void add_sweep(CLI::App& app);
 }  // namespace drumdem::cli

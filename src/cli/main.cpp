@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   drumdem::cli::add_workprecision(app);
   drumdem::cli::add_stress(app);
   drumdem::cli::add_bench(app);
+  drumdem::cli::add_sweep(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,43 @@
+#pragma once
+// The sweep's child processes: each point is `drumdem run ...` in a process of its own
+// (posix_spawn), so a crash of one point does not take the sweep down, and SIGINT/SIGTERM to
+// the sweep are caught and passed on to the children, which checkpoint and stop.
+#include <sys/types.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace drumdem::sweep {
+
+// Starts `executable args...` with stdout and stderr appended to log_path (created if absent).
+// Throws std::runtime_error naming the executable if it cannot be started.
+pid_t spawn_child(const std::string& executable, const std::vector<std::string>& args, const std::string& log_path);
+
+// How a child ended.
+struct ChildExit {
+  int exit_code = -1;  // its exit status, or -1 if a signal ended it
+  int signal = 0;      // the signal that ended it, or 0
+};
+
+// The child's exit if it has ended (reaped), nothing if it still runs. Does not block.
+std::optional<ChildExit> try_reap(pid_t pid);
+
+// The path of the running executable (/proc/self/exe), so that points run the sweep's own build.
+std::string own_executable();
+
+// While alive, SIGINT and SIGTERM only set a flag that pending() reports (the last signal
+// caught, 0 if none); the previous handlers come back when it goes.
+class SignalLatch {
+ public:
+  SignalLatch();
+  SignalLatch(const SignalLatch&) = delete;
+  SignalLatch& operator=(const SignalLatch&) = delete;
+  ~SignalLatch();
+  static int pending();
+};
+
+// Sleeps a short while (the period of the sweep's polling loops); a signal cuts it short.
+void poll_pause();
+
+}  // namespace drumdem::sweep

@@ -1,0 +1,288 @@
+// Reading and validating a sweep plan, and numbering its points (docs/sweep.md "Plans").
+#include "src/sweep/plan.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "src/error.hpp"
+
+namespace drumdem::sweep {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A plan this big is a typing error, not a study (and would overflow nothing, but fill a disk).
+constexpr std::size_t kMaxPoints = 100000;
+
+std::string shortest_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+// A node's TOML text, as `--set` reads it back (toml++ writes strings and arrays).
+std::string toml_text(const toml::node& n) {
+  if (const auto* f = n.as_floating_point()) {
+    std::string s = shortest_number(f->get());
+    if (s.find_first_of(".ein") == std::string::npos) s += ".0";  // stays a TOML float
+    return s;
+  }
+  if (const auto* i = n.as_integer()) return std::to_string(i->get());
+  if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
+  if (const auto* a = n.as_array()) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < a->size(); ++k) out += (k ? ", " : "") + toml_text(*a->get(k));
+    return out + "]";
+  }
+  std::ostringstream os;
+  n.visit([&os](const auto& x) { os << x; });
+  return os.str();
+}
+
+std::string location(const toml::node& n, const std::string& path) {
+  return " (" + path + " line " + std::to_string(n.source().begin.line) + ")";
+}
+
+bool is_scalar(const toml::node& n) {
+  return n.is_integer() || n.is_floating_point() || n.is_boolean() || n.is_string();
+}
+
+AxisValue axis_value(const toml::node& n) {
+  AxisValue v;
+  v.set_text = toml_text(n);
+  if (const auto* s = n.as_string()) {
+    v.label = s->get();
+  } else if (const auto* f = n.as_floating_point()) {
+    v.label = shortest_number(f->get());
+    v.number = f->get();
+  } else if (const auto* i = n.as_integer()) {
+    v.label = std::to_string(i->get());
+    v.number = static_cast<double>(i->get());
+    v.is_integer = true;
+  } else {
+    v.label = v.set_text;
+  }
+  return v;
+}
+
+// The leaves of a table as dotted keys: [set] drum.rotation_rpm = 100 (a nested table in TOML)
+// and [set] "drum.rotation_rpm" = 100 (one quoted key) mean the same.
+void flatten(const toml::table& t, const std::string& prefix, std::vector<std::pair<std::string, const toml::node*>>& out) {
+  for (const auto& [k, node] : t) {
+    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const auto* sub = node.as_table())
+      flatten(*sub, key, out);
+    else
+      out.emplace_back(key, &node);
+  }
+}
+
+std::string quoted_key(const std::string& table, const std::string& key) { return table + ".\"" + key + "\""; }
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("plan " + path + ": cannot be read (no such file, or no permission); allowed: a sweep plan file (TOML, docs/sweep.md)");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+std::vector<std::string> read_order(const toml::node& n, const std::string& path) {
+  const auto* a = n.as_array();
+  if (!a) reject("order", toml_text(n), "must be an array of the [axes] keys as strings" + location(n, path));
+  std::vector<std::string> order;
+  for (const toml::node& e : *a) {
+    if (!e.is_string()) reject("order", toml_text(n), "every entry must be an [axes] key in quotes" + location(n, path));
+    order.push_back(e.as_string()->get());
+  }
+  return order;
+}
+
+void read_axes(const toml::table& t, const std::string& path, Plan& plan) {
+  std::vector<std::pair<std::string, const toml::node*>> leaves;
+  flatten(t, "", leaves);
+  for (const auto& [key, node] : leaves) {
+    const std::string name = quoted_key("axes", key);
+    const auto* a = node->as_array();
+    if (!a) reject(name, toml_text(*node), "must be an array of values, e.g. [1, 2, 3]" + location(*node, path));
+    if (a->empty()) reject(name, "[]", "empty axis; allowed: at least one value" + location(*node, path));
+    Axis axis{key, {}};
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::node& e = *a->get(i);
+      if (!is_scalar(e))
+        reject(name + "[" + std::to_string(i) + "]", toml_text(e),
+               "not a scalar; allowed: a number, true/false or a string" + location(*node, path));
+      AxisValue v = axis_value(e);
+      if (!seen.insert(v.set_text).second)
+        reject(name + "[" + std::to_string(i) + "]", v.set_text, "repeated value; allowed: each value once" + location(*node, path));
+      axis.values.push_back(std::move(v));
+    }
+    plan.axes.push_back(std::move(axis));
+  }
+}
+
+void order_axes(Plan& plan, const std::optional<std::vector<std::string>>& order, const std::string& path) {
+  if (!order) {  // lexicographic by key (byte order), the same whatever order the file lists them in
+    std::sort(plan.axes.begin(), plan.axes.end(), [](const Axis& a, const Axis& b) { return a.key < b.key; });
+    return;
+  }
+  std::map<std::string, Axis> by_key;
+  for (Axis& a : plan.axes) by_key.emplace(a.key, std::move(a));
+  std::string all;
+  for (const auto& [k, a] : by_key) all += (all.empty() ? "" : ", ") + k;
+  std::vector<Axis> sorted;
+  for (const std::string& k : *order) {
+    auto it = by_key.find(k);
+    if (it == by_key.end())
+      reject("order", "\"" + k + "\"", (std::count(order->begin(), order->end(), k) > 1 ? "listed twice" : "not an [axes] key") +
+                                           std::string("; allowed: each [axes] key once: ") + all + " (" + path + ")");
+    sorted.push_back(std::move(it->second));
+    by_key.erase(it);
+  }
+  if (!by_key.empty())
+    reject("order", "(missing \"" + by_key.begin()->first + "\")", "must list every [axes] key once: " + all + " (" + path + ")");
+  plan.axes = std::move(sorted);
+}
+
+void read_report(const toml::table& t, const std::string& path, Plan& plan) {
+  for (const auto& [k, node] : t) {
+    const std::string key = "report." + std::string(k.str());
+    std::string* target = k == "x" ? &plan.report_x : k == "curves" ? &plan.report_curves : nullptr;
+    if (!target) reject(key, toml_text(node), "unknown key; allowed in report: x, curves" + location(node, path));
+    if (!node.is_string()) reject(key, toml_text(node), "must be an [axes] key in quotes" + location(node, path));
+    *target = node.as_string()->get();
+    const bool known = std::any_of(plan.axes.begin(), plan.axes.end(), [&](const Axis& a) { return a.key == *target; });
+    if (!known) reject(key, "\"" + *target + "\"", "not an [axes] key" + location(node, path));
+  }
+}
+
+}  // namespace
+
+Plan load_plan(const std::string& path) { return parse_plan(read_file(path), path); }
+
+Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
+  toml::table t;
+  try {
+    t = toml::parse(std::string_view(toml_text_in), std::string_view(path));
+  } catch (const toml::parse_error& e) {
+    throw InputError("plan " + path + " line " + std::to_string(e.source().begin.line) + ", column " +
+                     std::to_string(e.source().begin.column) + ": not valid TOML: " + std::string(e.description()));
+  }
+  Plan plan;
+  plan.path = path;
+  plan.name = fs::path(path).stem().string();
+  std::optional<std::vector<std::string>> order;
+  for (const auto& [k, node] : t) {
+    const std::string key(k.str());
+    if (key == "name") {
+      if (!node.is_string() || node.as_string()->get().empty())
+        reject("name", toml_text(node), "must be a non-empty string" + location(node, path));
+      plan.name = node.as_string()->get();
+    } else if (key == "base") {
+      if (!node.is_string() || node.as_string()->get().empty())
+        reject("base", toml_text(node), "must be a scene file name in quotes, relative to the plan" + location(node, path));
+      const fs::path base = fs::absolute(fs::path(path).parent_path() / node.as_string()->get()).lexically_normal();
+      if (!fs::is_regular_file(base))
+        reject("base", toml_text(node), "no such file (" + base.string() + "); allowed: a scene file relative to the plan, or no base for the built-in S-type scene" + location(node, path));
+      plan.base_scene = base.string();
+    } else if (key == "set" || key == "axes" || key == "report") {
+      if (!node.is_table()) reject(key, toml_text(node), "must be a table ([" + key + "])" + location(node, path));
+    } else if (key == "order") {
+      order = read_order(node, path);
+    } else {
+      reject(key, toml_text(node), "unknown key; allowed at the top of a plan: name, base, order, [set], [axes], [report]" +
+                                       location(node, path));
+    }
+  }
+  if (const toml::table* set = t["set"].as_table()) {
+    std::vector<std::pair<std::string, const toml::node*>> leaves;
+    flatten(*set, "", leaves);
+    for (const auto& [key, node] : leaves) {
+      const auto* a = node->as_array();
+      const bool ok = is_scalar(*node) || (a && std::all_of(a->begin(), a->end(), [](const toml::node& e) { return is_scalar(e); }));
+      if (!ok) reject(quoted_key("set", key), toml_text(*node), "allowed: a scalar or an array of scalars" + location(*node, path));
+      plan.fixed.push_back(key + "=" + toml_text(*node));
+    }
+  }
+  if (const toml::table* axes = t["axes"].as_table()) read_axes(*axes, path, plan);
+  for (const Axis& a : plan.axes)
+    for (const std::string& f : plan.fixed)
+      if (f.compare(0, a.key.size() + 1, a.key + "=") == 0)
+        reject(quoted_key("axes", a.key), "(also in [set])", "a key is either fixed in [set] or swept in [axes], not both (" + path + ")");
+  if (order && t["axes"].as_table() == nullptr && !order->empty())
+    reject("order", "[...]", "the plan has no [axes] to order (" + path + ")");
+  order_axes(plan, order, path);
+  if (const toml::table* report = t["report"].as_table()) read_report(*report, path, plan);
+  double n = 1;
+  for (const Axis& a : plan.axes) n *= static_cast<double>(a.values.size());
+  if (n > static_cast<double>(kMaxPoints))
+    reject("axes", shortest_number(n) + " points", "allowed: at most " + std::to_string(kMaxPoints) + " (" + path + ")");
+  return plan;
+}
+
+std::size_t point_count(const Plan& plan) {
+  std::size_t n = 1;
+  for (const Axis& a : plan.axes) n *= a.values.size();
+  return n;
+}
+
+std::vector<std::size_t> point_choice(const Plan& plan, std::size_t k) {
+  std::vector<std::size_t> choice(plan.axes.size());
+  for (std::size_t a = plan.axes.size(); a-- > 0;) {  // the last axis fastest
+    choice[a] = k % plan.axes[a].values.size();
+    k /= plan.axes[a].values.size();
+  }
+  return choice;
+}
+
+std::vector<std::string> point_overrides(const Plan& plan, std::size_t k) {
+  std::vector<std::string> out = plan.fixed;
+  const std::vector<std::size_t> choice = point_choice(plan, k);
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) out.push_back(plan.axes[a].key + "=" + plan.axes[a].values[choice[a]].set_text);
+  return out;
+}
+
+std::string point_description(const Plan& plan, std::size_t k) {
+  const std::vector<std::size_t> choice = point_choice(plan, k);
+  std::string out;
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    out += (a ? " " : "") + plan.axes[a].key + "=" + plan.axes[a].values[choice[a]].label;
+  return out.empty() ? "(the base scene)" : out;
+}
+
+std::string point_folder_name(const Plan& plan, std::size_t k) {
+  const std::size_t width = std::to_string(point_count(plan) - 1).size();
+  std::string index = std::to_string(k);
+  index.insert(0, width - index.size(), '0');
+  // Each axis by the last part of its key (density_kg_m3), or the whole key where two axes share it.
+  std::map<std::string, int> uses;
+  auto last_part = [](const std::string& key) { return key.substr(key.find_last_of('.') + 1); };
+  for (const Axis& a : plan.axes) ++uses[last_part(a.key)];
+  const std::vector<std::size_t> choice = point_choice(plan, k);
+  std::string slug;
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+    const std::string part = uses[last_part(plan.axes[a].key)] > 1 ? plan.axes[a].key : last_part(plan.axes[a].key);
+    slug += (a ? "_" : "") + part + "=" + plan.axes[a].values[choice[a]].label;
+  }
+  std::string safe;
+  for (const char c : slug) {
+    if (c == '[' || c == ']') continue;
+    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '+' || c == '=' || c == '-';
+    safe += ok ? c : '_';
+  }
+  if (safe.size() > 100) safe.resize(100);  // the index alone keeps folders apart
+  return safe.empty() ? index : index + "-" + safe;
+}
+
+}  // namespace drumdem::sweep

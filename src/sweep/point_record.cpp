@@ -1,0 +1,86 @@
+// Point folders: their state and their sweep-point.json (docs/sweep.md "Point folders").
+#include "src/sweep/point_record.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "src/output/atomic_output.hpp"
+
+namespace drumdem::sweep {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr const char* kRecordName = "sweep-point.json";
+
+nlohmann::json attempt_json(const Attempt& a) {
+  return {{"action", a.action},
+          {"pid", a.pid},
+          {"status", a.status},
+          {"exit_code", a.exit_code},
+          {"signal", a.signal},
+          {"wall_seconds", a.wall_seconds}};
+}
+}  // namespace
+
+FolderState folder_state(const std::string& folder) {
+  if (fs::is_regular_file(fs::path(folder) / "summary.json")) return FolderState::finished;
+  if (fs::is_regular_file(fs::path(folder) / "checkpoint.bin")) return FolderState::resumable;
+  return FolderState::fresh;
+}
+
+std::string point_folder(const Plan& plan, const std::string& out_dir, std::size_t k) {
+  return (fs::path(out_dir) / "points" / point_folder_name(plan, k)).string();
+}
+
+nlohmann::json value_json(const AxisValue& v) {
+  if (v.number) return v.is_integer ? nlohmann::json(static_cast<long long>(*v.number)) : nlohmann::json(*v.number);
+  if (v.set_text == "true" || v.set_text == "false") return v.set_text == "true";
+  return v.label;
+}
+
+nlohmann::json point_values_json(const Plan& plan, std::size_t k) {
+  nlohmann::json values = nlohmann::json::object();
+  const std::vector<std::size_t> choice = point_choice(plan, k);
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) values[plan.axes[a].key] = value_json(plan.axes[a].values[choice[a]]);
+  return values;
+}
+
+std::string status_of(int exit_code, int signal, bool summary_written) {
+  if (signal != 0) return "killed";
+  switch (exit_code) {
+    case 0: return summary_written ? "finished" : "failed";
+    case 2: return "bad-input";
+    case 3: return "unstable";
+    case 130:
+    case 143: return "interrupted";
+    default: return "failed";
+  }
+}
+
+nlohmann::json read_point_record(const std::string& folder) {
+  std::ifstream in(fs::path(folder) / kRecordName);
+  if (!in) return nullptr;
+  return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);  // discarded (null) if damaged
+}
+
+void write_point_record(const Plan& plan, std::size_t k, const std::string& folder, const Attempt& attempt) {
+  nlohmann::json earlier = nlohmann::json::array();
+  const nlohmann::json old = read_point_record(folder);
+  if (old.is_object() && old.contains("attempts") && old["attempts"].is_array()) earlier = old["attempts"];
+  // The attempt being rewritten (its "running" entry) is replaced, not repeated.
+  if (!earlier.empty() && earlier.back().value("pid", 0L) == attempt.pid && earlier.back().value("status", "") == "running")
+    earlier.erase(earlier.size() - 1);
+  earlier.push_back(attempt_json(attempt));
+  nlohmann::json j;
+  j["index"] = k;
+  j["folder"] = fs::path(folder).filename().string();
+  j["values"] = point_values_json(plan, k);
+  j["overrides"] = point_overrides(plan, k);
+  j["base"] = plan.base_scene.empty() ? nlohmann::json(nullptr) : nlohmann::json(plan.base_scene);
+  j["last"] = attempt_json(attempt);
+  j["attempts"] = earlier;
+  output::write_text_atomically((fs::path(folder) / kRecordName).string(), j.dump(2) + "\n");
+}
+
+}  // namespace drumdem::sweep

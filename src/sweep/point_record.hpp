@@ -1,0 +1,45 @@
+#pragma once
+// What the sweep knows about one point's folder (OUT/points/<index>-<slug>): whether its run
+// finished (summary.json, which `drumdem run` writes atomically at its end), can be resumed
+// (checkpoint.bin) or must start, and the record of the sweep's attempts, sweep-point.json,
+// rewritten atomically at the start and at the end of every attempt.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "src/sweep/plan.hpp"
+
+namespace drumdem::sweep {
+
+enum class FolderState { fresh, resumable, finished };
+
+FolderState folder_state(const std::string& folder);
+
+// The point's folder: OUT/points/<point_folder_name>.
+std::string point_folder(const Plan& plan, const std::string& out_dir, std::size_t k);
+
+// An axis value as JSON: a number (integer or float), true/false or a string.
+nlohmann::json value_json(const AxisValue& v);
+// {"key": value, ...} of point k, in axis order.
+nlohmann::json point_values_json(const Plan& plan, std::size_t k);
+
+// One attempt at a point: what the sweep did and how the child ended.
+struct Attempt {
+  std::string action;  // "start" or "resume"
+  long pid = 0;
+  std::string status;  // "running", then finished / interrupted / bad-input / unstable / failed / killed
+  int exit_code = -1;  // the child's exit status, -1 if a signal ended it or it still runs
+  int signal = 0;      // the signal that ended the child, 0 if none
+  double wall_seconds = 0;
+};
+
+// The status word of a child's end (the exit codes of drumdem run: 0, 2, 3, 130, 143).
+std::string status_of(int exit_code, int signal, bool summary_written);
+
+// Writes OUT/points/<...>/sweep-point.json: the point (index, values, overrides), this attempt as
+// its "last" entry, and the attempts before it (kept from the file already there) in "attempts".
+void write_point_record(const Plan& plan, std::size_t k, const std::string& folder, const Attempt& attempt);
+
+// The record's JSON, or null if the folder has none (or it cannot be read).
+nlohmann::json read_point_record(const std::string& folder);
+
+}  // namespace drumdem::sweep

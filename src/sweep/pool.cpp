@@ -1,0 +1,117 @@
+// The polling loop of the pool: start points into free slots, reap children, pass on signals.
+#include "src/sweep/pool.hpp"
+
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "src/sweep/child_process.hpp"
+#include "src/sweep/point_record.hpp"
+
+namespace drumdem::sweep {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Running {
+  std::size_t index;
+  std::string folder;
+  Attempt attempt;
+  std::chrono::steady_clock::time_point started;
+};
+
+// The arguments of `drumdem run` for point k: a fresh start, or a resume from its checkpoint.
+std::vector<std::string> run_arguments(const SweepContext& ctx, std::size_t k, const std::string& folder, bool resume) {
+  std::vector<std::string> args{"run"};
+  if (resume) {
+    args.insert(args.end(), {"--resume", folder});
+  } else {
+    if (!ctx.plan->base_scene.empty()) args.push_back(ctx.plan->base_scene);
+    for (const std::string& o : point_overrides(*ctx.plan, k)) args.insert(args.end(), {"--set", o});
+    args.insert(args.end(), {"--out", folder});
+  }
+  args.insert(args.end(), {"--quiet", "--threads", std::to_string(ctx.threads_per_point)});
+  return args;
+}
+
+}  // namespace
+
+PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
+  PoolResult result;
+  std::vector<Running> running;
+  bool stopping = false, exhausted = false;
+  int forwarded = 0;
+  const Plan& plan = *ctx.plan;
+  const std::string total = std::to_string(point_count(plan));
+  while (true) {
+    source.tick();
+    if (const int sig = SignalLatch::pending(); sig != 0 && sig != forwarded) {
+      if (!stopping) source.stop();
+      stopping = true;
+      forwarded = sig;
+      for (const Running& r : running) kill(static_cast<pid_t>(r.attempt.pid), sig);
+      std::cerr << ctx.log_prefix << ": " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << ": passed on to " << running.size()
+                << " running point(s), which write their checkpoints; no new point starts\n";
+      result.interrupted_by = sig;
+    }
+    while (!stopping && !exhausted && static_cast<int>(running.size()) < slots) {
+      const std::optional<std::size_t> k = source.next();
+      if (!k) {
+        exhausted = true;
+        break;
+      }
+      const std::string folder = point_folder(plan, ctx.out_dir, *k);
+      const FolderState state = folder_state(folder);
+      if (state == FolderState::finished) {
+        ++result.skipped;
+        std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << " (" << point_description(plan, *k)
+                  << ") finished earlier: skipped\n";
+        continue;
+      }
+      fs::create_directories(folder);
+      Running r{*k, folder, {}, std::chrono::steady_clock::now()};
+      r.attempt.action = state == FolderState::resumable ? "resume" : "start";
+      r.attempt.status = "running";
+      r.attempt.pid = spawn_child(ctx.executable, run_arguments(ctx, *k, folder, state == FolderState::resumable),
+                                  (fs::path(folder) / "run.log").string());
+      write_point_record(plan, *k, folder, r.attempt);
+      std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << " (" << point_description(plan, *k) << "): "
+                << (state == FolderState::resumable ? "resumed from its checkpoint" : "started") << ", pid "
+                << r.attempt.pid << "\n";
+      running.push_back(std::move(r));
+    }
+    for (auto it = running.begin(); it != running.end();) {
+      const std::optional<ChildExit> e = try_reap(static_cast<pid_t>(it->attempt.pid));
+      if (!e) {
+        ++it;
+        continue;
+      }
+      Attempt& a = it->attempt;
+      a.exit_code = e->exit_code;
+      a.signal = e->signal;
+      a.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->started).count();
+      a.status = status_of(e->exit_code, e->signal, folder_state(it->folder) == FolderState::finished);
+      write_point_record(plan, it->index, it->folder, a);
+      std::cerr << ctx.log_prefix << ": point " << it->index << "/" << total << ": " << a.status << " after "
+                << a.wall_seconds << " s";
+      if (a.status != "finished") {
+        const std::string how = a.signal ? "signal " + std::to_string(a.signal) : "exit status " + std::to_string(a.exit_code);
+        std::cerr << " (" << how << "; its log: " << (fs::path(it->folder) / "run.log").string() << ")";
+        if (a.status != "interrupted")
+          result.failures.push_back("point " + std::to_string(it->index) + " (" + it->folder + "): " + a.status + ", " + how);
+      } else {
+        ++result.ran;
+      }
+      std::cerr << "\n";
+      it = running.erase(it);
+    }
+    if (running.empty() && (stopping || exhausted)) break;
+    poll_pause();
+  }
+  return result;
+}
+
+}  // namespace drumdem::sweep

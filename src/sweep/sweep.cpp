@@ -1,0 +1,159 @@
+// The modes of `drumdem sweep`: --list, --sbatch, --report, --point, --mpi and the local pool.
+#include "src/sweep/sweep.hpp"
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "src/drum/drum_run.hpp"
+#include "src/drum/scene_io.hpp"
+#include "src/error.hpp"
+#include "src/output/atomic_output.hpp"
+#include "src/sweep/child_process.hpp"
+#include "src/sweep/mpi_dispatch.hpp"
+#include "src/sweep/plan.hpp"
+#include "src/sweep/point_record.hpp"
+#include "src/sweep/pool.hpp"
+#include "src/sweep/report.hpp"
+#include "src/sweep/sbatch.hpp"
+
+namespace drumdem::sweep {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+// Every point's scene loads and validates; a point folder already there holds this point's run.
+void check_points(const Plan& plan, const std::string& out_dir) {
+  for (std::size_t k = 0; k < point_count(plan); ++k) {
+    std::string resolved;
+    try {
+      resolved = drum::to_toml(drum::load_scene(plan.base_scene, point_overrides(plan, k)));
+    } catch (const InputError& e) {
+      throw InputError("plan " + plan.path + ", point " + std::to_string(k) + " (" + point_description(plan, k) +
+                       "): " + e.what());
+    }
+    const fs::path echo = fs::path(point_folder(plan, out_dir, k)) / "scene.toml";
+    if (fs::is_regular_file(echo) && read_text(echo) != resolved)
+      throw InputError("--out " + out_dir + ": " + echo.string() + " is not the scene of point " + std::to_string(k) +
+                       " of plan " + plan.path + " (the plan changed since that run, or the folder belongs to another "
+                       "plan); allowed: an --out folder of this plan, or a new one");
+  }
+}
+
+void reject_combination(const char* a, const char* b) {
+  throw InputError(std::string(a) + " with " + b + ": allowed: one of --list, --report, --sbatch, --point K, --mpi "
+                   "(or none: the local pool)");
+}
+
+void check_flags(const SweepOptions& o) {
+  const std::pair<const char*, bool> modes[] = {{"--list", o.list}, {"--report", o.report}, {"--sbatch", !o.sbatch_path.empty()},
+                                                {"--point", o.point.has_value()}, {"--mpi", o.mpi}};
+  const char* first = nullptr;
+  for (const auto& [name, on] : modes) {
+    if (!on) continue;
+    if (first) reject_combination(first, name);
+    first = name;
+  }
+  if (o.threads_per_point < 1) reject("--threads-per-point", o.threads_per_point, "allowed: an integer >= 1");
+  if (o.workers < 0) reject("--workers", o.workers, "allowed: an integer >= 1 (or leave it out: cores / threads per point)");
+  if (o.workers > 0 && o.point) reject("--workers", o.workers, "not with --point K, which runs one point");
+}
+
+void list_points(const Plan& plan, const std::string& out_dir) {
+  const std::size_t n = point_count(plan);
+  std::cout << "plan " << plan.path << ": " << n << " point" << (n == 1 ? "" : "s") << "; base "
+            << (plan.base_scene.empty() ? "(built-in S-type scene)" : plan.base_scene) << "\n";
+  for (const std::string& f : plan.fixed) std::cout << "  set " << f << "\n";
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    std::cout << "  axis " << a << (a == 0 ? " (slowest)" : a + 1 == plan.axes.size() ? " (fastest)" : "") << ": "
+              << plan.axes[a].key << " (" << plan.axes[a].values.size() << " values)\n";
+  std::cout << "index\tfolder\tvalues\n";
+  for (std::size_t k = 0; k < n; ++k)
+    std::cout << k << "\t" << point_folder(plan, out_dir, k) << "\t" << point_description(plan, k) << "\n";
+}
+
+[[noreturn]] void interrupted(int sig, const std::string& plan_path, const std::string& out_dir) {
+  std::ostringstream os;
+  os << "sweep interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
+     << "; the running points wrote their checkpoints; continue with: drumdem sweep " << plan_path << " --out " << out_dir;
+  throw drum::RunInterrupted(sig, os.str());
+}
+
+void report_and_finish(const Plan& plan, const SweepOptions& o, const std::string& out_dir, std::size_t ran,
+                       std::size_t skipped, const std::vector<std::string>& failures, std::size_t failed, int sig) {
+  if (sig == 0 && !o.point) {
+    const ReportResult r = write_report(plan, out_dir);
+    std::cerr << "drumdem sweep: " << r.finished << " of " << r.points << " points finished; " << r.json_path << "; "
+              << r.plot_note << "\n";
+  }
+  std::cerr << "drumdem sweep: ran " << ran << ", skipped " << skipped << " (finished earlier), failed " << failed << "\n";
+  if (sig != 0) interrupted(sig, o.plan_path, out_dir);
+  if (failed > 0) {
+    std::string list;
+    for (const std::string& f : failures) list += "\n  " + f;
+    throw std::runtime_error("sweep: " + std::to_string(failed) + " point(s) failed (their run.log and sweep-point.json say why; "
+                             "a rerun tries them again)" + list);
+  }
+}
+
+}  // namespace
+
+void run_sweep(const SweepOptions& o) {
+  check_flags(o);
+  const Plan plan = load_plan(o.plan_path);
+  const std::string out_dir = o.out_dir.empty() ? "sweep-" + fs::path(o.plan_path).stem().string() : o.out_dir;
+  const std::size_t n = point_count(plan);
+  if (o.point && *o.point >= n)
+    reject("--point", *o.point, "allowed: a point index from 0 to " + std::to_string(n - 1) + " (see --list)");
+  check_points(plan, out_dir);
+
+  if (o.list) return list_points(plan, out_dir);
+  if (o.report) {
+    const ReportResult r = write_report(plan, out_dir);
+    std::cout << r.json_path << ": " << r.finished << " of " << r.points << " points finished\n"
+              << (r.plot_path.empty() ? "" : r.plot_path + ": ") << r.plot_note << "\n";
+    return;
+  }
+  const int threads = o.threads_per_point;
+  if (!o.sbatch_path.empty()) {
+    fs::create_directories(out_dir);  // SLURM writes the tasks' logs there
+    const SbatchSettings s{own_executable(), fs::absolute(o.plan_path).string(), fs::absolute(out_dir).string(), threads};
+    output::write_text_atomically(o.sbatch_path, sbatch_script(plan, s));
+    std::cout << o.sbatch_path << ": SLURM job array of " << n << " tasks (submit with: sbatch " << o.sbatch_path << ")\n";
+    return;
+  }
+
+  SweepContext ctx{&plan, out_dir, own_executable(), threads};
+  SignalLatch latch;
+  if (o.mpi) {
+    const MpiOutcome m = run_mpi(ctx, o.workers > 0 ? o.workers : 1);
+    if (m.rank == 0) {
+      output::write_text_atomically((fs::path(out_dir) / "plan.toml").string(), read_text(o.plan_path));
+      report_and_finish(plan, o, out_dir, m.ran, m.skipped, m.local.failures, m.failed, m.interrupted_by);
+    } else if (m.local.interrupted_by) {
+      interrupted(m.local.interrupted_by, o.plan_path, out_dir);
+    }
+    return;
+  }
+  fs::create_directories(out_dir);
+  output::write_text_atomically((fs::path(out_dir) / "plan.toml").string(), read_text(o.plan_path));
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int slots = o.point ? 1 : o.workers > 0 ? o.workers : std::max(1, cores / threads);
+  CountingSource source(o.point.value_or(0), o.point ? *o.point + 1 : n);
+  const PoolResult r = run_pool(ctx, source, slots);
+  report_and_finish(plan, o, out_dir, r.ran, r.skipped, r.failures, r.failures.size(), r.interrupted_by);
+}
+
+}  // namespace drumdem::sweep
