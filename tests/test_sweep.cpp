@@ -1,0 +1,346 @@
+// drumdem sweep through the real executable, on a tiny plan (the small test scene shrunk to a
+// 30 mm drum, ~80 discs, 0.05 s settling and a tenth of a rotation: a point takes about a second):
+// every point runs, a rerun skips them, two MPI ranks give the pool's results bit for bit, an
+// interrupted or killed point resumes to the uninterrupted result, --list order, the SLURM
+// script, and bad plans (exit 2 naming the key, nothing run).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "src/sweep/plan.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(DRUMDEM_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+// `drumdem args...` in the background, its output to log; returns its pid.
+pid_t start(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv{const_cast<char*>(DRUMDEM_EXE)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    if (!freopen(log.c_str(), "w", stdout)) _exit(126);
+    dup2(fileno(stdout), STDERR_FILENO);
+    execv(DRUMDEM_EXE, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read(p)); }
+
+std::size_t lines(const fs::path& p) {
+  const std::string s = read(p);
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+// summary.json without the two values that depend on the machine's speed.
+nlohmann::json results_of(const fs::path& summary) {
+  nlohmann::json j = read_json(summary);
+  j.erase("wall_seconds");
+  j.erase("particle_steps_per_s");
+  return j;
+}
+
+// A fresh folder for this test.
+fs::path test_dir() {
+  const fs::path d = fs::path(::testing::TempDir()) /
+                     ("sweep_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string tiny_set(double rotations) {
+  return "[set]\n\"drum.diameter_m\" = 0.03\n\"output.rotations\" = " + std::to_string(rotations) +
+         "\n\"fill.settle_max_s\" = 0.05\n\"output.sample_every_rotations\" = 0.05\n"
+         "\"output.summary_last_rotations\" = 0.1\n\"output.checkpoint_every_rotations\" = 0.05\n";
+}
+
+// A plan on the small test scene with the given [axes] lines.
+fs::path write_plan(const fs::path& dir, const std::string& axes, double rotations = 0.1,
+                    const std::string& name = "plan.toml") {
+  const fs::path p = dir / name;
+  std::ofstream(p) << "base = \"" << DRUMDEM_SCENES << "/small_test.toml\"\n" << tiny_set(rotations) << "[axes]\n" << axes;
+  return p;
+}
+
+std::vector<fs::path> point_folders(const fs::path& out) {
+  std::vector<fs::path> v;
+  for (const auto& e : fs::directory_iterator(out / "points")) v.push_back(e.path());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// Waits (at most 60 s) until done() holds; false if it never did.
+template <class F>
+bool wait_for(F done) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+TEST(SweepPlan, PointOrderFirstAxisSlowestKeysSortedUnlessOrderGiven) {
+  const std::string axes = "\"fill.seed\" = [1, 2]\n\"drum.rotation_rpm\" = [100, 200.5, 300]\n";
+  const auto sorted = drumdem::sweep::parse_plan(tiny_set(0.2) + "[axes]\n" + axes, "p.toml");
+  ASSERT_EQ(sorted.axes.size(), 2u);
+  EXPECT_EQ(sorted.axes[0].key, "drum.rotation_rpm");  // lexicographic: d < f, whatever the file's order
+  EXPECT_EQ(drumdem::sweep::point_count(sorted), 6u);
+  EXPECT_EQ(drumdem::sweep::point_description(sorted, 1), "drum.rotation_rpm=100 fill.seed=2");
+  EXPECT_EQ(drumdem::sweep::point_description(sorted, 2), "drum.rotation_rpm=200.5 fill.seed=1");
+  EXPECT_EQ(drumdem::sweep::point_folder_name(sorted, 5), "5-rotation_rpm=300_seed=2");
+  const auto ov = drumdem::sweep::point_overrides(sorted, 3);
+  EXPECT_EQ(ov.back(), "fill.seed=2");
+  EXPECT_EQ(ov[ov.size() - 2], "drum.rotation_rpm=200.5");
+
+  const auto ordered = drumdem::sweep::parse_plan("order = [\"fill.seed\", \"drum.rotation_rpm\"]\n" + tiny_set(0.2) +
+                                                      "[axes]\n" + axes, "p.toml");
+  EXPECT_EQ(ordered.axes[0].key, "fill.seed");
+  EXPECT_EQ(drumdem::sweep::point_description(ordered, 1), "fill.seed=1 drum.rotation_rpm=200.5");
+  // A nested table is the same key as a quoted dotted one, and an integer rpm stays an integer.
+  const auto nested = drumdem::sweep::parse_plan("[axes.drum]\nrotation_rpm = [100]\n[set.fill]\nseed = 3\n", "p.toml");
+  EXPECT_EQ(nested.axes[0].key, "drum.rotation_rpm");
+  EXPECT_EQ(nested.axes[0].values[0].set_text, "100");
+  EXPECT_EQ(nested.fixed, std::vector<std::string>{"fill.seed=3"});
+}
+
+TEST(Sweep, ListPrintsThePointsInOrderAndRunsNothing) {
+  const fs::path dir = test_dir();
+  const fs::path plan = write_plan(dir, "\"species[0].density_kg_m3\" = [500.0, 1000.0]\n\"fill.seed\" = [1, 2, 3]\n");
+  const Result r = run("sweep " + plan.string() + " --out " + (dir / "out").string() + " --list");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string expected[] = {"0\t" + (dir / "out/points/0-seed=1_density_kg_m3=500").string() +
+                                      "\tfill.seed=1 species[0].density_kg_m3=500\n",
+                                  "1\t" + (dir / "out/points/1-seed=1_density_kg_m3=1000").string() +
+                                      "\tfill.seed=1 species[0].density_kg_m3=1000\n",
+                                  "5\t" + (dir / "out/points/5-seed=3_density_kg_m3=1000").string() +
+                                      "\tfill.seed=3 species[0].density_kg_m3=1000\n"};
+  std::size_t at = 0;
+  for (const std::string& line : expected) {
+    const std::size_t found = r.output.find(line, at);
+    ASSERT_NE(found, std::string::npos) << line << "\nin\n" << r.output;
+    at = found;
+  }
+  EXPECT_NE(r.output.find("6 points"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Sweep, SbatchWritesAJobArrayOfThePlan) {
+  const fs::path dir = test_dir();
+  const fs::path plan = write_plan(dir, "\"fill.seed\" = [1, 2, 3, 4]\n");
+  const fs::path script = dir / "job.sh";
+  const Result r = run("sweep " + plan.string() + " --out " + (dir / "out").string() + " --threads-per-point 2 --sbatch " +
+                       script.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string s = read(script);
+  EXPECT_EQ(s.rfind("#!/bin/bash\n", 0), 0u) << s;
+  EXPECT_NE(s.find("#SBATCH --array=0-3\n"), std::string::npos) << s;
+  EXPECT_NE(s.find("#SBATCH --cpus-per-task=2\n"), std::string::npos) << s;
+  const std::string task = "exec '" + fs::canonical(DRUMDEM_EXE).string() + "' sweep '" + plan.string() + "' --out '" +
+                           (dir / "out").string() + "' --threads-per-point 2 --point \"$SLURM_ARRAY_TASK_ID\"\n";
+  EXPECT_NE(s.find(task), std::string::npos) << s;
+  EXPECT_EQ(std::system(("bash -n " + script.string()).c_str()), 0) << "not valid bash:\n" << s;
+  EXPECT_FALSE(fs::exists(dir / "out" / "points"));
+}
+
+TEST(Sweep, BadPlansExitTwoNamingTheKeyAndRunNothing) {
+  const fs::path dir = test_dir();
+  const std::string base = "base = \"" + std::string(DRUMDEM_SCENES) + "/small_test.toml\"\n";
+  struct Case {
+    std::string text, key, what;
+  };
+  const Case cases[] = {
+      {base + "axis = 3\n", "axis", "unknown key"},
+      {base + "[axes]\n\"fill.seed\" = []\n", "axes.\"fill.seed\"", "empty axis"},
+      {base + "[axes]\n\"fill.seed\" = [[1, 2]]\n", "axes.\"fill.seed\"[0]", "not a scalar"},
+      {base + "[axes]\n\"fill.seed\" = 3\n", "axes.\"fill.seed\"", "must be an array"},
+      {"base = \"no_such_scene.toml\"\n", "base", "no such file"},
+      {base + "[set]\n\"drum.rotation_rmp\" = 100\n", "drum.rotation_rmp", "unknown key"},
+      {base + "[axes]\n\"species[0].density_kg_m3\" = [1000.0, -5.0]\n", "species[0].density_kg_m3", "-5"},
+      {base + "order = [\"fill.seed\"]\n[axes]\n\"fill.seed\" = [1]\n\"drum.rotation_rpm\" = [100]\n", "order",
+       "drum.rotation_rpm"},
+      {base + "[set]\n\"fill.seed\" = 1\n[axes]\n\"fill.seed\" = [2]\n", "axes.\"fill.seed\"", "not both"},
+      {base + "[report]\nx = \"fill.seed\"\n", "report.x", "not an [axes] key"},
+      {base + "[set]\n\"fill.seed\" = [{a = 1}]\n", "set.\"fill.seed\"", "array of scalars"},
+  };
+  int i = 0;
+  for (const Case& c : cases) {
+    const fs::path plan = dir / ("bad" + std::to_string(i++) + ".toml");
+    std::ofstream(plan) << c.text;
+    const Result r = run("sweep " + plan.string() + " --out " + (dir / "out").string());
+    EXPECT_EQ(r.status, 2) << c.text << r.output;
+    EXPECT_NE(r.output.find(c.key), std::string::npos) << c.text << r.output;
+    EXPECT_NE(r.output.find(c.what), std::string::npos) << c.text << r.output;
+  }
+  const fs::path good = write_plan(dir, "\"fill.seed\" = [1, 2]\n");
+  const Result r = run("sweep " + good.string() + " --out " + (dir / "out").string() + " --point 2");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--point = 2"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "points"));
+}
+
+TEST(Sweep, PoolRunsEveryPointARerunSkipsThemAndTheReportReadsThem) {
+  const fs::path dir = test_dir(), out = dir / "out";
+  const fs::path plan = write_plan(dir, "\"species[0].density_kg_m3\" = [500.0, 1000.0, 2000.0]\n");
+  const Result first = run("sweep " + plan.string() + " --out " + out.string() + " --workers 2");
+  ASSERT_EQ(first.status, 0) << first.output;
+  const std::vector<fs::path> folders = point_folders(out);
+  ASSERT_EQ(folders.size(), 3u);
+  std::vector<std::string> summaries, records;
+  for (const fs::path& f : folders) {
+    ASSERT_TRUE(fs::exists(f / "summary.json")) << f;
+    const nlohmann::json rec = read_json(f / "sweep-point.json");
+    EXPECT_EQ(rec["last"]["status"], "finished") << rec.dump(2);
+    EXPECT_EQ(rec["last"]["exit_code"], 0);
+    EXPECT_GT(rec["last"]["wall_seconds"].get<double>(), 0);
+    summaries.push_back(read(f / "summary.json"));
+    records.push_back(read(f / "sweep-point.json"));
+  }
+  // The scene each point ran is the plan's: species[0] of point 2 has the third density.
+  EXPECT_NE(read(folders[2] / "scene.toml").find("density_kg_m3 = 2000"), std::string::npos);
+
+  const Result again = run("sweep " + plan.string() + " --out " + out.string() + " --workers 2");
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("ran 0, skipped 3"), std::string::npos) << again.output;
+  for (std::size_t k = 0; k < folders.size(); ++k) {
+    EXPECT_EQ(read(folders[k] / "summary.json"), summaries[k]) << "a rerun touched a finished point";
+    EXPECT_EQ(read(folders[k] / "sweep-point.json"), records[k]);
+  }
+
+  const Result report = run("sweep " + plan.string() + " --out " + out.string() + " --report");
+  ASSERT_EQ(report.status, 0) << report.output;
+  const nlohmann::json sweep = read_json(out / "sweep.json");
+  ASSERT_EQ(sweep["points"].size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const nlohmann::json& p = sweep["points"][k];
+    const nlohmann::json s = nlohmann::json::parse(summaries[k]);
+    EXPECT_EQ(p["status"], "finished");
+    EXPECT_EQ(p["chi"], s["chi"]);
+    EXPECT_EQ(p["h_m"], s["h_m"]);
+    EXPECT_EQ(p["omega_rad_s"], s["omega_rad_s"]);
+    EXPECT_EQ(p["rotations"], s["rotations"]);
+  }
+  EXPECT_EQ(sweep["points"][2]["values"]["species[0].density_kg_m3"], 2000.0);
+  EXPECT_GT(fs::file_size(out / "chi.png"), 1000u);
+  // chi.dat holds each point's chi (one point per marker here) in the order of the axis.
+  const std::string dat = read(out / "chi.dat");
+  EXPECT_NE(dat.find("500 "), std::string::npos) << dat;
+  EXPECT_NE(dat.find("2000 "), std::string::npos) << dat;
+}
+
+TEST(Sweep, TwoMpiRanksGiveThePoolsResultsBitForBit) {
+#ifndef DRUMDEM_MPIEXEC
+  GTEST_SKIP() << "MPI not found at configure time";
+#else
+  const fs::path dir = test_dir();
+  const fs::path plan = write_plan(dir, "\"fill.seed\" = [1, 2]\n");
+  const std::string root = geteuid() == 0 ? " --allow-run-as-root" : "";
+  const pid_t pool = start({"sweep", plan.string(), "--out", (dir / "pool").string(), "--workers", "1"}, (dir / "pool.log").string());
+  const std::string mpi_cmd = std::string(DRUMDEM_MPIEXEC) + root + " --oversubscribe -np 2 " + DRUMDEM_EXE + " sweep " +
+                              plan.string() + " --out " + (dir / "mpi").string() + " --mpi 2>&1";
+  FILE* p = popen(mpi_cmd.c_str(), "r");
+  std::string mpi_out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) mpi_out.append(buf, n);
+  const int st = pclose(p);
+  ASSERT_EQ(WIFEXITED(st) ? WEXITSTATUS(st) : -1, 0) << mpi_out;
+  ASSERT_EQ(wait_exit(pool), 0) << read(dir / "pool.log");
+  EXPECT_NE(mpi_out.find("[rank 1]: point"), std::string::npos) << "rank 1 ran no point:\n" << mpi_out;
+  const std::vector<fs::path> a = point_folders(dir / "pool"), b = point_folders(dir / "mpi");
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(a[k].filename(), b[k].filename());
+    EXPECT_EQ(read(a[k] / "timeseries.csv"), read(b[k] / "timeseries.csv")) << a[k];
+    EXPECT_EQ(results_of(a[k] / "summary.json"), results_of(b[k] / "summary.json")) << a[k];
+  }
+  EXPECT_NE(read(a[0] / "timeseries.csv"), read(a[1] / "timeseries.csv")) << "two seeds gave the same run";
+#endif
+}
+
+// SIGTERM to the sweep stops its point with a checkpoint (exit 143); a kill -9 of the resumed
+// point's child is a failure (exit 1); each rerun resumes from the last checkpoint, and the
+// end is the uninterrupted run's, bit for bit.
+TEST(Sweep, InterruptedAndKilledPointsResumeToTheUninterruptedResult) {
+  const fs::path dir = test_dir();
+  const fs::path plan = write_plan(dir, "\"fill.seed\" = [1]\n", 0.6);
+  const pid_t reference = start({"sweep", plan.string(), "--out", (dir / "reference").string()}, (dir / "ref.log").string());
+
+  const fs::path out = dir / "out", point = out / "points" / "0-seed=1";
+  const pid_t sweep = start({"sweep", plan.string(), "--out", out.string()}, (dir / "sweep1.log").string());
+  ASSERT_TRUE(wait_for([&] { return fs::exists(point / "checkpoint.bin") && lines(point / "timeseries.csv") >= 3; }));
+  kill(sweep, SIGTERM);
+  ASSERT_EQ(wait_exit(sweep), 143) << read(dir / "sweep1.log");
+  EXPECT_FALSE(fs::exists(point / "summary.json"));
+  EXPECT_EQ(read_json(point / "sweep-point.json")["last"]["status"], "interrupted");
+  const std::size_t rows_at_stop = lines(point / "timeseries.csv");
+
+  const pid_t second = start({"sweep", plan.string(), "--out", out.string()}, (dir / "sweep2.log").string());
+  long child = 0;
+  ASSERT_TRUE(wait_for([&] {
+    const nlohmann::json r = nlohmann::json::parse(read(point / "sweep-point.json"), nullptr, false);
+    if (r.is_object() && r["last"]["action"] == "resume") child = r["last"]["pid"].get<long>();
+    return child != 0 && lines(point / "timeseries.csv") >= rows_at_stop + 2;
+  }));
+  kill(static_cast<pid_t>(child), SIGKILL);
+  ASSERT_EQ(wait_exit(second), 1) << read(dir / "sweep2.log");
+  const nlohmann::json killed = read_json(point / "sweep-point.json");
+  EXPECT_EQ(killed["last"]["status"], "killed") << killed.dump(2);
+  EXPECT_EQ(killed["last"]["signal"], SIGKILL);
+  EXPECT_FALSE(fs::exists(point / "summary.json"));
+
+  const Result third = run("sweep " + plan.string() + " --out " + out.string());
+  ASSERT_EQ(third.status, 0) << third.output;
+  EXPECT_NE(third.output.find("resumed from its checkpoint"), std::string::npos) << third.output;
+  EXPECT_EQ(read_json(point / "sweep-point.json")["attempts"].size(), 3u);
+  ASSERT_EQ(wait_exit(reference), 0) << read(dir / "ref.log");
+  const fs::path ref = dir / "reference" / "points" / "0-seed=1";
+  EXPECT_EQ(read(point / "timeseries.csv"), read(ref / "timeseries.csv"));
+  EXPECT_EQ(results_of(point / "summary.json"), results_of(ref / "summary.json"));
+  // One point: sweep.json is written, the figure is skipped.
+  EXPECT_TRUE(fs::exists(out / "sweep.json"));
+  EXPECT_FALSE(fs::exists(out / "chi.png"));
+  EXPECT_NE(third.output.find("one point: no figure"), std::string::npos) << third.output;
+}
+
+}  // namespace
