@@ -142,6 +142,13 @@ TEST(SweepPlan, PointOrderFirstAxisSlowestKeysSortedUnlessOrderGiven) {
   EXPECT_EQ(nested.axes[0].key, "drum.rotation_rpm");
   EXPECT_EQ(nested.axes[0].values[0].set_text, "100");
   EXPECT_EQ(nested.fixed, std::vector<std::string>{"fill.seed=3"});
+  // A base axis: scene files relative to the plan; the point starts from one, with no --set for it.
+  const std::string scenes = DRUMDEM_SCENES;
+  const auto systems = drumdem::sweep::parse_plan("[axes]\nbase = [\"s_type.toml\", \"d_type.toml\"]\n\"fill.seed\" = [1, 2]\n",
+                                                  scenes + "/plan.toml");
+  EXPECT_EQ(drumdem::sweep::point_base(systems, 3), fs::path(scenes + "/d_type.toml").lexically_normal().string());
+  EXPECT_EQ(drumdem::sweep::point_overrides(systems, 3), std::vector<std::string>{"fill.seed=2"});
+  EXPECT_EQ(drumdem::sweep::point_folder_name(systems, 1), "1-base=s_type_seed=2");
 }
 
 TEST(Sweep, ListPrintsThePointsInOrderAndRunsNothing) {
@@ -201,6 +208,8 @@ TEST(Sweep, BadPlansExitTwoNamingTheKeyAndRunNothing) {
        "drum.rotation_rpm"},
       {base + "[set]\n\"fill.seed\" = 1\n[axes]\n\"fill.seed\" = [2]\n", "axes.\"fill.seed\"", "not both"},
       {base + "[report]\nx = \"fill.seed\"\n", "report.x", "not an [axes] key"},
+      {"[axes]\nbase = [\"" + std::string(DRUMDEM_SCENES) + "/small_test.toml\", \"nowhere.toml\"]\n", "axes.\"base\"[1]",
+       "no such file"},
       {base + "[set]\n\"fill.seed\" = [{a = 1}]\n", "set.\"fill.seed\"", "array of scalars"},
   };
   int i = 0;

@@ -97,6 +97,16 @@ std::string read_file(const std::string& path) {
   return os.str();
 }
 
+// A scene file named relative to the plan, as an absolute path; an InputError if it is missing.
+std::string base_file(const toml::node& n, const std::string& key, const std::string& path) {
+  if (!n.is_string() || n.as_string()->get().empty())
+    reject(key, toml_text(n), "must be a scene file name in quotes, relative to the plan" + location(n, path));
+  const fs::path base = fs::absolute(fs::path(path).parent_path() / n.as_string()->get()).lexically_normal();
+  if (!fs::is_regular_file(base))
+    reject(key, toml_text(n), "no such file (" + base.string() + "); allowed: a scene file relative to the plan, or no base for the built-in S-type scene" + location(n, path));
+  return base.string();
+}
+
 std::vector<std::string> read_order(const toml::node& n, const std::string& path) {
   const auto* a = n.as_array();
   if (!a) reject("order", toml_text(n), "must be an array of the [axes] keys as strings" + location(n, path));
@@ -124,6 +134,10 @@ void read_axes(const toml::table& t, const std::string& path, Plan& plan) {
         reject(name + "[" + std::to_string(i) + "]", toml_text(e),
                "not a scalar; allowed: a number, true/false or a string" + location(*node, path));
       AxisValue v = axis_value(e);
+      if (key == "base") {  // scene files: the point starts from one of them
+        v.set_text = base_file(e, name + "[" + std::to_string(i) + "]", path);
+        v.label = fs::path(v.set_text).stem().string();
+      }
       if (!seen.insert(v.set_text).second)
         reject(name + "[" + std::to_string(i) + "]", v.set_text, "repeated value; allowed: each value once" + location(*node, path));
       axis.values.push_back(std::move(v));
@@ -190,12 +204,7 @@ Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
         reject("name", toml_text(node), "must be a non-empty string" + location(node, path));
       plan.name = node.as_string()->get();
     } else if (key == "base") {
-      if (!node.is_string() || node.as_string()->get().empty())
-        reject("base", toml_text(node), "must be a scene file name in quotes, relative to the plan" + location(node, path));
-      const fs::path base = fs::absolute(fs::path(path).parent_path() / node.as_string()->get()).lexically_normal();
-      if (!fs::is_regular_file(base))
-        reject("base", toml_text(node), "no such file (" + base.string() + "); allowed: a scene file relative to the plan, or no base for the built-in S-type scene" + location(node, path));
-      plan.base_scene = base.string();
+      plan.base_scene = base_file(node, "base", path);
     } else if (key == "set" || key == "axes" || key == "report") {
       if (!node.is_table()) reject(key, toml_text(node), "must be a table ([" + key + "])" + location(node, path));
     } else if (key == "order") {
@@ -220,6 +229,9 @@ Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
     for (const std::string& f : plan.fixed)
       if (f.compare(0, a.key.size() + 1, a.key + "=") == 0)
         reject(quoted_key("axes", a.key), "(also in [set])", "a key is either fixed in [set] or swept in [axes], not both (" + path + ")");
+  for (const Axis& a : plan.axes)
+    if (a.key == "base" && !plan.base_scene.empty())
+      reject("axes.\"base\"", "[...]", "the plan gives a base already; allowed: a top-level base or a base axis, not both (" + path + ")");
   if (order && t["axes"].as_table() == nullptr && !order->empty())
     reject("order", "[...]", "the plan has no [axes] to order (" + path + ")");
   order_axes(plan, order, path);
@@ -249,8 +261,16 @@ std::vector<std::size_t> point_choice(const Plan& plan, std::size_t k) {
 std::vector<std::string> point_overrides(const Plan& plan, std::size_t k) {
   std::vector<std::string> out = plan.fixed;
   const std::vector<std::size_t> choice = point_choice(plan, k);
-  for (std::size_t a = 0; a < plan.axes.size(); ++a) out.push_back(plan.axes[a].key + "=" + plan.axes[a].values[choice[a]].set_text);
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    if (plan.axes[a].key != "base") out.push_back(plan.axes[a].key + "=" + plan.axes[a].values[choice[a]].set_text);
   return out;
+}
+
+std::string point_base(const Plan& plan, std::size_t k) {
+  const std::vector<std::size_t> choice = point_choice(plan, k);
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    if (plan.axes[a].key == "base") return plan.axes[a].values[choice[a]].set_text;
+  return plan.base_scene;
 }
 
 std::string point_description(const Plan& plan, std::size_t k) {

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "src/output/atomic_output.hpp"
 
@@ -64,6 +65,16 @@ nlohmann::json read_point_record(const std::string& folder) {
   return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);  // discarded (null) if damaged
 }
 
+long running_child(const std::string& folder) {
+  const nlohmann::json r = read_point_record(folder);
+  if (!r.is_object() || !r.contains("last") || r["last"].value("status", "") != "running") return 0;
+  const long pid = r["last"].value("pid", 0L);
+  std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline", std::ios::binary);
+  const std::string cmdline{std::istreambuf_iterator<char>(in), {}};
+  const std::string tail = "points/" + fs::path(folder).filename().string();  // however --out was spelt
+  return pid > 0 && cmdline.find(tail) != std::string::npos ? pid : 0;
+}
+
 void write_point_record(const Plan& plan, std::size_t k, const std::string& folder, const Attempt& attempt) {
   nlohmann::json earlier = nlohmann::json::array();
   const nlohmann::json old = read_point_record(folder);
@@ -77,7 +88,8 @@ void write_point_record(const Plan& plan, std::size_t k, const std::string& fold
   j["folder"] = fs::path(folder).filename().string();
   j["values"] = point_values_json(plan, k);
   j["overrides"] = point_overrides(plan, k);
-  j["base"] = plan.base_scene.empty() ? nlohmann::json(nullptr) : nlohmann::json(plan.base_scene);
+  const std::string base = point_base(plan, k);
+  j["base"] = base.empty() ? nlohmann::json(nullptr) : nlohmann::json(base);
   j["last"] = attempt_json(attempt);
   j["attempts"] = earlier;
   output::write_text_atomically((fs::path(folder) / kRecordName).string(), j.dump(2) + "\n");

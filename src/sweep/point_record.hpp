@@ -39,6 +39,11 @@ std::string status_of(int exit_code, int signal, bool summary_written);
 // its "last" entry, and the attempts before it (kept from the file already there) in "attempts".
 void write_point_record(const Plan& plan, std::size_t k, const std::string& folder, const Attempt& attempt);
 
+// The pid of a `drumdem run` still working in this folder by the record's last attempt (a sweep
+// killed with -9 leaves its children running), or 0: the record says "running" and that process
+// is alive with the folder on its command line.
+long running_child(const std::string& folder);
+
 // The record's JSON, or null if the folder has none (or it cannot be read).
 nlohmann::json read_point_record(const std::string& folder);
 

@@ -29,7 +29,7 @@ std::vector<std::string> run_arguments(const SweepContext& ctx, std::size_t k, c
   if (resume) {
     args.insert(args.end(), {"--resume", folder});
   } else {
-    if (!ctx.plan->base_scene.empty()) args.push_back(ctx.plan->base_scene);
+    if (const std::string base = point_base(*ctx.plan, k); !base.empty()) args.push_back(base);
     for (const std::string& o : point_overrides(*ctx.plan, k)) args.insert(args.end(), {"--set", o});
     args.insert(args.end(), {"--out", folder});
   }
@@ -69,6 +69,12 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
         ++result.skipped;
         std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << " (" << point_description(plan, *k)
                   << ") finished earlier: skipped\n";
+        continue;
+      }
+      if (const long busy = running_child(folder)) {
+        std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << ": still being run by pid " << busy
+                  << " (an earlier sweep's child): not started\n";
+        result.failures.push_back("point " + std::to_string(*k) + " (" + folder + "): still running as pid " + std::to_string(busy));
         continue;
       }
       fs::create_directories(folder);

@@ -32,6 +32,8 @@ nlohmann::json point_entry(const Plan& plan, const std::string& out_dir, std::si
   e["index"] = k;
   e["folder"] = (fs::path("points") / fs::path(folder).filename()).string();
   e["values"] = point_values_json(plan, k);
+  const std::string base = point_base(plan, k);
+  e["base"] = base.empty() ? nlohmann::json(nullptr) : nlohmann::json(base);
   const nlohmann::json record = read_point_record(folder);
   const nlohmann::json summary = read_json(fs::path(folder) / "summary.json");
   const bool finished = summary.is_object() && summary.contains("chi");

@@ -39,7 +39,7 @@ void check_points(const Plan& plan, const std::string& out_dir) {
   for (std::size_t k = 0; k < point_count(plan); ++k) {
     std::string resolved;
     try {
-      resolved = drum::to_toml(drum::load_scene(plan.base_scene, point_overrides(plan, k)));
+      resolved = drum::to_toml(drum::load_scene(point_base(plan, k), point_overrides(plan, k)));
     } catch (const InputError& e) {
       throw InputError("plan " + plan.path + ", point " + std::to_string(k) + " (" + point_description(plan, k) +
                        "): " + e.what());
@@ -74,7 +74,7 @@ void check_flags(const SweepOptions& o) {
 void list_points(const Plan& plan, const std::string& out_dir) {
   const std::size_t n = point_count(plan);
   std::cout << "plan " << plan.path << ": " << n << " point" << (n == 1 ? "" : "s") << "; base "
-            << (plan.base_scene.empty() ? "(built-in S-type scene)" : plan.base_scene) << "\n";
+            << (plan.base_scene.empty() ? (point_base(plan, 0).empty() ? "(built-in S-type scene)" : "(an axis)") : plan.base_scene) << "\n";
   for (const std::string& f : plan.fixed) std::cout << "  set " << f << "\n";
   for (std::size_t a = 0; a < plan.axes.size(); ++a)
     std::cout << "  axis " << a << (a == 0 ? " (slowest)" : a + 1 == plan.axes.size() ? " (fastest)" : "") << ": "
