@@ -1,8 +1,11 @@
 # Analytic and reference checks: independent of the integrators they judge.
 add_library(drumdem_verification
+  gsl_support.cpp
   reference_solver.cpp
   collision_case.cpp
   collision_run.cpp
+  collision_reference.cpp
+  reference_2d.cpp
   collision_report.cpp
   convergence.cpp
   convergence_study.cpp

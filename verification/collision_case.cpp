@@ -11,6 +11,8 @@
 
 namespace drumdem::verification {
 
+const char* to_string(TangentialLaw l) { return l == TangentialLaw::truncated ? "truncated" : "untruncated"; }
+
 const char* to_string(Partner p) {
   switch (p) {
     case Partner::disc: return "disc";
@@ -58,6 +60,12 @@ struct Reader {
   }
 };
 
+TangentialLaw parse_law(const std::string& key, const std::string& v) {
+  if (v == "truncated") return TangentialLaw::truncated;
+  if (v == "untruncated") return TangentialLaw::untruncated;
+  reject(key, "\"" + v + "\"", "allowed: \"truncated\" (default), \"untruncated\"");
+}
+
 Partner parse_partner(const std::string& key, const std::string& v) {
   if (v == "disc") return Partner::disc;
   if (v == "flat_wall") return Partner::flat_wall;
@@ -103,6 +111,15 @@ CollisionCase parse_case(const json& j, std::size_t index) {
     reject(r.where + "impact_angle_deg", c.impact_angle_deg, "must lie in [0, 90) degrees from the normal");
   c.omega0_rad_s = r.number("omega0", 0.0);
   if (!std::isfinite(c.omega0_rad_s)) reject(r.where + "omega0", c.omega0_rad_s, "must be finite [rad/s]");
+  c.omega0_j_rad_s = r.number("omega0_j", 0.0);
+  if (!std::isfinite(c.omega0_j_rad_s)) reject(r.where + "omega0_j", c.omega0_j_rad_s, "must be finite [rad/s]");
+  if (c.omega0_j_rad_s != 0 && c.partner != Partner::disc)
+    reject(r.where + "omega0_j", c.omega0_j_rad_s, "is the spin of a disc partner: only with partner \"disc\"");
+  c.drum_omega_rad_s = r.number("drum_omega_rad_s", 0.0);
+  if (!std::isfinite(c.drum_omega_rad_s)) reject(r.where + "drum_omega_rad_s", c.drum_omega_rad_s, "must be finite [rad/s]");
+  if (c.drum_omega_rad_s != 0 && c.partner != Partner::concave_wall)
+    reject(r.where + "drum_omega_rad_s", c.drum_omega_rad_s, "turns the drum wall: only with partner \"concave_wall\"");
+  c.tangential_law = parse_law(r.where + "tangential_law", r.text("tangential_law", "truncated"));
   c.mu = r.number("mu", 0.0);
   if (!(c.mu >= 0) || !std::isfinite(c.mu)) reject(r.where + "mu", c.mu, "must be a finite number >= 0");
   c.c_tn = r.number("C_tn", 3.21);
@@ -134,7 +151,7 @@ CollisionCase parse_case(const json& j, std::size_t index) {
     static const std::set<std::string> known = {
         "partner", "E_i", "nu_i", "E_j", "nu_j", "rho_i", "rho_j", "r_i", "r_j", "thickness", "A",
         "restitution", "restitution_speed", "impact_speed", "impact_angle_deg", "omega0", "mu", "C_tn",
-        "end_criterion", "R_drum"};
+        "end_criterion", "R_drum", "omega0_j", "drum_omega_rad_s", "tangential_law"};
     if (!known.count(key)) reject(r.where + key, value.dump(), "unknown key");
   }
   if (j.contains("outputs") && j["outputs"].is_object())

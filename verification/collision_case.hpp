@@ -1,5 +1,6 @@
 #pragma once
-// One binary-collision case in the schema of tests/data/public_cases.json (SI units).
+// One binary-collision case in the schema of tests/data/public_cases.json and
+// tests/data/public_cases_2d.json (SI units; README "Case files").
 #include <map>
 #include <optional>
 #include <string>
@@ -11,6 +12,12 @@ namespace drumdem::verification {
 
 enum class Partner { disc, flat_wall, concave_wall };
 const char* to_string(Partner);
+
+// The tangential law of a case: the Cundall–Strack spring truncated at the Coulomb cap (the
+// kernel's, docs/model.md "Tangential force"), or the study's literal reading, a spring that is
+// never truncated with only its force capped (issue #13; the reference solves it, the kernel not yet).
+enum class TangentialLaw { truncated, untruncated };
+const char* to_string(TangentialLaw);
 
 struct CollisionCase {
   std::string id, description;
@@ -24,6 +31,9 @@ struct CollisionCase {
   double impact_speed_m_s = 0;
   double impact_angle_deg = 0;       // from the normal
   double omega0_rad_s = 0;           // initial spin of disc i, counter-clockwise positive
+  double omega0_j_rad_s = 0;         // initial spin of a disc partner
+  double drum_omega_rad_s = 0;       // concave wall: constant angular velocity, counter-clockwise positive
+  TangentialLaw tangential_law = TangentialLaw::truncated;
   double mu = 0;
   double c_tn = 3.21;
   double drum_radius_m = 0.1;

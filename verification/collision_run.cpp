@@ -1,28 +1,17 @@
+// The simulated collision of a case (verification/collision_run.hpp): two bodies through the force
+// kernel and an integrator, with the contact's start, maximum and end located inside steps.
 #include "verification/collision_run.hpp"
 
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <numbers>
 #include <vector>
 
-#include "src/contact_law.hpp"
 #include "src/error.hpp"
 #include "src/system.hpp"
 
 namespace drumdem::verification {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Frame of every case (the schema's oblique geometry): contact normal +y at disc i, tangent +x;
-// the partner (disc j at rest, or the wall) lies below disc i.
-double impact_normal_speed(const CollisionCase& c) {
-  return c.impact_speed_m_s * std::cos(c.impact_angle_deg * std::numbers::pi / 180.0);
-}
-double impact_tangential_speed(const CollisionCase& c) {
-  return c.impact_speed_m_s * std::sin(c.impact_angle_deg * std::numbers::pi / 180.0);
-}
 
 // Cubic Hermite interpolant of xi over one step, from xi and d(xi)/dt at both ends.
 struct Hermite {
@@ -71,92 +60,66 @@ double angular_momentum(const System& sys) {  // about the origin, orbital + spi
   return l;
 }
 
+// The touch state of the case, moved back by a free flight of duration t_back (spins constant,
+// partner at rest): the run reaches the touch exactly at t = 0 (collision_run.hpp).
+std::vector<Disc> start_discs(const CollisionCase& c, double t_back) {
+  const double a = c.impact_angle_deg * std::numbers::pi / 180.0;
+  const double vx = c.impact_speed_m_s * std::sin(a), vy = -c.impact_speed_m_s * std::cos(a);
+  double y_touch = 0;
+  switch (c.partner) {
+    case Partner::disc: y_touch = c.radius_i_m + c.radius_j_m; break;
+    case Partner::flat_wall: y_touch = c.radius_i_m; break;
+    case Partner::concave_wall: y_touch = -(c.drum_radius_m - c.radius_i_m); break;
+  }
+  std::vector<Disc> discs{Disc{-vx * t_back, y_touch - vy * t_back, vx, vy, c.omega0_rad_s, 0}};
+  if (c.partner == Partner::disc) discs.push_back(Disc{0, 0, 0, 0, c.omega0_j_rad_s, 1});
+  return discs;
+}
+
+// The contact's frame at the end of the contact, from the state after it: the bodies are in free
+// flight since the end (no force once xi <= 0, or once F_n = 0 under the force criterion), so the
+// positions at t_end follow back along straight lines. n from the partner to disc i, t = z x n.
+struct EndFrame {
+  double nx, ny, tx, ty;
+};
+EndFrame end_frame(const CollisionCase& c, const System& sys, double t_end) {
+  const auto s = sys.state().view();
+  const double back = sys.time() - t_end;
+  double rx = s.x()[0] - s.vx()[0] * back, ry = s.y()[0] - s.vy()[0] * back;
+  EndFrame f{0, 1, -1, 0};
+  if (c.partner == Partner::flat_wall) return f;
+  if (c.partner == Partner::disc) {
+    rx -= s.x()[1] - s.vx()[1] * back;
+    ry -= s.y()[1] - s.vy()[1] * back;
+  } else {  // concave wall: n points from the wall to the drum centre
+    rx = -rx;
+    ry = -ry;
+  }
+  const double len = std::hypot(rx, ry);
+  f.nx = rx / len;
+  f.ny = ry / len;
+  f.tx = -f.ny;
+  f.ty = f.nx;
+  return f;
+}
+
 }  // namespace
 
-KernelSetup collision_setup(const CollisionCase& c) {
-  KernelSetup k;
-  k.thickness_m = c.thickness_m;
-  k.materials = {{"i", c.youngs_i_pa, c.poisson_i, c.dissipation_a_s},
-                 {"j", c.youngs_j_pa, c.poisson_j, c.dissipation_a_s}};
-  k.species = {{"i", c.radius_i_m, c.density_i_kg_m3, 0}};
-  if (c.partner == Partner::disc) k.species.push_back({"j", c.radius_j_m, c.density_j_kg_m3, 1});
-  k.contact.friction_mu = c.mu;
-  k.contact.c_tn = c.c_tn;
-  k.contact.end = c.end;
-  // The floor on the impact speed must never bind in a collision case.
-  k.contact.impact_speed_floor_m_s = 1e-3 * impact_normal_speed(c);
-  if (c.partner == Partner::flat_wall) k.flat_walls.push_back(FlatWall{0, 0, 0, 1, 1});
-  if (c.partner == Partner::concave_wall) k.drums.push_back(DrumWall{0, 0, c.drum_radius_m, 0, 0, 0, 1});
-  return k;
-}
-
-namespace {
-std::vector<std::uint32_t> case_species(const CollisionCase& c) {
-  return c.partner == Partner::disc ? std::vector<std::uint32_t>{0, 1} : std::vector<std::uint32_t>{0};
-}
-const PairLaw& case_law(const PairTable& t, const CollisionCase& c) {
-  return c.partner == Partner::disc ? t.disc(0, 1) : t.wall(0, 0);
-}
-}  // namespace
-
-double elastic_duration(const CollisionCase& c) {
-  const PairTable t = ForceKernel(collision_setup(c), case_species(c)).table();
-  const PairLaw& L = case_law(t, c);
-  return contact::hertz_duration(contact::kHertzDurationConstant, L.m_eff_kg, L.k_n, impact_normal_speed(c));
-}
-
-double dissipation_for_restitution(const CollisionCase& c, double e, double v_m_s) {
-  CollisionCase elastic = c;
-  elastic.dissipation_a_s = 0;
-  const ForceKernel k(collision_setup(elastic), case_species(elastic));
-  const PairLaw& L = case_law(k.table(), elastic);
-  return solve_dissipation_for_restitution(L.m_eff_kg, L.k_n, v_m_s, e, c.end);
-}
-
-ReferenceInputs reference_inputs(const CollisionCase& c) {
-  const ForceKernel k(collision_setup(c), case_species(c));
-  const PairLaw& L = case_law(k.table(), c);
-  const auto& d = k.discs();
-  ReferenceInputs in;
-  in.m_eff_kg = L.m_eff_kg;
-  in.k_n = L.k_n;
-  in.eta_n = L.eta_n;
-  in.v_n0_m_s = impact_normal_speed(c);
-  in.end = c.end;
-  in.mu = c.mu;
-  in.k_t = contact::tangential_stiffness(L.kt_factor, in.v_n0_m_s);
-  in.v_s0_m_s = impact_tangential_speed(c) + c.radius_i_m * c.omega0_rad_s;
-  in.tangential_inverse_mass_per_kg = d.inv_mass[0] + d.radius_m[0] * d.radius_m[0] * d.inv_inertia[0];
-  if (c.partner == Partner::disc)
-    in.tangential_inverse_mass_per_kg += d.inv_mass[1] + d.radius_m[1] * d.radius_m[1] * d.inv_inertia[1];
-  return in;
-}
-
-CollisionOutcome run_collision(const CollisionCase& c, const CollisionOptions& opt) {
+CollisionOutcome simulate_collision(const CollisionCase& c, const CollisionOptions& opt) {
   if (opt.dt_s && !(*opt.dt_s > 0)) reject("--dt", *opt.dt_s, "must be > 0 [s]");
   if (!opt.dt_s && !(opt.steps_per_tc > 0)) reject("--steps-per-tc", opt.steps_per_tc, "must be > 0");
+  if (!(opt.flight_steps >= 0) || !std::isfinite(opt.flight_steps))
+    reject("flight_steps", opt.flight_steps, "must be a finite number >= 0");
   const double t_hertz = elastic_duration(c);
   const double dt = opt.dt_s ? *opt.dt_s : t_hertz / opt.steps_per_tc;
-  const double v_n0 = impact_normal_speed(c), v_t0 = impact_tangential_speed(c);
+  const double v_n0 = c.impact_speed_m_s * std::cos(c.impact_angle_deg * std::numbers::pi / 180.0);
 
-  // Disc i starts 2.5 steps of flight above its partner, so the onset falls inside a step.
-  const double gap = 2.5 * v_n0 * dt;
-  std::vector<Disc> discs;
+  const double t0 = -opt.flight_steps * dt;
   PairList pairs;
-  double y_i = 0;
-  switch (c.partner) {
-    case Partner::disc: y_i = c.radius_i_m + c.radius_j_m + gap; break;
-    case Partner::flat_wall: y_i = c.radius_i_m + gap; break;
-    case Partner::concave_wall: y_i = -(c.drum_radius_m - c.radius_i_m - gap); break;
-  }
-  discs.push_back(Disc{0, y_i, v_t0, -v_n0, c.omega0_rad_s, 0});
-  if (c.partner == Partner::disc) {
-    discs.push_back(Disc{0, 0, 0, 0, 0, 1});
-    pairs.add(0, 1);
-  } else {
-    pairs.add(0, 1);  // wall 0 (index = number of discs + 0)
-  }
-  System sys(ForceKernel(collision_setup(c), case_species(c)), discs, pairs);
+  pairs.add(0, 1);  // disc 1, or wall 0 (index = number of discs + 0)
+  System sys(ForceKernel(collision_setup(c), c.partner == Partner::disc ? std::vector<std::uint32_t>{0, 1}
+                                                                         : std::vector<std::uint32_t>{0}),
+             start_discs(c, -t0), pairs, t0);
   auto integrator = make_integrator(opt.integrator, opt.integrator_options);
 
   const auto& props = sys.kernel().discs();
@@ -175,7 +138,11 @@ CollisionOutcome run_collision(const CollisionCase& c, const CollisionOptions& o
   std::optional<double> t_start, t_max, t_end;
   double xi_max = 0, xi_end = 0;
   Sample prev = sample();
-  const std::uint64_t max_steps = static_cast<std::uint64_t>(std::ceil(100 * t_hertz / dt)) + 10;
+  // The touch is at t = 0 by construction; like the end, the start is located on the interpolant
+  // of the sampled xi(t) (as it always was), so that t_c is the difference of two like estimates.
+  // A run started at the touch with a round-off overlap starts there.
+  if (prev.xi > 0) t_start = prev.t;
+  const std::uint64_t max_steps = static_cast<std::uint64_t>(std::ceil(100 * t_hertz / dt + opt.flight_steps)) + 10;
   std::uint64_t steps = 0;
   try {
     while (true) {
@@ -202,10 +169,13 @@ CollisionOutcome run_collision(const CollisionCase& c, const CollisionOptions& o
         }
       }
       prev = cur;
+      // Instability: energy that the budget (dissipation, wall work) does not account for.
       const MechanicalEnergy e = sys.kernel().energy(sys.state().view(), sys.pairs(), sys.history());
-      if (e.total() > 1.1 * e0.total())
+      const EnergyLedger& led = sys.ledger();
+      const double unaccounted = e.total() + led.damping_J + led.friction_J - led.wall_work_J - e0.total();
+      if (unaccounted > 0.1 * e0.total())
         throw InstabilityError("t = " + std::to_string(sys.time()) + " s: the energy of disc 0 and its partner grew by " +
-                               std::to_string(100 * (e.total() / e0.total() - 1)) + " %");
+                               std::to_string(100 * unaccounted / e0.total()) + " % beyond the wall's work");
       if (t_end && cur.xi < 0) break;  // apart: every output is now final
     }
   } catch (const InstabilityError& e) {
@@ -219,48 +189,47 @@ CollisionOutcome run_collision(const CollisionCase& c, const CollisionOptions& o
   out.steps = steps;
   out.integrator = integrator->info();
   out.stats = integrator->stats();
-  out.tangential = c.impact_angle_deg != 0 || c.omega0_rad_s != 0;
+  out.tangential = c.impact_angle_deg != 0 || c.omega0_rad_s != 0 || c.omega0_j_rad_s != 0 || c.drum_omega_rad_s != 0;
+  out.kernel_law_differs = c.tangential_law != TangentialLaw::truncated;
   out.published = c.published;
   const auto s = sys.state().view();
-  out.measured["t_c"] = *t_end - *t_start;
-  out.measured["xi_max"] = xi_max;
-  out.measured["t_xi_max"] = *t_max - *t_start;
-  out.measured["e_n"] = -prev.xi_dot / v_n0;
-  out.measured["xi_end"] = xi_end;
-  const double v_s0 = v_t0 + c.radius_i_m * c.omega0_rad_s;  // schema: v_s = v_x + r omega
+  auto& m = out.measured;
+  m["t_c"] = *t_end - *t_start;
+  m["t_start"] = *t_start;  // exactly 0 in the simulated flight: the interpolant's error
+  m["xi_max"] = xi_max;
+  m["t_xi_max"] = *t_max - *t_start;
+  m["xi_end"] = xi_end;
+  // Velocities and slip along the line of centres at the end (free flight since, EndFrame) and at
+  // the touch (n = +y, t = -x).
+  const EndFrame f = end_frame(c, sys, *t_end);
+  const bool disc = c.partner == Partner::disc;
+  const double ux = s.vx()[0] - (disc ? s.vx()[1] : 0.0), uy = s.vy()[0] - (disc ? s.vy()[1] : 0.0);
+  m["e_n"] = (ux * f.nx + uy * f.ny) / v_n0;  // -V_n(end) / V_n(start), V_n = -u.n
+  const double wall_speed = c.partner == Partner::concave_wall ? c.drum_radius_m * c.drum_omega_rad_s : 0.0;
+  const double spin_i = props.radius_m[0] * s.spin()[0] + (disc ? props.radius_m[1] * s.spin()[1] : 0.0);
+  const double slip_end = ux * f.tx + uy * f.ty - spin_i + wall_speed;  // along t (docs/model.md)
+  const double v_x0 = c.impact_speed_m_s * std::sin(c.impact_angle_deg * std::numbers::pi / 180.0);
+  const double slip_start =
+      -v_x0 - c.radius_i_m * c.omega0_rad_s - (disc ? c.radius_j_m * c.omega0_j_rad_s : 0.0) + wall_speed;
+  m["v_i_final_x"] = s.vx()[0];
+  m["v_i_final_y"] = s.vy()[0];
+  m["omega_i_final"] = s.spin()[0];
+  if (disc) {
+    m["v_j_final_x"] = s.vx()[1];
+    m["v_j_final_y"] = s.vy()[1];
+    m["omega_j_final"] = s.spin()[1];
+  }
+  m["line_of_centres_turn_rad"] = std::atan2(-f.nx, f.ny);  // n at the touch is +y
+  if (c.partner == Partner::concave_wall) m["wall_work_J"] = sys.ledger().wall_work_J;
   if (out.tangential) {
-    double v_s = s.vx()[0] + props.radius_m[0] * s.spin()[0];
-    if (c.partner == Partner::disc) v_s += -s.vx()[1] + props.radius_m[1] * s.spin()[1];
-    out.measured["v_t_final"] = s.vx()[0];
-    out.measured["omega_final"] = s.spin()[0];
-    out.measured["v_s0"] = v_s0;
-    out.measured["v_s_final"] = v_s;
-    if (v_s0 != 0) out.measured["e_t"] = -v_s / v_s0;
+    m["v_s0"] = -slip_start;  // along -t: the fixed-normal schema's +x
+    m["v_s_final"] = -slip_end;
+    if (slip_start != 0) m["e_t"] = -slip_end / slip_start;
+    m["v_t_final"] = s.vx()[0];
+    m["omega_final"] = s.spin()[0];
   }
 
-  // Reference: the independent high-accuracy solution, the closed forms and the series.
-  const ReferenceInputs in = reference_inputs(c);
-  const ReferenceResult ref = solve_reference_collision(in);
-  out.reference["t_c"] = ref.t_c_s;
-  out.reference["xi_max"] = ref.xi_max_m;
-  out.reference["t_xi_max"] = ref.t_xi_max_s;
-  out.reference["e_n"] = ref.e_n;
-  out.reference["xi_end"] = ref.xi_end_m;
-  out.reference["t_hertz_elastic"] = ref.elastic_duration_s;
-  const double b = dimensionless_damping(in.m_eff_kg, in.k_n, in.eta_n, in.v_n0_m_s);
-  out.reference["b"] = b;
-  out.reference["e_n_series"] = restitution_series(b, c.end);
-  if (c.dissipation_a_s == 0)  // elastic closed form, PHYSICS.md §2
-    out.reference["xi_max_hertz"] = std::pow(1.25 * in.m_eff_kg * v_n0 * v_n0 / in.k_n, 0.4);
-  if (out.tangential) {
-    out.reference["v_t_final"] = v_t0 + ref.tangential_impulse_Ns * props.inv_mass[0];
-    out.reference["omega_final"] = c.omega0_rad_s + props.radius_m[0] * ref.tangential_impulse_Ns * props.inv_inertia[0];
-    out.reference["v_s0"] = v_s0;
-    out.reference["v_s_final"] = ref.v_s_final_m_s;
-    if (v_s0 != 0) out.reference["e_t"] = -ref.v_s_final_m_s / v_s0;
-  }
-
-  // Energy budget (no gravity, walls at rest): kinetic + elastic + dissipated = initial kinetic.
+  // Energy budget (no gravity): kinetic + elastic + dissipated - wall work = initial kinetic.
   const MechanicalEnergy e1 = sys.kernel().energy(s, sys.pairs(), sys.history());
   const EnergyLedger& led = sys.ledger();
   out.energy.initial_kinetic_J = e0.kinetic_J;
@@ -268,9 +237,10 @@ CollisionOutcome run_collision(const CollisionCase& c, const CollisionOptions& o
   out.energy.final_elastic_J = e1.normal_elastic_J + e1.tangential_elastic_J;
   out.energy.damping_J = led.damping_J;
   out.energy.friction_J = led.friction_J;
+  out.energy.wall_work_J = led.wall_work_J;
   out.energy.residual_J = e1.total() + led.damping_J + led.friction_J - led.wall_work_J - e0.total();
   out.energy.residual_relative = out.energy.residual_J / e0.kinetic_J;
-  if (c.partner == Partner::disc) {
+  if (disc) {
     double px1, py1;
     linear_momentum(sys, px1, py1);
     out.linear_momentum_error = std::hypot(px1 - px0, py1 - py0) / std::hypot(px0, py0);

@@ -7,7 +7,6 @@
 #include "integrators/integrator.hpp"
 #include "verification/collision_report.hpp"
 #include "verification/collision_run.hpp"
-#include "verification/reference_solver.hpp"
 
 namespace drumdem::verification {
 
@@ -37,8 +36,9 @@ ConvergenceResult run_ladder(const CollisionCase& c, const std::string& integrat
   out.case_id = c.id;
   out.adaptive = make_integrator(integrator)->info().adaptive;
   const std::vector<double>& controls = out.adaptive ? spec.rel_tols : spec.steps_per_tc;
-  const ReferenceInputs reference = reference_inputs(c);
-  const double reference_cpu_s = mean_cpu_s([&] { solve_reference_collision(reference); });
+  // The reference values are the same for every point: solved once, outside the timed runs.
+  CollisionOutcome with_reference;
+  attach_reference(c, with_reference);
   for (double control : controls) {
     CollisionOptions opt;
     opt.integrator = integrator;
@@ -51,9 +51,8 @@ ConvergenceResult run_ladder(const CollisionCase& c, const std::string& integrat
     }
     CollisionOutcome o;
     LadderPoint p;
-    // run_collision also solves the reference (the same work for every integrator and step);
-    // its cost is timed alone and subtracted, so cpu_s is the simulated collision's cost.
-    p.cpu_s = std::max(0.0, mean_cpu_s([&] { o = run_collision(c, opt); }) - reference_cpu_s);
+    p.cpu_s = mean_cpu_s([&] { o = simulate_collision(c, opt); });  // the simulated collision's cost alone
+    o.reference = with_reference.reference;
     p.control = control;
     p.dt_s = o.dt_s;
     p.force_evaluations = o.stats.force_evaluations;

@@ -18,6 +18,8 @@
 // located by Brent root finding on the length of a single rk8pd step from the last accepted state.
 #include "verification/reference_solver.hpp"
 
+#include "verification/gsl_support.hpp"
+
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 #include <gsl/gsl_roots.h>
@@ -191,32 +193,6 @@ enum class Event {
 
 constexpr double kPSwitch = 0.5;  // x' at which the forward u phase hands over to tau
 
-// ---------------------------------------------------------------------------------------------
-// GSL objects with RAII
-
-struct StepDeleter {
-  void operator()(gsl_odeiv2_step* p) const { gsl_odeiv2_step_free(p); }
-};
-struct ControlDeleter {
-  void operator()(gsl_odeiv2_control* p) const { gsl_odeiv2_control_free(p); }
-};
-struct EvolveDeleter {
-  void operator()(gsl_odeiv2_evolve* p) const { gsl_odeiv2_evolve_free(p); }
-};
-struct RootDeleter {
-  void operator()(gsl_root_fsolver* p) const { gsl_root_fsolver_free(p); }
-};
-
-// GSL's default error handler aborts; during a solve we want status codes (turned into exceptions).
-// Note: the handler is process-global, so concurrent solves from several threads race on it.
-struct GslErrorHandlerOff {
-  gsl_error_handler_t* old = gsl_set_error_handler_off();
-  GslErrorHandlerOff() = default;
-  GslErrorHandlerOff(const GslErrorHandlerOff&) = delete;
-  GslErrorHandlerOff& operator=(const GslErrorHandlerOff&) = delete;
-  ~GslErrorHandlerOff() { gsl_set_error_handler(old); }
-};
-
 struct Outcome {
   double tau_end = 0, x_end = 0, p_end = 0, w_end = 0;
   double tau_max = 0, x_max = 0;
@@ -255,10 +231,10 @@ class Integrator {
   Problem pb_;
   Params prm_;
   gsl_odeiv2_system sys_{};
-  std::unique_ptr<gsl_odeiv2_step, StepDeleter> step_;
-  std::unique_ptr<gsl_odeiv2_control, ControlDeleter> control_;
-  std::unique_ptr<gsl_odeiv2_evolve, EvolveDeleter> evolve_;
-  std::unique_ptr<gsl_root_fsolver, RootDeleter> root_;
+  gsl::Step step_;
+  gsl::Control control_;
+  gsl::Evolve evolve_;
+  gsl::RootSolver root_;
 
   double t_ = 0;  // current independent variable (u or tau)
   Vec y_{};
@@ -314,43 +290,10 @@ State Integrator::single_step(double t0, const Vec& y0, double h, double theta, 
 // Root of the event function over the step fraction theta in [0, 1] (Brent on single rk8pd steps
 // from the last accepted state; equivalent to the bisection of PHYSICS.md §6, converging faster).
 double Integrator::locate(Event ev, double t0, const Vec& y0, double h, double g0) const {
-  struct Closure {
-    const Integrator* self;
-    Event ev;
-    double t0;
-    const Vec* y0;
-    double h;
-  } cl{this, ev, t0, &y0, h};
-  auto g = [](double theta, void* p) {
-    const auto* c = static_cast<const Closure*>(p);
-    const State st = c->self->single_step(c->t0, *c->y0, c->h, theta, nullptr);
-    return c->self->event_value(c->ev, st).value_or(0.0);
+  const auto g = [&](double theta) {
+    return event_value(ev, single_step(t0, y0, h, theta, nullptr)).value_or(0.0);
   };
-  gsl_function fn{g, &cl};
-
-  double lo = 0.0;
-  if (g0 == 0.0) {
-    // Fresh mode (the function starts exactly at 0): find a point inside the step where it is > 0.
-    double theta = 0.5;
-    for (int k = 0; k < 60 && lo == 0.0; ++k, theta *= 0.5)
-      if (g(theta, &cl) > 0.0) lo = theta;
-    if (lo == 0.0) return 0.0;  // leaves immediately
-  }
-  if (!(g(1.0, &cl) < 0.0)) return 1.0;  // sign change only by rounding of the accepted step
-
-  gsl_root_fsolver_set(root_.get(), &fn, lo, 1.0);
-  double root = 1.0;
-  for (int iter = 0; iter < 200; ++iter) {
-    if (gsl_root_fsolver_iterate(root_.get()) != GSL_SUCCESS) break;
-    root = gsl_root_fsolver_root(root_.get());
-    const double a = gsl_root_fsolver_x_lower(root_.get());
-    const double c = gsl_root_fsolver_x_upper(root_.get());
-    if (gsl_root_test_interval(a, c, 1e-16, 1e-15) == GSL_SUCCESS) {
-      root = c;  // upper end: the event function has (just) changed sign
-      break;
-    }
-  }
-  return root;
+  return gsl::locate_event(root_.get(), g, g0);
 }
 
 void Integrator::enter_phase(Variable var, const State& st, double h_start) {
@@ -481,7 +424,7 @@ Scales scales(double m_eff_kg, double k_n, double v_n0_m_s) {
 }
 
 Outcome solve_dimensionless(const Problem& pb) {
-  const GslErrorHandlerOff guard;
+  const gsl::ErrorHandlerOff guard;
   Integrator integ(pb);
   return integ.run();
 }
@@ -611,8 +554,8 @@ double solve_dissipation_for_restitution(double m_eff_kg, double k_n, double v_n
     b_hi = std::min(kMaxB, 2.0 * b_hi);
   }
 
-  const GslErrorHandlerOff guard;
-  std::unique_ptr<gsl_root_fsolver, RootDeleter> solver(gsl_root_fsolver_alloc(gsl_root_fsolver_brent));
+  const gsl::ErrorHandlerOff guard;
+  gsl::RootSolver solver(gsl_root_fsolver_alloc(gsl_root_fsolver_brent));
   gsl_function fn{residual, &cl};
   gsl_root_fsolver_set(solver.get(), &fn, 0.0, b_hi);
   double b = 0.5 * b_hi;
