@@ -10,6 +10,8 @@ add_library(drumdem_verification
   convergence.cpp
   convergence_study.cpp
   many_disc.cpp
+  reference_case_file.cpp
+  momentum_cloud.cpp
 )
 target_include_directories(drumdem_verification PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumdem_verification

@@ -109,7 +109,7 @@ CollisionOutcome simulate_collision(const CollisionCase& c, const CollisionOptio
   if (opt.dt_s && !(*opt.dt_s > 0)) reject("--dt", *opt.dt_s, "must be > 0 [s]");
   if (!opt.dt_s && !(opt.steps_per_tc > 0)) reject("--steps-per-tc", opt.steps_per_tc, "must be > 0");
   if (!(opt.flight_steps >= 0) || !std::isfinite(opt.flight_steps))
-    reject("flight_steps", opt.flight_steps, "must be a finite number >= 0");
+    reject("--flight-steps", opt.flight_steps, "must be a finite number >= 0");
   const double t_hertz = elastic_duration(c);
   const double dt = opt.dt_s ? *opt.dt_s : t_hertz / opt.steps_per_tc;
   const double v_n0 = c.impact_speed_m_s * std::cos(c.impact_angle_deg * std::numbers::pi / 180.0);

@@ -240,6 +240,7 @@ class Integrator {
   Vec y_{};
   double h_ = 0;
   bool max_found_ = false;
+  bool fresh_mode_ = false;  // a stick/slip mode was entered at the start of the current step
   double x_switch_ = 0;  // x at the phase 1 -> 2 handover, reused for 2 -> 3
   Outcome out_;
 };
@@ -336,11 +337,13 @@ bool Integrator::apply_event(Event ev, State st) {
       prm_.mode = Mode::slip;
       prm_.s = (st.z >= 0.0) ? 1.0 : -1.0;
       st.z = prm_.s * pb_.q * normal_force(st, pb_.b);  // zeta = s mu F_n / k_t
+      fresh_mode_ = true;
       enter_phase(prm_.var, st, h_);
       return false;
     case Event::slip_to_stick:
       prm_.mode = Mode::stick;
       st.z = prm_.s * pb_.q * normal_force(st, pb_.b);  // spring starts from the truncated value
+      fresh_mode_ = true;
       enter_phase(prm_.var, st, h_);
       return false;
   }
@@ -384,8 +387,12 @@ Outcome Integrator::run() {
     std::optional<Event> first;
     double first_theta = 2.0;
     for (const Event ev : active_events()) {
-      const auto g0 = event_value(ev, s0);
+      auto g0 = event_value(ev, s0);
       const auto g1 = event_value(ev, s1);
+      // A stick/slip mode just entered starts its leaving event at 0; rounding may make it -1e-17,
+      // which would hide the event for good (seen at eps 1e-13 on a case of public_cases_2d.json).
+      const bool tangential = ev == Event::stick_to_slip || ev == Event::slip_to_stick;
+      if (g0 && fresh_mode_ && tangential) g0 = std::max(*g0, 0.0);
       if (!g0 || !g1 || !(*g0 >= 0.0 && *g1 < 0.0)) continue;
       const double theta = locate(ev, t0, y0, h_taken, *g0);
       if (theta < first_theta) {
@@ -393,6 +400,7 @@ Outcome Integrator::run() {
         first = ev;
       }
     }
+    fresh_mode_ = false;
     if (first) {
       if (++n_events > kMaxEvents)
         throw std::runtime_error("reference_solver: too many events (stick/slip chattering?)");

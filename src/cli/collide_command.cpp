@@ -1,6 +1,8 @@
 // drumdem collide: the public (or any) binary-collision cases as real two-body simulations.
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <memory>
 
@@ -9,15 +11,16 @@
 #include "src/error.hpp"
 #include "verification/collision_report.hpp"
 #include "verification/convergence_study.hpp"
+#include "verification/reference_case_file.hpp"
 
 namespace drumdem::cli {
 
 namespace {
 struct CollideArgs {
-  std::string cases_path, json_out, integrator = "verlet";
+  std::string cases_path, json_out, integrator = "verlet", write_reference;
   std::vector<std::string> ids;
   double steps_per_tc = 200;
-  double dt_s = 0;
+  double dt_s = 0, flight_steps = 2.5;
   bool convergence = false;
 };
 
@@ -61,12 +64,25 @@ void add_collide(CLI::App& app) {
   auto* spt = sub->add_option("--steps-per-tc", args->steps_per_tc, "steps per elastic contact time (default 200)");
   auto* dt = sub->add_option("--dt", args->dt_s, "time step [s], instead of --steps-per-tc");
   spt->excludes(dt);
+  sub->add_option("--flight-steps", args->flight_steps,
+                  "steps of free flight before the touch (default 2.5: the onset mid-step; 0: on a step boundary)");
   sub->add_option("--json", args->json_out, "also write the results as one JSON object to this file");
+  sub->add_option("--write-reference", args->write_reference,
+                  "write the case file again with every case's outputs set to drumdem's 2-D reference solution "
+                  "(no simulation)");
   sub->add_flag("--convergence", args->convergence,
                 "run a dt ladder (tolerance ladder for adaptive integrators) and fit the observed order");
   sub->callback([args, dt] {
     using namespace verification;
     const std::vector<CollisionCase> all = load_cases(args->cases_path);
+    if (!args->write_reference.empty()) {
+      std::ifstream in(args->cases_path);
+      std::stringstream text;
+      text << in.rdbuf();
+      output::write_text_atomically(args->write_reference, with_reference_outputs(text.str(), args->cases_path));
+      std::printf("wrote %zu cases with the 2-D reference's outputs to %s\n", all.size(), args->write_reference.c_str());
+      return;
+    }
     std::vector<CollisionCase> chosen;
     for (const std::string& id : args->ids) {
       bool found = false;
@@ -79,6 +95,7 @@ void add_collide(CLI::App& app) {
     CollisionOptions opt;
     opt.integrator = args->integrator;
     opt.steps_per_tc = args->steps_per_tc;
+    opt.flight_steps = args->flight_steps;
     if (dt->count()) opt.dt_s = args->dt_s;
     make_integrator(opt.integrator);  // an unknown name fails before any work
     if (args->convergence) return run_convergence(chosen, opt.integrator, args->json_out);

@@ -1,0 +1,61 @@
+// Momentum over many collisions (verification/momentum_cloud.hpp; docs/verification.md "Momentum"):
+// a wall-less, gravity-free cloud of 300 discs of the study's material with friction and damping,
+// drawn together so that it makes ~3700 contacts in 7500 Verlet steps at t_c/50.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "verification/momentum_cloud.hpp"
+
+namespace drumdem::verification {
+namespace {
+
+const CloudResult& cloud() {
+  static const CloudResult r = run_momentum_cloud(CloudOptions{});
+  return r;
+}
+
+TEST(MomentumCloud, ManyCollisionsHappen) {
+  const CloudResult& r = cloud();
+  std::printf("[ momentum ] %zu discs, %llu steps of %.3g s, ~%.0f contacts, largest overlap %.3f r\n", r.discs,
+              static_cast<unsigned long long>(r.steps), r.dt_s, r.collisions_estimate, r.max_overlap_fraction);
+  EXPECT_GT(r.collisions_estimate, 10.0 * static_cast<double>(r.discs));  // ~12 contacts per disc
+  EXPECT_LT(r.max_overlap_fraction, 0.2);
+}
+
+// Pairwise forces: the linear momentum changes only by round-off. The worst case adds the rounding
+// of every velocity update (r.linear_bound_Ns); as a random walk of those roundings over the steps,
+// spread over the discs, it is ~sqrt(steps / discs) eps sum m|v| (1.1e-15 here); measured 2.2e-17.
+TEST(MomentumCloud, LinearMomentumIsKeptToRoundOff) {
+  const CloudResult& r = cloud();
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double random_walk = std::sqrt(static_cast<double>(r.steps) / static_cast<double>(r.discs)) * eps;
+  const double relative = r.linear_change_Ns / r.momentum_scale_Ns;
+  std::printf("[ momentum ] linear: |P_end - P_start| = %.2e N s = %.2e of sum m|v| (random-walk bound %.1e, "
+              "worst case %.1e)\n", r.linear_change_Ns, relative, random_walk, r.linear_bound_Ns / r.momentum_scale_Ns);
+  EXPECT_LT(r.linear_change_Ns, r.linear_bound_Ns);
+  EXPECT_LT(relative, random_walk);
+}
+
+// With the lever arm at the undeformed radius, each contact's forces and torques about any point
+// sum to -xi F_t (docs/model.md "Tangential force"): L changes by -integral of sum xi F_t dt, whose
+// magnitude is bounded by the integral of sum xi |F_t|. Verlet updates L by the trapezoid of the
+// torque at its force evaluations (at the predicted velocity and spring); the integral here is of
+// the committed states, so the two agree to O(dt^2): measured 4.8e-5 of the bound at t_c/50
+// (1.5e-4, 9.8e-6, 1.6e-6 at t_c/25, /100, /200), asserted at 2.5e-4 (about 5x).
+TEST(MomentumCloud, AngularMomentumChangesByTheUnbalancedLeverArmTorque) {
+  const CloudResult& r = cloud();
+  std::printf("[ momentum ] angular: L_end - L_start = %.4e J s = %.2e of sum(m|x x v| + I|omega|); "
+              "-int sum xi F_t dt = %.4e; int sum xi |F_t| dt = %.4e (%.2e per contact)\n",
+              r.angular_change_Js, r.angular_change_Js / r.angular_scale_Js, r.torque_integral_Js, r.torque_bound_Js,
+              r.torque_bound_Js / r.collisions_estimate);
+  EXPECT_LT(std::abs(r.angular_change_Js), r.torque_bound_Js);
+  EXPECT_LT(std::abs(r.angular_change_Js - r.torque_integral_Js), 2.5e-4 * r.torque_bound_Js);
+  EXPECT_GT(std::abs(r.angular_change_Js), 1e6 * std::numeric_limits<double>::epsilon() * r.angular_scale_Js)
+      << "not a round-off effect: the lever arm at the undeformed radius does not keep L";
+}
+
+}  // namespace
+}  // namespace drumdem::verification

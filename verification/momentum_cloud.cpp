@@ -1,0 +1,108 @@
+// The momentum budget of a colliding cloud (verification/momentum_cloud.hpp).
+#include "verification/momentum_cloud.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "integrators/integrator.hpp"
+#include "src/contact_law.hpp"
+#include "src/neighbours.hpp"
+#include "src/system.hpp"
+#include "verification/many_disc.hpp"
+
+namespace drumdem::verification {
+namespace {
+
+struct Momenta {
+  double px = 0, py = 0, l = 0, p_scale = 0, l_scale = 0;
+};
+
+Momenta momenta(const System& sys) {
+  const auto s = sys.state().view();
+  const auto& d = sys.kernel().discs();
+  Momenta m;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const double mi = d.mass_kg[i], vx = s.vx()[i], vy = s.vy()[i];
+    const double orbital = mi * (s.x()[i] * vy - s.y()[i] * vx), spin = d.inertia_kg_m2[i] * s.spin()[i];
+    m.px += mi * vx;
+    m.py += mi * vy;
+    m.l += orbital + spin;
+    m.p_scale += mi * std::hypot(vx, vy);
+    m.l_scale += std::abs(orbital) + std::abs(spin);
+  }
+  return m;
+}
+
+// Sum over touching pairs of xi F_t (signed) and xi |F_t|: the torque the undeformed lever arm
+// leaves unbalanced, -xi F_t per contact (momentum_cloud.hpp).
+struct TorqueSums {
+  double signed_Nm = 0, absolute_Nm = 0;
+  std::size_t contacts = 0;
+};
+
+TorqueSums torque_sums(const System& sys) {
+  TorqueSums t;
+  const auto s = sys.state().view();
+  const auto& h = sys.history();
+  const double mu = sys.kernel().setup().contact.friction_mu;
+  for (std::size_t p = 0; p < sys.pairs().size(); ++p) {
+    if (!h.touching[p]) continue;
+    const PairKinematics k = sys.kernel().kinematics(s, sys.pairs(), p, sys.time());
+    if (!(k.xi_m > 0)) continue;
+    const double ft = contact::tangential_force(h.k_t[p], s.zeta()[p], mu, k.force_n);
+    t.signed_Nm += k.xi_m * ft;
+    t.absolute_Nm += k.xi_m * std::abs(ft);
+    ++t.contacts;
+  }
+  return t;
+}
+
+}  // namespace
+
+CloudResult run_momentum_cloud(const CloudOptions& o) {
+  ManyDiscScene gas = granular_gas(o.discs, o.seed, o.area_fraction);
+  gas.setup.drums.clear();  // no wall, no gravity (granular_gas has none)
+  std::vector<std::uint32_t> species;
+  for (Disc& d : gas.discs) {
+    species.push_back(static_cast<std::uint32_t>(d.species));
+    d.vx_m_s = o.thermal_speed_m_s * d.vx_m_s - o.converging_rate_per_s * d.x_m;
+    d.vy_m_s = o.thermal_speed_m_s * d.vy_m_s - o.converging_rate_per_s * d.y_m;
+  }
+  System sys(ForceKernel(gas.setup, species), gas.discs, PairList{});
+  NeighbourList nl(gas.skin_m);
+  maintain_neighbours(sys, nl);
+  auto integrator = make_integrator(o.integrator);
+
+  CloudResult r;
+  r.discs = o.discs;
+  r.dt_s = gas.contact_time_s / o.steps_per_tc;
+  const Momenta m0 = momenta(sys);
+  r.momentum_scale_Ns = m0.p_scale;
+  r.angular_scale_Js = m0.l_scale;
+  TorqueSums before = torque_sums(sys);
+  const auto steps = static_cast<std::uint64_t>(std::llround(o.duration_tc * o.steps_per_tc));
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    integrator->advance(sys, r.dt_s);
+    maintain_neighbours(sys, nl);
+    r.max_overlap_fraction = std::max(r.max_overlap_fraction, sys.last_commit().max_overlap_fraction);
+    const TorqueSums after = torque_sums(sys);
+    r.torque_integral_Js -= 0.5 * r.dt_s * (before.signed_Nm + after.signed_Nm);
+    r.torque_bound_Js += 0.5 * r.dt_s * (before.absolute_Nm + after.absolute_Nm);
+    r.contact_steps += static_cast<double>(after.contacts);
+    before = after;
+  }
+  r.steps = steps;
+  r.t_end_s = sys.time();
+  r.collisions_estimate = r.contact_steps / o.steps_per_tc;
+  const Momenta m1 = momenta(sys);
+  r.linear_change_Ns = std::hypot(m1.px - m0.px, m1.py - m0.py);
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  // Each step rounds every disc's velocity update (and the split of each pair force into two
+  // accelerations) once or twice: at most ~4 eps sum m|v| per step; the two sums of P add 2 n eps.
+  r.linear_bound_Ns = (4.0 * static_cast<double>(steps) + 2.0 * static_cast<double>(o.discs)) * eps * m0.p_scale;
+  r.angular_change_Js = m1.l - m0.l;
+  return r;
+}
+
+}  // namespace drumdem::verification
