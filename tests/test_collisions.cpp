@@ -1,12 +1,15 @@
 // The public reference cases as real two-body simulations with velocity Verlet at t_c/200.
-// Tolerances are the foundation issue's: head-on t_c and xi_max 5e-4 relative, e_n 3e-4 absolute;
-// oblique e_t and v_s_final/v_s0 1e-2 absolute; elastic energy residual 1e-6 of the initial
-// kinetic energy; linear momentum 1e-12 relative in disc–disc cases.
+// Tolerances: the foundation issue's (test_helpers.hpp: head-on t_c and xi_max 5e-4 relative, e_n
+// 3e-4 absolute; oblique e_t and v_s_final/v_s0 1e-2; linear momentum 1e-12 in disc–disc cases), and
+// issue #10's tighter ones on the same cases (tests/collision_tolerances.hpp: e_t 2e-3, final
+// velocities 1e-3 of the impact speed, spins 1e-3 of v/r_i). Energy: the friction over-booking bound
+// of collision_tolerances.hpp; the elastic head-on P5 closes to 1.3e-8 (measured), asserted at 5e-8.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "src/error.hpp"
+#include "tests/collision_tolerances.hpp"
 #include "tests/test_helpers.hpp"
 #include "verification/collision_report.hpp"
 #include "verification/collision_run.hpp"
@@ -20,12 +23,13 @@ TEST_P(PublicCase, VerletMatchesTheReference) {
   const CollisionCase& c = testing::public_case(GetParam());
   const CollisionOutcome o = run_collision(c, CollisionOptions{});
   testing::expect_foundation_tolerances(c, o);
+  expect_2d_tolerances(c, o.measured, o.reference, "2-D reference");
   const auto& m = o.measured;
   if (c.dissipation_a_s == 0 && c.mu == 0) {
-    EXPECT_LT(std::abs(o.energy.residual_relative), 1e-6);
+    EXPECT_LT(std::abs(o.energy.residual_relative), 5e-8);  // measured 1.3e-8 (P5)
   }
   // Every dissipated joule is booked: the budget closes to the integrator's accuracy.
-  EXPECT_LT(std::abs(o.energy.residual_relative), 1e-3);
+  EXPECT_LT(std::abs(o.energy.residual_relative), friction_booking_bound(c, o));
   // Not quantised to dt: the interpolated contact time differs from a whole number of steps.
   EXPECT_GT(std::abs(m.at("t_c") / o.dt_s - std::round(m.at("t_c") / o.dt_s)), 1e-6);
 }
@@ -38,7 +42,12 @@ TEST(Collisions, ElasticHeadOnMatchesClosedForms) {
   const CollisionOutcome o = run_collision(c, CollisionOptions{});
   EXPECT_LT(relative_error(o.reference.at("t_c"), o.reference.at("t_hertz_elastic")), 1e-12);
   EXPECT_LT(relative_error(o.reference.at("xi_max"), o.reference.at("xi_max_hertz")), 1e-12);
-  EXPECT_LT(std::abs(o.energy.residual_relative), 1e-6);
+  // After an elastic head-on contact the only energy error is that of the rebound speed: the budget
+  // shows (m_eff / m_i)(e_n^2 - 1) of the initial kinetic energy m_i v^2 / 2 (measured 1.3e-8).
+  const double m_i = c.density_i_kg_m3 * c.radius_i_m * c.radius_i_m, m_j = c.density_j_kg_m3 * c.radius_j_m * c.radius_j_m;
+  const double e = o.measured.at("e_n");
+  EXPECT_NEAR(o.energy.residual_relative, m_j / (m_i + m_j) * (e * e - 1), 1e-12);
+  EXPECT_LT(std::abs(o.energy.residual_relative), 5e-8);
 }
 
 TEST(Collisions, RestitutionInputSolvesForA) {

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <map>
 
+#include "tests/collision_tolerances.hpp"
 #include "tests/test_helpers.hpp"
 #include "verification/collision_run.hpp"
 
@@ -25,31 +26,6 @@ const CollisionCase& case_of(const std::string& file, const std::string& id) {
   throw std::runtime_error("no case " + id);
 }
 
-// The tolerances of issue #10 on the values `against` (the reference, or the published outputs).
-void expect_2d_tolerances(const CollisionCase& c, const std::map<std::string, double>& m,
-                          const std::map<std::string, double>& against, const char* what) {
-  SCOPED_TRACE(c.id + " against the " + what);
-  const double v = c.impact_speed_m_s, w = v / c.radius_i_m;
-  auto rel = [&](const char* k) { return std::abs(m.at(k) / against.at(k) - 1); };
-  EXPECT_LT(rel("t_c"), 5e-4);
-  EXPECT_LT(rel("xi_max"), 5e-4);
-  EXPECT_LT(std::abs(m.at("e_n") - against.at("e_n")), 3e-4);
-  if (against.count("e_t")) {
-    EXPECT_LT(std::abs(m.at("e_t") - against.at("e_t")), 2e-3);
-  }
-  int velocities = 0;
-  for (const char* k : {"v_i_final_x", "v_i_final_y", "v_j_final_x", "v_j_final_y"})
-    if (against.count(k)) {
-      EXPECT_LT(std::abs(m.at(k) - against.at(k)) / v, 1e-3) << k;
-      ++velocities;
-    }
-  EXPECT_GE(velocities, 2);
-  for (const char* k : {"omega_i_final", "omega_j_final"})
-    if (against.count(k)) {
-      EXPECT_LT(std::abs(m.at(k) - against.at(k)) / w, 1e-3) << k;
-    }
-}
-
 void print_errors(const CollisionCase& c, const CollisionOutcome& o) {
   const auto& m = o.measured;
   const auto& r = o.reference;
@@ -63,19 +39,6 @@ void print_errors(const CollisionCase& c, const CollisionOutcome& o) {
               c.id.c_str(), std::abs(m.at("t_c") / r.at("t_c") - 1), std::abs(m.at("xi_max") / r.at("xi_max") - 1),
               std::abs(m.at("e_n") - r.at("e_n")), r.count("e_t") ? std::abs(m.at("e_t") - r.at("e_t")) : 0.0, dv, dw,
               o.energy.residual_relative);
-}
-
-// The friction booked at the truncations at step ends exceeds the continuous-time loss by about
-// 1/2 k_t (v_s dt)^2 per sliding step (docs/model.md "Energy and momentum budgets"): at most
-// 1/2 k_t (v_s,max dt)^2 t_c/dt over a contact, with |v_s| <= |v_s0| + 2 M_t m_eff mu v_n0 (the slip
-// changes by M_t times the tangential impulse, |P_t| <= mu P_n <= 2 mu m_eff v_n0). The dashpot's
-// trapezoid booking adds ~1e-5 (the head-on cases), so 1e-4 is added.
-double friction_booking_bound(const CollisionCase& c, const CollisionOutcome& o) {
-  const ReferenceInputs in = reference_inputs(c);
-  const double v_s_max = std::abs(o.reference.at("v_s0")) +
-                         2 * in.tangential_inverse_mass_per_kg * in.m_eff_kg * c.mu * in.v_n0_m_s;
-  const double per_step = 0.5 * in.k_t * (v_s_max * o.dt_s) * (v_s_max * o.dt_s);
-  return per_step * (o.reference.at("t_c") / o.dt_s) / o.energy.initial_kinetic_J + 1e-4;
 }
 
 class Kernel2d : public ::testing::TestWithParam<std::string> {};

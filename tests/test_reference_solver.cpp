@@ -1,6 +1,7 @@
-// Tests of the high-accuracy reference collision solver (verification/reference_solver.hpp)
-// against the closed forms of PHYSICS.md §2, the series of §4 and the published cases
-// tests/data/public_cases.json (computed independently, PHYSICS.md §6).
+// Tests of the high-accuracy 1-D reference collision solver (verification/reference_solver.hpp)
+// against the closed forms and series of docs/verification.md and the published cases
+// tests/data/public_cases.json (computed independently, docs/verification.md "The 1-D reference"). Each tolerance says where it
+// comes from: the solver's eps, the published rounding, or the next term of a series.
 #include "verification/reference_solver.hpp"
 
 #include <gtest/gtest.h>
@@ -23,9 +24,9 @@ using nlohmann::json;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kHertzDurationConstant = 3.2180654597;  // (4/5)^(3/5) B(2/5,1/2), PHYSICS.md §2
-constexpr double kC1 = 1.1534488581;                    // PHYSICS.md §4
-constexpr double kC2 = 0.7982666;                       // PHYSICS.md §4 (fit, +-1e-7)
+constexpr double kHertzDurationConstant = 3.2180654597;  // (4/5)^(3/5) B(2/5,1/2), docs/verification.md
+constexpr double kC1 = 1.1534488581;                    // docs/verification.md "Closed forms"
+constexpr double kC2 = 0.7982666;                       // docs/verification.md "Closed forms" (fit, +-1e-7)
 
 dv::ReferenceInputs normal_inputs(double m_eff_kg, double k_n, double eta_n, double v_n0_m_s,
                                   dv::EndCriterion end) {
@@ -56,7 +57,7 @@ double relative_error(double got, double want, double scale) {
 }
 
 // ------------------------------------------------------------------------------------------
-// Elastic Hertz contact: closed forms of PHYSICS.md §2
+// Elastic Hertz contact: closed forms of docs/verification.md "Closed forms"
 
 TEST(ReferenceSolver, ElasticHertzMatchesClosedForms) {
   struct Case {
@@ -81,7 +82,7 @@ TEST(ReferenceSolver, ElasticHertzMatchesClosedForms) {
 }
 
 TEST(ReferenceSolver, ElasticDurationConstantFromBetaFunction) {
-  // t_c(m=k=v=1) = C = (4/5)^(3/5) sqrt(pi) Gamma(2/5)/Gamma(9/10)  (PHYSICS.md §2)
+  // t_c(m=k=v=1) = C = (4/5)^(3/5) sqrt(pi) Gamma(2/5)/Gamma(9/10)  (docs/verification.md "Closed forms")
   const double c = std::pow(0.8, 0.6) * std::sqrt(kPi) * std::tgamma(0.4) / std::tgamma(0.9);
   const auto r = dv::solve_reference_collision(normal_inputs(1, 1, 0, 1, dv::EndCriterion::overlap));
   EXPECT_NEAR(r.elastic_duration_s, c, 1e-14);
@@ -120,7 +121,7 @@ CaseRun run_public_case(const json& c) {
   in.v_s0_m_s = out.contains("v_s0") ? out.at("v_s0").get<double>() : v_t0 + r_i * omega0;
   const double m_i = der.at("m_i").get<double>();
   const double I = der.value("I", 0.5 * m_i * r_i * r_i);  // disc: I = m r^2 / 2
-  in.tangential_inverse_mass_per_kg = 1.0 / m_i + r_i * r_i / I;  // = 3/m_i (PHYSICS.md §5)
+  in.tangential_inverse_mass_per_kg = 1.0 / m_i + r_i * r_i / I;  // = 3/m_i (docs/model.md "Tangential force")
 
   const auto r = dv::solve_reference_collision(in);
   CaseRun run;
@@ -151,8 +152,10 @@ TEST(ReferenceSolver, ReproducesPublicCases) {
       ASSERT_TRUE(run.got.count(key)) << "no solver value for output " << key;
       const double scale = run.scale.count(key) ? run.scale.at(key) : 1.0;
       const double err = relative_error(run.got.at(key), value, scale);
-      EXPECT_LT(err, 1e-8) << run.id << " " << key << ": got " << run.got.at(key) << ", published "
-                           << value;
+      // The published values are rounded to 12 significant digits (<= 5e-12 relative) from a solve
+      // at eps 1e-13, ours at the same eps: 1e-11 (measured <= 4.5e-12).
+      EXPECT_LT(err, 1e-11) << run.id << " " << key << ": got " << run.got.at(key) << ", published "
+                            << value;
       worst[key] = std::max(worst[key], err);
     }
   }
@@ -161,10 +164,10 @@ TEST(ReferenceSolver, ReproducesPublicCases) {
 }
 
 // ------------------------------------------------------------------------------------------
-// Small-dissipation series (PHYSICS.md §4)
+// Small-dissipation series (docs/verification.md "Closed forms")
 
 TEST(ReferenceSolver, FirstCoefficientIsExact) {
-  // C1 = sqrt(pi) Gamma(3/5) / (2^(1/5) 5^(2/5) Gamma(21/10)) (PHYSICS.md §4, Ramirez et al. 1999)
+  // C1 = sqrt(pi) Gamma(3/5) / (2^(1/5) 5^(2/5) Gamma(21/10)) (docs/verification.md, Ramirez et al. 1999)
   const double c1 = std::sqrt(kPi) * std::tgamma(0.6) /
                     (std::pow(2.0, 0.2) * std::pow(5.0, 0.4) * std::tgamma(2.1));
   EXPECT_NEAR(c1, kC1, 1e-10);
@@ -181,39 +184,48 @@ TEST(ReferenceSolver, FirstCoefficientIsExact) {
 }
 
 TEST(ReferenceSolver, TwoTermSeriesHoldsToOrderB3) {
-  // e - (1 - C1 b + C2 b^2 [+ 4/15 b^(5/2) for the force criterion]) = h6 b^3 + ..., h6 = -0.5229
+  // e - (1 - C1 b + C2 b^2 [+ 4/15 b^(5/2) for the force criterion]) = b^3 (h6 [+ h7 b^(1/2)] + h8 b + R)
+  // with h6 = -0.522883, h7 = -0.46145 (force), h8 = 0.34874 (docs/verification.md). The band on R comes from
+  // the next terms and the fits: overlap h10 b^2 = -0.233 b^2 (bound 0.3 b^2); force the b^(9/2) term
+  // of docs/model.md, coefficient 0.37-0.44 (bound 0.6 b^(3/2)); C2 known to 1e-7 gives 1e-7/b
+  // (bound 1.5e-7/b); h6 and h8 to 1e-6 and 1e-4 b. Measured R: -3e-5 .. -2.2e-3 (overlap), up to
+  // 1.2e-2 at b = 0.1 (force).
   for (const auto end : {dv::EndCriterion::overlap, dv::EndCriterion::force}) {
     for (const double b : {1e-3, 3e-3, 1e-2, 3e-2, 1e-1}) {
       SCOPED_TRACE(b);
+      const bool force = end == dv::EndCriterion::force;
       double series = 1.0 - kC1 * b + kC2 * b * b;
-      if (end == dv::EndCriterion::force) series += (4.0 / 15.0) * std::pow(b, 2.5);
+      if (force) series += (4.0 / 15.0) * std::pow(b, 2.5);
       const double ratio = (restitution_at(b, end) - series) / std::pow(b, 3);
-      EXPECT_GT(ratio, -0.65);
-      EXPECT_LT(ratio, -0.45);
+      const double predicted = -0.522883 + 0.34874 * b + (force ? -0.46145 * std::sqrt(b) : 0.0);
+      const double band = 1.5e-7 / b + 1e-6 + 1e-4 * b + (force ? 0.6 * std::pow(b, 1.5) : 0.3 * b * b);
+      EXPECT_NEAR(ratio, predicted, band);
     }
   }
 }
 
 TEST(ReferenceSolver, FullSeriesMatchesSolver) {
-  // Truncation error of the series through b^4. Overlap: next term -0.233 b^5. Force: the solver shows
-  // a b^(9/2) term (coefficient ~ +0.44) that PHYSICS.md §4 does not list, so the bound is b^(9/2).
-  // The fitted C2 (+-1e-7, PHYSICS.md §4) limits the series to ~1e-7 b^2 at the smallest b.
+  // Truncation error of the series through b^4. Overlap: next term -0.233 b^5 (measured -0.22 .. -0.27
+  // b^5 where the fit floor does not dominate; bound 0.5 b^5). Force: the solver shows a b^(9/2) term
+  // (coefficient +0.37 .. +0.44, measured; docs/verification.md); bound b^(9/2).
+  // The fitted C2 (+-1e-7, docs/verification.md) limits the series to ~1e-7 b^2 at the smallest b.
   for (const double b : {1e-3, 3e-3, 1e-2, 3e-2, 1e-1}) {
     SCOPED_TRACE(b);
     const double fit_floor = 1e-7 * b * b;
     const double e_overlap = restitution_at(b, dv::EndCriterion::overlap);
     EXPECT_LT(std::abs(e_overlap - dv::restitution_series(b, dv::EndCriterion::overlap)),
-              2.0 * std::pow(b, 5) + fit_floor);
+              0.5 * std::pow(b, 5) + fit_floor);
     const double e_force = restitution_at(b, dv::EndCriterion::force);
     EXPECT_LT(std::abs(e_force - dv::restitution_series(b, dv::EndCriterion::force)),
               std::pow(b, 4.5) + fit_floor);
-    // Delayed recovery (Schwager & Pöschel 2008): e_force - e_overlap = (4/15) b^(5/2) + O(b^(7/2))
+    // Delayed recovery (Schwager & Pöschel 2008): e_force - e_overlap = (4/15) b^(5/2) + h7 b^(7/2) + ...,
+    // h7 = -0.46145 (docs/verification.md): the deviation is -0.46 b at small b (measured -0.417 b at b = 0.1).
     EXPECT_NEAR((e_force - e_overlap) / std::pow(b, 2.5), 4.0 / 15.0, 0.5 * b);
   }
 }
 
 TEST(ReferenceSolver, ForceCriterionEndsAtZeroForce) {
-  // At the end x + b x' = 0, i.e. xi_end = (3/2) A |V_n(end)| = b L e  (PHYSICS.md §4)
+  // At the end x + b x' = 0, i.e. xi_end = (3/2) A |V_n(end)| = b L e  (docs/verification.md "Closed forms")
   const double b = 0.2;
   const auto r = dv::solve_reference_collision(normal_inputs(1, 1, b, 1, dv::EndCriterion::force));
   EXPECT_NEAR(r.xi_end_m, b * r.e_n, 1e-13);
@@ -224,11 +236,11 @@ TEST(ReferenceSolver, ForceCriterionEndsAtZeroForce) {
 }
 
 // ------------------------------------------------------------------------------------------
-// Tangential limits (PHYSICS.md §5)
+// Tangential limits (docs/verification.md "Tangential limits")
 
 TEST(ReferenceSolver, GrossSlidingImpulseIsMuTimesNormalImpulse) {
   // tan(theta) >= 3: sliding throughout, P_t = -mu P_n, P_n = m v_n0 (1 + e_n),
-  // Delta v_s = -3 mu (1 + e_n) v_n0 (disc, M_t = 3/m)  (PHYSICS.md §5).
+  // Delta v_s = -3 mu (1 + e_n) v_n0 (disc, M_t = 3/m)  (docs/verification.md "Tangential limits").
   const double m = 3.14159265359e-06, k_n = 231668.693053, v_n0 = 0.2, mu = 0.5;
   auto make = [&](double A_s, dv::EndCriterion end) {
     auto in = normal_inputs(m, k_n, 1.5 * A_s * k_n, v_n0, end);
@@ -251,7 +263,7 @@ TEST(ReferenceSolver, GrossSlidingImpulseIsMuTimesNormalImpulse) {
     const auto r = dv::solve_reference_collision(make(2e-6, dv::EndCriterion::force));
     const double ratio = r.tangential_impulse_Ns / (-mu * m * (1.0 + r.e_n) * v_n0);
     EXPECT_LT(ratio, 1.0);
-    EXPECT_GT(ratio, 1.0 - 1e-6);
+    EXPECT_GT(ratio, 1.0 - 4e-8);  // measured 1 - 7.7e-9; the bound is 5x that
   }
   {
     // Damped, overlap criterion: the attractive tail (F_n < 0, cap 0) lowers P_n but not P_t,

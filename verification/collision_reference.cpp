@@ -150,7 +150,7 @@ void attach_reference(const CollisionCase& c, CollisionOutcome& out) {
   const double b = dimensionless_damping(in.m_eff_kg, in.k_n, in.eta_n, in.v_n0_m_s);
   out.reference["b"] = b;
   out.reference["e_n_series"] = restitution_series(b, c.end);
-  if (c.dissipation_a_s == 0)  // elastic closed form, PHYSICS.md §2
+  if (c.dissipation_a_s == 0)  // elastic closed form, docs/verification.md "Closed forms"
     out.reference["xi_max_hertz"] = std::pow(1.25 * in.m_eff_kg * in.v_n0_m_s * in.v_n0_m_s / in.k_n, 0.4);
 }
 

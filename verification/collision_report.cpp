@@ -65,7 +65,7 @@ void print_collision_table(std::ostream& os, const CollisionCase& c, const Colli
       os << line(", e_t = %.10f (%+.2e)", o.fixed_normal.at("e_t"), o.reference.at("e_t") - o.fixed_normal.at("e_t"));
     os << "\n" << line("   2-D reference energy budget closes to %.1e of the initial kinetic energy\n", o.reference_energy_residual);
   }
-  os << line("   closed forms: b = %.6g, e_n series (PHYSICS.md §4) = %.10f (reference - series = %.2e)\n",
+  os << line("   closed forms: b = %.6g, e_n series (docs/verification.md) = %.10f (reference - series = %.2e)\n",
              o.reference.at("b"), o.reference.at("e_n_series"), o.reference.at("e_n") - o.reference.at("e_n_series"));
   const EnergyBudget& e = o.energy;
   os << line("   energy [J]: initial kinetic %.6e, final kinetic %.6e, elastic left %.3e, damping %.6e, "

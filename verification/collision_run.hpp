@@ -62,7 +62,7 @@ struct CollisionOutcome {
 
 // The kernel set-up of a case: materials, species and the partner wall; no gravity.
 KernelSetup collision_setup(const CollisionCase& c);
-// Elastic Hertz duration of the case (PHYSICS.md §2), the time scale of its default step.
+// Elastic Hertz duration of the case (docs/verification.md), the time scale of its default step.
 double elastic_duration(const CollisionCase& c);
 // A such that the case's pair rebounds with restitution e at impact speed v (reference solution).
 double dissipation_for_restitution(const CollisionCase& c, double e, double v_m_s);

@@ -20,7 +20,7 @@ constexpr double kThickness = 1e-3, kSmall = 1e-3, kBig = 1.5e-3;
 KernelSetup study_material(double drum_radius_m, double gravity) {
   KernelSetup k;
   k.thickness_m = kThickness;
-  // A for e = 0.9 of two small discs head-on at 1 m/s (PHYSICS.md §11 default)
+  // A for e = 0.9 of two small discs head-on at 1 m/s (the default restitution of docs/scenes.md)
   const double y = contact::plane_modulus(1e7, 0.3);
   const double k_n = contact::hertz_stiffness(y, y, contact::effective_radius(kSmall, kSmall));
   const double m = 1000 * std::numbers::pi * kSmall * kSmall * kThickness;

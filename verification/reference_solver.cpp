@@ -1,9 +1,9 @@
-// High-accuracy reference solution of one Kuwabara–Kono collision (PHYSICS.md §1–6).
+// High-accuracy reference solution of one Kuwabara–Kono collision (docs/model.md, docs/verification.md).
 //
-// Everything is solved on the dimensionless system of PHYSICS.md §3
+// Everything is solved on the dimensionless system of docs/verification.md "Closed forms"
 //     x'' = -f_n,   f_n = x^(3/2) + b x^(1/2) x',   x(0) = 0, x'(0) = 1,
 // with the scales L = (m_eff v^2/k_n)^(2/5), T = L/v, force scale F0 = k_n L^(3/2) = m_eff v^2/L.
-// Tangential part (PHYSICS.md §5) with z = zeta/L, w = v_s/v:
+// Tangential part (docs/model.md "Tangential force") with z = zeta/L, w = v_s/v:
 //     stick: z' = w,  w' = -kappa z            (kappa    = M_t k_t T^2)
 //     slip:  z  = s q f_n,  w' = -s mu_gamma f_n (mu_gamma = mu M_t m_eff,  q = mu_gamma/kappa)
 //     free:  F_n <= 0 (attractive tail of the overlap criterion): cap = 0, F_t = 0.
@@ -38,13 +38,13 @@ namespace drumdem::verification {
 namespace {
 
 // ---------------------------------------------------------------------------------------------
-// Analytic constants (PHYSICS.md §2, §4)
+// Analytic constants (docs/verification.md "Closed forms")
 
-// Elastic Hertz duration constant C = (4/5)^(3/5) B(2/5, 1/2) = 3.2180654597 (PHYSICS.md §2).
+// Elastic Hertz duration constant C = (4/5)^(3/5) B(2/5, 1/2) = 3.2180654597 (docs/verification.md).
 double hertz_duration_constant() { return std::pow(0.8, 0.6) * gsl_sf_beta(0.4, 0.5); }
 
 // First-order restitution coefficient C1 = (4/5)^(2/5) B(3/5, 3/2) = 1.1534488581
-// (PHYSICS.md §4; Ramirez et al. 1999 PRE 60 4465, "gamma_1").
+// (docs/verification.md "Closed forms"; Ramirez et al. 1999 PRE 60 4465, "gamma_1").
 double restitution_c1() { return std::pow(0.8, 0.4) * gsl_sf_beta(0.6, 1.5); }
 
 // ---------------------------------------------------------------------------------------------
@@ -76,7 +76,7 @@ enum class Mode { stick, slip, free };
 enum class Variable { u_forward, tau, u_backward };  // independent variable of the current phase
 
 struct Problem {
-  double b = 0;         // dimensionless damping (PHYSICS.md §3)
+  double b = 0;         // dimensionless damping (docs/verification.md "Closed forms")
   EndCriterion end = EndCriterion::overlap;
   bool tangential = false;  // false: F_t == 0 throughout (mu, k_t or v_s0 zero)
   double kappa = 0;     // M_t k_t T^2
@@ -122,7 +122,7 @@ Vec pack(Variable var, const State& st) {
   return {first, st.p, st.z, st.w};
 }
 
-// f_n = F_n/F0 = x^(3/2) + b x^(1/2) x'  (PHYSICS.md §1, §3).
+// f_n = F_n/F0 = x^(3/2) + b x^(1/2) x'  (docs/model.md "Normal force"; docs/verification.md "Closed forms").
 double normal_force(const State& st, double b) { return st.sqrt_x * (st.x + b * st.p); }
 
 // d f_n / d tau = (3/2) x^(1/2) x' + b (x'^2 / (2 x^(1/2)) + x^(1/2) x''), x'' = -f_n.
@@ -137,7 +137,7 @@ double normal_force_rate(const State& st, double b) {
 struct Params {
   const Problem* pb = nullptr;
   Mode mode = Mode::free;
-  double s = 0;  // slip direction = sign(zeta) at the stick->slip transition (PHYSICS.md §5)
+  double s = 0;  // slip direction = sign(zeta) at the stick->slip transition (docs/model.md "Tangential force")
   Variable var = Variable::u_forward;
 };
 
@@ -148,7 +148,7 @@ Vec tau_rates(const State& st, const Params& prm) {
   double dz = 0;
   double dw = 0;
   switch (prm.mode) {
-    case Mode::stick:  // F_t = -k_t zeta, dzeta/dt = v_s, dv_s/dt = M_t F_t (PHYSICS.md §5)
+    case Mode::stick:  // F_t = -k_t zeta, dzeta/dt = v_s, dv_s/dt = M_t F_t (docs/model.md "Tangential force")
       dz = st.w;
       dw = -pb.kappa * st.z;
       break;
@@ -169,7 +169,7 @@ int rhs(double t, const double y[], double dydt[], void* params) {
     for (std::size_t i = 0; i < kDim; ++i) dydt[i] = r[i];
     return GSL_SUCCESS;
   }
-  // u = sqrt(x): dtau/du = 2u/x' (PHYSICS.md §6); x' stays away from 0 in the u phases.
+  // u = sqrt(x): dtau/du = 2u/x' (docs/verification.md "The 1-D reference"); x' stays away from 0 in the u phases.
   if (st.p == 0.0) return GSL_EBADFUNC;
   const double dtau_du = 2.0 * t / st.p;
   dydt[0] = dtau_du;
@@ -264,10 +264,10 @@ std::optional<double> Integrator::event_value(Event ev, const State& st) const {
     case Event::to_tau: return st.p - kPSwitch;
     case Event::max_overlap: return st.p;
     case Event::to_u: return st.x - x_switch_;
-    case Event::force_zero: return st.x + pb_.b * st.p;  // f_n / sqrt(x), PHYSICS.md §4
-    case Event::stick_to_slip:  // Coulomb cap |k_t zeta| <= mu F_n (PHYSICS.md §5)
+    case Event::force_zero: return st.x + pb_.b * st.p;  // f_n / sqrt(x), docs/verification.md "Closed forms"
+    case Event::stick_to_slip:  // Coulomb cap |k_t zeta| <= mu F_n (docs/model.md "Tangential force")
       return pb_.q * normal_force(st, pb_.b) - std::abs(st.z);
-    case Event::slip_to_stick:  // slip persists while k_t s v_s >= mu dF_n/dt (PHYSICS.md §5)
+    case Event::slip_to_stick:  // slip persists while k_t s v_s >= mu dF_n/dt (docs/model.md "Tangential force")
       if (pb_.b > 0.0 && st.sqrt_x <= 0.0) return std::nullopt;  // F_n ~ t^(1/2): rate undefined
       return prm_.s * st.w - pb_.q * normal_force_rate(st, pb_.b);
   }
@@ -289,7 +289,7 @@ State Integrator::single_step(double t0, const Vec& y0, double h, double theta, 
 }
 
 // Root of the event function over the step fraction theta in [0, 1] (Brent on single rk8pd steps
-// from the last accepted state; equivalent to the bisection of PHYSICS.md §6, converging faster).
+// from the last accepted state; equivalent to the bisection of docs/verification.md "The 1-D reference", converging faster).
 double Integrator::locate(Event ev, double t0, const Vec& y0, double h, double g0) const {
   const auto g = [&](double theta) {
     return event_value(ev, single_step(t0, y0, h, theta, nullptr)).value_or(0.0);
@@ -351,7 +351,7 @@ bool Integrator::apply_event(Event ev, State st) {
 }
 
 Outcome Integrator::run() {
-  // Initial tangential mode (PHYSICS.md §5): with b > 0 the cap grows like t^(1/2) and beats the
+  // Initial tangential mode (docs/model.md "Tangential force"): with b > 0 the cap grows like t^(1/2) and beats the
   // spring (~t): stick. With b = 0 it grows like t^(3/2): any v_s0 != 0 starts in slip.
   if (!pb_.tangential) {
     prm_.mode = Mode::free;
@@ -408,7 +408,7 @@ Outcome Integrator::run() {
       if (apply_event(*first, se)) return out_;
       continue;
     }
-    if (prm_.var == Variable::u_backward && t_ == 0.0) {  // overlap returned to 0 (PHYSICS.md §4)
+    if (prm_.var == Variable::u_backward && t_ == 0.0) {  // overlap returned to 0 (docs/verification.md)
       out_.tau_end = s1.tau;
       out_.x_end = 0.0;
       out_.p_end = s1.p;
@@ -427,7 +427,7 @@ struct Scales {
 };
 
 Scales scales(double m_eff_kg, double k_n, double v_n0_m_s) {
-  const double L = std::pow(m_eff_kg * v_n0_m_s * v_n0_m_s / k_n, 0.4);  // PHYSICS.md §3
+  const double L = std::pow(m_eff_kg * v_n0_m_s * v_n0_m_s / k_n, 0.4);  // docs/verification.md
   return {L, L / v_n0_m_s};
 }
 
@@ -475,13 +475,13 @@ double dimensionless_damping(double m_eff_kg, double k_n, double eta_n, double v
   require_positive(where, "k_n", k_n);
   require_non_negative(where, "eta_n", eta_n);
   require_positive(where, "v_n0_m_s", v_n0_m_s);
-  // b = (eta_n/k_n) (k_n/m_eff)^(2/5) v^(1/5)  (PHYSICS.md §3)
+  // b = (eta_n/k_n) (k_n/m_eff)^(2/5) v^(1/5)  (docs/verification.md "Closed forms")
   return (eta_n / k_n) * std::pow(k_n / m_eff_kg, 0.4) * std::pow(v_n0_m_s, 0.2);
 }
 
 double restitution_series(double b, EndCriterion end) {
   require_non_negative("restitution_series", "b", b);
-  // PHYSICS.md §4: C1 exact (Ramirez et al. 1999 PRE 60 4465); C2, h6, h8 fits to the exact ODE.
+  // docs/verification.md: C1 exact (Ramirez et al. 1999 PRE 60 4465); C2, h6, h8 fits to the exact ODE.
   constexpr double kC2 = 0.7982666;
   constexpr double kH6 = -0.522883;
   constexpr double kH8 = 0.34874;
@@ -518,13 +518,13 @@ ReferenceResult solve_reference_collision(const ReferenceInputs& in) {
   r.t_c_s = sc.T_s * o.tau_end;
   r.xi_max_m = sc.L_m * o.x_max;
   r.t_xi_max_s = sc.T_s * o.tau_max;
-  r.e_n = -o.p_end;  // e_n = -V_n(end)/v (PHYSICS.md §4)
+  r.e_n = -o.p_end;  // e_n = -V_n(end)/v (docs/verification.md "Closed forms")
   r.xi_end_m = sc.L_m * o.x_end;
   r.v_s_final_m_s = v * o.w_end;
   // dv_s/dt = M_t F_t  =>  P_t = Delta v_s / M_t (exact for the model; no separate quadrature needed).
   r.tangential_impulse_Ns =
       pb.tangential ? (r.v_s_final_m_s - in.v_s0_m_s) / in.tangential_inverse_mass_per_kg : 0.0;
-  // t_c = C (m_eff/k_n)^(2/5) v^(-1/5), C = (4/5)^(3/5) B(2/5,1/2)  (PHYSICS.md §2)
+  // t_c = C (m_eff/k_n)^(2/5) v^(-1/5), C = (4/5)^(3/5) B(2/5,1/2)  (docs/verification.md "Closed forms")
   r.elastic_duration_s =
       hertz_duration_constant() * std::pow(in.m_eff_kg / in.k_n, 0.4) * std::pow(v, -0.2);
   return r;
@@ -540,7 +540,7 @@ double solve_dissipation_for_restitution(double m_eff_kg, double k_n, double v_n
   if (end != EndCriterion::overlap && end != EndCriterion::force)
     throw_invalid(where, "end", "overlap or force", static_cast<double>(static_cast<int>(end)));
 
-  // A = b / ((3/2) (k_n/m_eff)^(2/5) v^(1/5))  (PHYSICS.md §3)
+  // A = b / ((3/2) (k_n/m_eff)^(2/5) v^(1/5))  (docs/verification.md "Closed forms")
   const double A_per_b = 1.0 / (1.5 * std::pow(k_n / m_eff_kg, 0.4) * std::pow(v_n0_m_s, 0.2));
   if (target_e == 1.0) return 0.0;
 

@@ -1,7 +1,7 @@
 #pragma once
 // High-accuracy reference solution of one Kuwabara–Kono binary collision (normal ODE plus the
 // Coulomb-capped tangential history spring), independent of the DEM force kernel and integrators.
-// Method (PHYSICS.md §6): GSL gsl_odeiv2 rk8pd at tight tolerance on the dimensionless system,
+// Method (docs/verification.md "The 1-D reference"): GSL gsl_odeiv2 rk8pd at tight tolerance on the dimensionless system,
 // sqrt(xi) as independent variable near xi = 0, events (max overlap, F_n = 0, stick<->slip)
 // located by bisection.
 #include <string>
@@ -37,16 +37,16 @@ struct ReferenceResult {
   double xi_end_m = 0;        // overlap at the end (0 for the overlap criterion)
   double v_s_final_m_s = 0;   // slip velocity after the contact
   double tangential_impulse_Ns = 0;  // integral of F_t over the contact
-  double elastic_duration_s = 0;     // analytic Hertz t_c for the same m_eff, k_n, v (PHYSICS.md §2)
+  double elastic_duration_s = 0;     // analytic Hertz t_c for the same m_eff, k_n, v (docs/verification.md)
 };
 
 // Throws std::invalid_argument naming the field for non-positive masses, stiffness or speed.
 ReferenceResult solve_reference_collision(const ReferenceInputs& in);
 
-// Dimensionless damping b = (eta_n/k_n) (k_n/m_eff)^(2/5) v^(1/5)  (PHYSICS.md §3).
+// Dimensionless damping b = (eta_n/k_n) (k_n/m_eff)^(2/5) v^(1/5)  (docs/verification.md "Closed forms").
 double dimensionless_damping(double m_eff_kg, double k_n, double eta_n, double v_n0_m_s);
 
-// Small-dissipation series for e_n (PHYSICS.md §4), truncated after the b^4 term.
+// Small-dissipation series for e_n (docs/verification.md "Closed forms"), truncated after the b^4 term.
 double restitution_series(double b, EndCriterion end);
 
 // Dissipative constant A [s] such that the reference e_n equals target_e at impact speed v
