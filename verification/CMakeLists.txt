@@ -1,12 +1,17 @@
 # Analytic and reference checks: independent of the integrators they judge.
 add_library(drumdem_verification
+  gsl_support.cpp
   reference_solver.cpp
   collision_case.cpp
   collision_run.cpp
+  collision_reference.cpp
+  reference_2d.cpp
   collision_report.cpp
   convergence.cpp
   convergence_study.cpp
   many_disc.cpp
+  reference_case_file.cpp
+  momentum_cloud.cpp
 )
 target_include_directories(drumdem_verification PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumdem_verification

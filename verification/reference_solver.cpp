@@ -1,9 +1,9 @@
-// High-accuracy reference solution of one Kuwabara–Kono collision (PHYSICS.md §1–6).
+// High-accuracy reference solution of one Kuwabara–Kono collision (docs/model.md, docs/verification.md).
 //
-// Everything is solved on the dimensionless system of PHYSICS.md §3
+// Everything is solved on the dimensionless system of docs/verification.md "Closed forms"
 //     x'' = -f_n,   f_n = x^(3/2) + b x^(1/2) x',   x(0) = 0, x'(0) = 1,
 // with the scales L = (m_eff v^2/k_n)^(2/5), T = L/v, force scale F0 = k_n L^(3/2) = m_eff v^2/L.
-// Tangential part (PHYSICS.md §5) with z = zeta/L, w = v_s/v:
+// Tangential part (docs/model.md "Tangential force") with z = zeta/L, w = v_s/v:
 //     stick: z' = w,  w' = -kappa z            (kappa    = M_t k_t T^2)
 //     slip:  z  = s q f_n,  w' = -s mu_gamma f_n (mu_gamma = mu M_t m_eff,  q = mu_gamma/kappa)
 //     free:  F_n <= 0 (attractive tail of the overlap criterion): cap = 0, F_t = 0.
@@ -17,6 +17,8 @@
 // Events are detected by a sign change of an event function over an accepted gsl_odeiv2 rk8pd step and
 // located by Brent root finding on the length of a single rk8pd step from the last accepted state.
 #include "verification/reference_solver.hpp"
+
+#include "verification/gsl_support.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -36,13 +38,13 @@ namespace drumdem::verification {
 namespace {
 
 // ---------------------------------------------------------------------------------------------
-// Analytic constants (PHYSICS.md §2, §4)
+// Analytic constants (docs/verification.md "Closed forms")
 
-// Elastic Hertz duration constant C = (4/5)^(3/5) B(2/5, 1/2) = 3.2180654597 (PHYSICS.md §2).
+// Elastic Hertz duration constant C = (4/5)^(3/5) B(2/5, 1/2) = 3.2180654597 (docs/verification.md).
 double hertz_duration_constant() { return std::pow(0.8, 0.6) * gsl_sf_beta(0.4, 0.5); }
 
 // First-order restitution coefficient C1 = (4/5)^(2/5) B(3/5, 3/2) = 1.1534488581
-// (PHYSICS.md §4; Ramirez et al. 1999 PRE 60 4465, "gamma_1").
+// (docs/verification.md "Closed forms"; Ramirez et al. 1999 PRE 60 4465, "gamma_1").
 double restitution_c1() { return std::pow(0.8, 0.4) * gsl_sf_beta(0.6, 1.5); }
 
 // ---------------------------------------------------------------------------------------------
@@ -74,7 +76,7 @@ enum class Mode { stick, slip, free };
 enum class Variable { u_forward, tau, u_backward };  // independent variable of the current phase
 
 struct Problem {
-  double b = 0;         // dimensionless damping (PHYSICS.md §3)
+  double b = 0;         // dimensionless damping (docs/verification.md "Closed forms")
   EndCriterion end = EndCriterion::overlap;
   bool tangential = false;  // false: F_t == 0 throughout (mu, k_t or v_s0 zero)
   double kappa = 0;     // M_t k_t T^2
@@ -120,7 +122,7 @@ Vec pack(Variable var, const State& st) {
   return {first, st.p, st.z, st.w};
 }
 
-// f_n = F_n/F0 = x^(3/2) + b x^(1/2) x'  (PHYSICS.md §1, §3).
+// f_n = F_n/F0 = x^(3/2) + b x^(1/2) x'  (docs/model.md "Normal force"; docs/verification.md "Closed forms").
 double normal_force(const State& st, double b) { return st.sqrt_x * (st.x + b * st.p); }
 
 // d f_n / d tau = (3/2) x^(1/2) x' + b (x'^2 / (2 x^(1/2)) + x^(1/2) x''), x'' = -f_n.
@@ -135,7 +137,7 @@ double normal_force_rate(const State& st, double b) {
 struct Params {
   const Problem* pb = nullptr;
   Mode mode = Mode::free;
-  double s = 0;  // slip direction = sign(zeta) at the stick->slip transition (PHYSICS.md §5)
+  double s = 0;  // slip direction = sign(zeta) at the stick->slip transition (docs/model.md "Tangential force")
   Variable var = Variable::u_forward;
 };
 
@@ -146,7 +148,7 @@ Vec tau_rates(const State& st, const Params& prm) {
   double dz = 0;
   double dw = 0;
   switch (prm.mode) {
-    case Mode::stick:  // F_t = -k_t zeta, dzeta/dt = v_s, dv_s/dt = M_t F_t (PHYSICS.md §5)
+    case Mode::stick:  // F_t = -k_t zeta, dzeta/dt = v_s, dv_s/dt = M_t F_t (docs/model.md "Tangential force")
       dz = st.w;
       dw = -pb.kappa * st.z;
       break;
@@ -167,7 +169,7 @@ int rhs(double t, const double y[], double dydt[], void* params) {
     for (std::size_t i = 0; i < kDim; ++i) dydt[i] = r[i];
     return GSL_SUCCESS;
   }
-  // u = sqrt(x): dtau/du = 2u/x' (PHYSICS.md §6); x' stays away from 0 in the u phases.
+  // u = sqrt(x): dtau/du = 2u/x' (docs/verification.md "The 1-D reference"); x' stays away from 0 in the u phases.
   if (st.p == 0.0) return GSL_EBADFUNC;
   const double dtau_du = 2.0 * t / st.p;
   dydt[0] = dtau_du;
@@ -190,32 +192,6 @@ enum class Event {
 };
 
 constexpr double kPSwitch = 0.5;  // x' at which the forward u phase hands over to tau
-
-// ---------------------------------------------------------------------------------------------
-// GSL objects with RAII
-
-struct StepDeleter {
-  void operator()(gsl_odeiv2_step* p) const { gsl_odeiv2_step_free(p); }
-};
-struct ControlDeleter {
-  void operator()(gsl_odeiv2_control* p) const { gsl_odeiv2_control_free(p); }
-};
-struct EvolveDeleter {
-  void operator()(gsl_odeiv2_evolve* p) const { gsl_odeiv2_evolve_free(p); }
-};
-struct RootDeleter {
-  void operator()(gsl_root_fsolver* p) const { gsl_root_fsolver_free(p); }
-};
-
-// GSL's default error handler aborts; during a solve we want status codes (turned into exceptions).
-// Note: the handler is process-global, so concurrent solves from several threads race on it.
-struct GslErrorHandlerOff {
-  gsl_error_handler_t* old = gsl_set_error_handler_off();
-  GslErrorHandlerOff() = default;
-  GslErrorHandlerOff(const GslErrorHandlerOff&) = delete;
-  GslErrorHandlerOff& operator=(const GslErrorHandlerOff&) = delete;
-  ~GslErrorHandlerOff() { gsl_set_error_handler(old); }
-};
 
 struct Outcome {
   double tau_end = 0, x_end = 0, p_end = 0, w_end = 0;
@@ -255,15 +231,16 @@ class Integrator {
   Problem pb_;
   Params prm_;
   gsl_odeiv2_system sys_{};
-  std::unique_ptr<gsl_odeiv2_step, StepDeleter> step_;
-  std::unique_ptr<gsl_odeiv2_control, ControlDeleter> control_;
-  std::unique_ptr<gsl_odeiv2_evolve, EvolveDeleter> evolve_;
-  std::unique_ptr<gsl_root_fsolver, RootDeleter> root_;
+  gsl::Step step_;
+  gsl::Control control_;
+  gsl::Evolve evolve_;
+  gsl::RootSolver root_;
 
   double t_ = 0;  // current independent variable (u or tau)
   Vec y_{};
   double h_ = 0;
   bool max_found_ = false;
+  bool fresh_mode_ = false;  // a stick/slip mode was entered at the start of the current step
   double x_switch_ = 0;  // x at the phase 1 -> 2 handover, reused for 2 -> 3
   Outcome out_;
 };
@@ -287,10 +264,10 @@ std::optional<double> Integrator::event_value(Event ev, const State& st) const {
     case Event::to_tau: return st.p - kPSwitch;
     case Event::max_overlap: return st.p;
     case Event::to_u: return st.x - x_switch_;
-    case Event::force_zero: return st.x + pb_.b * st.p;  // f_n / sqrt(x), PHYSICS.md §4
-    case Event::stick_to_slip:  // Coulomb cap |k_t zeta| <= mu F_n (PHYSICS.md §5)
+    case Event::force_zero: return st.x + pb_.b * st.p;  // f_n / sqrt(x), docs/verification.md "Closed forms"
+    case Event::stick_to_slip:  // Coulomb cap |k_t zeta| <= mu F_n (docs/model.md "Tangential force")
       return pb_.q * normal_force(st, pb_.b) - std::abs(st.z);
-    case Event::slip_to_stick:  // slip persists while k_t s v_s >= mu dF_n/dt (PHYSICS.md §5)
+    case Event::slip_to_stick:  // slip persists while k_t s v_s >= mu dF_n/dt (docs/model.md "Tangential force")
       if (pb_.b > 0.0 && st.sqrt_x <= 0.0) return std::nullopt;  // F_n ~ t^(1/2): rate undefined
       return prm_.s * st.w - pb_.q * normal_force_rate(st, pb_.b);
   }
@@ -312,45 +289,12 @@ State Integrator::single_step(double t0, const Vec& y0, double h, double theta, 
 }
 
 // Root of the event function over the step fraction theta in [0, 1] (Brent on single rk8pd steps
-// from the last accepted state; equivalent to the bisection of PHYSICS.md §6, converging faster).
+// from the last accepted state; equivalent to the bisection of docs/verification.md "The 1-D reference", converging faster).
 double Integrator::locate(Event ev, double t0, const Vec& y0, double h, double g0) const {
-  struct Closure {
-    const Integrator* self;
-    Event ev;
-    double t0;
-    const Vec* y0;
-    double h;
-  } cl{this, ev, t0, &y0, h};
-  auto g = [](double theta, void* p) {
-    const auto* c = static_cast<const Closure*>(p);
-    const State st = c->self->single_step(c->t0, *c->y0, c->h, theta, nullptr);
-    return c->self->event_value(c->ev, st).value_or(0.0);
+  const auto g = [&](double theta) {
+    return event_value(ev, single_step(t0, y0, h, theta, nullptr)).value_or(0.0);
   };
-  gsl_function fn{g, &cl};
-
-  double lo = 0.0;
-  if (g0 == 0.0) {
-    // Fresh mode (the function starts exactly at 0): find a point inside the step where it is > 0.
-    double theta = 0.5;
-    for (int k = 0; k < 60 && lo == 0.0; ++k, theta *= 0.5)
-      if (g(theta, &cl) > 0.0) lo = theta;
-    if (lo == 0.0) return 0.0;  // leaves immediately
-  }
-  if (!(g(1.0, &cl) < 0.0)) return 1.0;  // sign change only by rounding of the accepted step
-
-  gsl_root_fsolver_set(root_.get(), &fn, lo, 1.0);
-  double root = 1.0;
-  for (int iter = 0; iter < 200; ++iter) {
-    if (gsl_root_fsolver_iterate(root_.get()) != GSL_SUCCESS) break;
-    root = gsl_root_fsolver_root(root_.get());
-    const double a = gsl_root_fsolver_x_lower(root_.get());
-    const double c = gsl_root_fsolver_x_upper(root_.get());
-    if (gsl_root_test_interval(a, c, 1e-16, 1e-15) == GSL_SUCCESS) {
-      root = c;  // upper end: the event function has (just) changed sign
-      break;
-    }
-  }
-  return root;
+  return gsl::locate_event(root_.get(), g, g0);
 }
 
 void Integrator::enter_phase(Variable var, const State& st, double h_start) {
@@ -393,11 +337,13 @@ bool Integrator::apply_event(Event ev, State st) {
       prm_.mode = Mode::slip;
       prm_.s = (st.z >= 0.0) ? 1.0 : -1.0;
       st.z = prm_.s * pb_.q * normal_force(st, pb_.b);  // zeta = s mu F_n / k_t
+      fresh_mode_ = true;
       enter_phase(prm_.var, st, h_);
       return false;
     case Event::slip_to_stick:
       prm_.mode = Mode::stick;
       st.z = prm_.s * pb_.q * normal_force(st, pb_.b);  // spring starts from the truncated value
+      fresh_mode_ = true;
       enter_phase(prm_.var, st, h_);
       return false;
   }
@@ -405,7 +351,7 @@ bool Integrator::apply_event(Event ev, State st) {
 }
 
 Outcome Integrator::run() {
-  // Initial tangential mode (PHYSICS.md §5): with b > 0 the cap grows like t^(1/2) and beats the
+  // Initial tangential mode (docs/model.md "Tangential force"): with b > 0 the cap grows like t^(1/2) and beats the
   // spring (~t): stick. With b = 0 it grows like t^(3/2): any v_s0 != 0 starts in slip.
   if (!pb_.tangential) {
     prm_.mode = Mode::free;
@@ -441,8 +387,12 @@ Outcome Integrator::run() {
     std::optional<Event> first;
     double first_theta = 2.0;
     for (const Event ev : active_events()) {
-      const auto g0 = event_value(ev, s0);
+      auto g0 = event_value(ev, s0);
       const auto g1 = event_value(ev, s1);
+      // A stick/slip mode just entered starts its leaving event at 0; rounding may make it -1e-17,
+      // which would hide the event for good (seen at eps 1e-13 on a case of public_cases_2d.json).
+      const bool tangential = ev == Event::stick_to_slip || ev == Event::slip_to_stick;
+      if (g0 && fresh_mode_ && tangential) g0 = std::max(*g0, 0.0);
       if (!g0 || !g1 || !(*g0 >= 0.0 && *g1 < 0.0)) continue;
       const double theta = locate(ev, t0, y0, h_taken, *g0);
       if (theta < first_theta) {
@@ -450,6 +400,7 @@ Outcome Integrator::run() {
         first = ev;
       }
     }
+    fresh_mode_ = false;
     if (first) {
       if (++n_events > kMaxEvents)
         throw std::runtime_error("reference_solver: too many events (stick/slip chattering?)");
@@ -457,7 +408,7 @@ Outcome Integrator::run() {
       if (apply_event(*first, se)) return out_;
       continue;
     }
-    if (prm_.var == Variable::u_backward && t_ == 0.0) {  // overlap returned to 0 (PHYSICS.md §4)
+    if (prm_.var == Variable::u_backward && t_ == 0.0) {  // overlap returned to 0 (docs/verification.md)
       out_.tau_end = s1.tau;
       out_.x_end = 0.0;
       out_.p_end = s1.p;
@@ -476,12 +427,12 @@ struct Scales {
 };
 
 Scales scales(double m_eff_kg, double k_n, double v_n0_m_s) {
-  const double L = std::pow(m_eff_kg * v_n0_m_s * v_n0_m_s / k_n, 0.4);  // PHYSICS.md §3
+  const double L = std::pow(m_eff_kg * v_n0_m_s * v_n0_m_s / k_n, 0.4);  // docs/verification.md
   return {L, L / v_n0_m_s};
 }
 
 Outcome solve_dimensionless(const Problem& pb) {
-  const GslErrorHandlerOff guard;
+  const gsl::ErrorHandlerOff guard;
   Integrator integ(pb);
   return integ.run();
 }
@@ -524,13 +475,13 @@ double dimensionless_damping(double m_eff_kg, double k_n, double eta_n, double v
   require_positive(where, "k_n", k_n);
   require_non_negative(where, "eta_n", eta_n);
   require_positive(where, "v_n0_m_s", v_n0_m_s);
-  // b = (eta_n/k_n) (k_n/m_eff)^(2/5) v^(1/5)  (PHYSICS.md §3)
+  // b = (eta_n/k_n) (k_n/m_eff)^(2/5) v^(1/5)  (docs/verification.md "Closed forms")
   return (eta_n / k_n) * std::pow(k_n / m_eff_kg, 0.4) * std::pow(v_n0_m_s, 0.2);
 }
 
 double restitution_series(double b, EndCriterion end) {
   require_non_negative("restitution_series", "b", b);
-  // PHYSICS.md §4: C1 exact (Ramirez et al. 1999 PRE 60 4465); C2, h6, h8 fits to the exact ODE.
+  // docs/verification.md: C1 exact (Ramirez et al. 1999 PRE 60 4465); C2, h6, h8 fits to the exact ODE.
   constexpr double kC2 = 0.7982666;
   constexpr double kH6 = -0.522883;
   constexpr double kH8 = 0.34874;
@@ -567,13 +518,13 @@ ReferenceResult solve_reference_collision(const ReferenceInputs& in) {
   r.t_c_s = sc.T_s * o.tau_end;
   r.xi_max_m = sc.L_m * o.x_max;
   r.t_xi_max_s = sc.T_s * o.tau_max;
-  r.e_n = -o.p_end;  // e_n = -V_n(end)/v (PHYSICS.md §4)
+  r.e_n = -o.p_end;  // e_n = -V_n(end)/v (docs/verification.md "Closed forms")
   r.xi_end_m = sc.L_m * o.x_end;
   r.v_s_final_m_s = v * o.w_end;
   // dv_s/dt = M_t F_t  =>  P_t = Delta v_s / M_t (exact for the model; no separate quadrature needed).
   r.tangential_impulse_Ns =
       pb.tangential ? (r.v_s_final_m_s - in.v_s0_m_s) / in.tangential_inverse_mass_per_kg : 0.0;
-  // t_c = C (m_eff/k_n)^(2/5) v^(-1/5), C = (4/5)^(3/5) B(2/5,1/2)  (PHYSICS.md §2)
+  // t_c = C (m_eff/k_n)^(2/5) v^(-1/5), C = (4/5)^(3/5) B(2/5,1/2)  (docs/verification.md "Closed forms")
   r.elastic_duration_s =
       hertz_duration_constant() * std::pow(in.m_eff_kg / in.k_n, 0.4) * std::pow(v, -0.2);
   return r;
@@ -589,7 +540,7 @@ double solve_dissipation_for_restitution(double m_eff_kg, double k_n, double v_n
   if (end != EndCriterion::overlap && end != EndCriterion::force)
     throw_invalid(where, "end", "overlap or force", static_cast<double>(static_cast<int>(end)));
 
-  // A = b / ((3/2) (k_n/m_eff)^(2/5) v^(1/5))  (PHYSICS.md §3)
+  // A = b / ((3/2) (k_n/m_eff)^(2/5) v^(1/5))  (docs/verification.md "Closed forms")
   const double A_per_b = 1.0 / (1.5 * std::pow(k_n / m_eff_kg, 0.4) * std::pow(v_n0_m_s, 0.2));
   if (target_e == 1.0) return 0.0;
 
@@ -611,8 +562,8 @@ double solve_dissipation_for_restitution(double m_eff_kg, double k_n, double v_n
     b_hi = std::min(kMaxB, 2.0 * b_hi);
   }
 
-  const GslErrorHandlerOff guard;
-  std::unique_ptr<gsl_root_fsolver, RootDeleter> solver(gsl_root_fsolver_alloc(gsl_root_fsolver_brent));
+  const gsl::ErrorHandlerOff guard;
+  gsl::RootSolver solver(gsl_root_fsolver_alloc(gsl_root_fsolver_brent));
   gsl_function fn{residual, &cl};
   gsl_root_fsolver_set(solver.get(), &fn, 0.0, b_hi);
   double b = 0.5 * b_hi;
