@@ -30,6 +30,31 @@ find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
+# --- Reliability builds (docs/reliability.md) ---------------------------------------------------
+# DRUMDEM_SANITIZE: sanitizers for every target of a build (scripts/run_tests.sh configures
+# ./build-asan with address,undefined); any report aborts the program (no recovery), so a test fails.
+# DRUMDEM_FUZZ: the libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh): every target built
+# with libFuzzer's coverage and ASan + UBSan, and toml++ compiled from its headers so that its
+# parser is instrumented too.
+set(DRUMDEM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+option(DRUMDEM_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+if(DRUMDEM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DRUMDEM_FUZZ=ON needs clang: configure with -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(DRUMDEM_SANITIZE "address,undefined")
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set_target_properties(tomlplusplus::tomlplusplus PROPERTIES INTERFACE_COMPILE_OPTIONS "-DTOML_HEADER_ONLY=1")
+endif()
+if(DRUMDEM_SANITIZE)
+  add_compile_options(-fsanitize=${DRUMDEM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${DRUMDEM_SANITIZE})
+endif()
+if(DRUMDEM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+# ------------------------------------------------------------------------------------------------
+
 add_subdirectory(src)
 add_subdirectory(src/output)
 add_subdirectory(integrators)

@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/process_helpers.hpp"
 #include "tests/test_helpers.hpp"
 #include "src/drum/drum_setup.hpp"
 #include "src/neighbours.hpp"
@@ -32,24 +33,11 @@ namespace fs = std::filesystem;
 
 const std::string small_scene = std::string(DRUMDEM_SCENES) + "/small_test.toml";
 
-// A fresh folder for one test (removed first, so a failed earlier run leaves nothing behind).
-std::string fresh_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("drumdem_test_checkpoint_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p.string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  EXPECT_TRUE(in) << path;
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void spit(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
+std::string fresh_dir(const std::string& name) { return drumdem::testing::fresh_dir("drumdem_test_checkpoint", name); }
+using drumdem::testing::slurp;
+using drumdem::testing::spit;
+using drumdem::testing::spawn_drumdem;
+using drumdem::testing::wait_status;
 
 RunOptions quiet(const std::string& out) {
   RunOptions o;
@@ -244,34 +232,6 @@ TEST(Checkpoint, IntegratorWithoutExactRestoreRestarts) {
   const RunResult r = run_drum(scene, resume);
   EXPECT_TRUE(r.finished);
   EXPECT_FALSE(r.resumed_exactly);
-}
-
-// Runs the drumdem executable with args in a child process; returns its pid. Output goes to log.
-pid_t spawn_drumdem(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::FILE* f = std::fopen(log.c_str(), "w");
-    if (f) {
-      ::dup2(::fileno(f), 1);
-      ::dup2(::fileno(f), 2);
-    }
-    std::vector<char*> argv;
-    std::string exe = DRUMDEM_EXE;
-    argv.push_back(exe.data());
-    std::vector<std::string> copy = args;
-    for (std::string& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(exe.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-int wait_status(pid_t pid) {
-  int status = 0;
-  EXPECT_EQ(::waitpid(pid, &status, 0), pid);
-  EXPECT_TRUE(WIFEXITED(status)) << "the child did not exit normally (status " << status << ")";
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // (f) SIGINT during the rotation: exit status 130, a loadable checkpoint, a resume that finishes

@@ -1,18 +1,22 @@
 // drumdem: the command line. Exit status: 0 success, 2 bad input (nothing written),
-// 3 numerical breakdown during a run, 128 + signal (130 SIGINT, 143 SIGTERM) for a run stopped by
-// that signal after writing its checkpoint (docs/checkpoint.md), 1 anything else.
+// 3 numerical breakdown during a run, 4 an output file could not be written (earlier output intact;
+// docs/reliability.md), 128 + signal (130 SIGINT, 143 SIGTERM) for a run stopped by that signal
+// after writing its checkpoint (docs/checkpoint.md), 1 anything else.
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "src/cli/commands.hpp"
 #include "src/drum/drum_run.hpp"
 #include "src/error.hpp"
+#include "src/output/atomic_output.hpp"
 
 int main(int argc, char** argv) {
   // Threads: --threads N, else OMP_NUM_THREADS, else OpenMP's default (every core). Steps of at
   // least 4,096 candidate pairs are shared among them (docs/performance.md "Two threads").
+  drumdem::output::remove_temporaries_on_fatal_signals();
   CLI::App app{"drumdem: DEM of binary disc mixtures in a rotating drum, and its verification"};
   app.require_subcommand(1);
   drumdem::cli::add_collide(app);
@@ -35,6 +39,14 @@ int main(int argc, char** argv) {
   } catch (const drumdem::InstabilityError& e) {
     std::cerr << "drumdem: unstable run: " << e.what() << "\n";
     return 3;
+  } catch (const drumdem::OutputError& e) {
+    std::cerr << "drumdem: output error: " << e.what() << "\n";
+    return 4;
+  } catch (const std::filesystem::filesystem_error& e) {  // creating the output folder, mostly
+    // what(): "filesystem error: cannot create directories: Not a directory [PATH]"
+    const std::string what = e.what(), prefix = "filesystem error: ";
+    std::cerr << "drumdem: output error: " << (what.starts_with(prefix) ? what.substr(prefix.size()) : what) << "\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "drumdem: " << e.what() << "\n";
     return 1;

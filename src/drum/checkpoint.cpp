@@ -1,8 +1,5 @@
 #include "src/drum/checkpoint.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <bit>
 #include <cerrno>
 #include <cstring>
@@ -456,43 +453,22 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
   }
   for (const char* tag : {"SCEN", "RUN_", "SYST", "NBRS", "INTG"})
     if (!seen[tag]) body.fail("section " + std::string(tag) + " is missing");
+  // The positions at the last build are of the same discs as the state (or absent before a build).
+  const std::size_t nx = c.neighbours.x_at_build.size(), discs = c.system.state.layout().discs;
+  if (nx != c.neighbours.y_at_build.size() || (nx != 0 && nx != discs))
+    body.fail("section NBRS: " + std::to_string(nx) + " x and " + std::to_string(c.neighbours.y_at_build.size()) +
+              " y positions at the last build for " + std::to_string(discs) + " discs");
   return c;
 }
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
-  const std::string bytes = encode_checkpoint(c);
-  output::AtomicTarget target(path);
-  auto fail = [&](const std::string& what) {
-    throw std::runtime_error("cannot write checkpoint " + target.temporary_path() + ": " + what + ": " + std::strerror(errno));
-  };
-  const int fd = ::open(target.temporary_path().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("open");
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      ::close(fd);
-      fail("write");
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    ::close(fd);
-    fail("fsync");
-  }
-  if (::close(fd) != 0) fail("close");
-  target.commit();
-  // The rename itself is durable once the folder is synced (best effort: not every file system allows it).
-  const std::string dir = std::filesystem::path(path).parent_path().string();
-  const int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  output::write_bytes_atomically(path, encode_checkpoint(c), /*sync_folder=*/true);
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError("checkpoint " + path + ": is a folder, not a file; " + kAllowed);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("checkpoint " + path + ": cannot be read (" + std::strerror(errno) + "); " + kAllowed);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -75,7 +75,8 @@ std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t h = 1469
 std::string encode_checkpoint(const Checkpoint& c);
 Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin);
 
-// Writes atomically: temporary file beside path, fsync, rename, fsync of the folder.
+// Writes atomically: temporary file beside path, fsync, rename, fsync of the folder; OutputError
+// naming the path and the reason if it cannot (the previous checkpoint is then left as it was).
 void write_checkpoint(const std::string& path, const Checkpoint& c);
 // Reads and validates; InputError naming the path on any problem.
 Checkpoint read_checkpoint(const std::string& path);

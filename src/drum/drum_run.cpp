@@ -204,6 +204,8 @@ RunResult run_drum(const Scene& scene, const RunOptions& opt) {
   auto integrator = make_integrator(scene.integrator);
 
   fs::create_directories(opt.out_dir);
+  for (const std::string& f : output::remove_stale_temporaries({opt.out_dir, (fs::path(opt.out_dir) / "vtk").string()}))
+    std::cerr << "drumdem run: removed " << f << ", left by an interrupted drumdem\n";
   output::write_text_atomically((fs::path(opt.out_dir) / "scene.toml").string(), resolved);
   std::cerr << "drumdem run: scene \"" << scene.name << "\", " << discs.size() << " discs (";
   for (std::size_t k = 0; k < counts.size(); ++k) std::cerr << (k ? ", " : "") << counts[k] << " " << scene.species[k].name;
