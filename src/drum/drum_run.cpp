@@ -43,6 +43,9 @@ Checkpoint checkpoint_to_resume(const RunOptions& opt, const std::string& resolv
 void announce(const DrumRun& run) {
   const Scene& scene = run.scene;
   fs::create_directories(run.options.out_dir);
+  for (const std::string& f :
+       output::remove_stale_temporaries({run.options.out_dir, (fs::path(run.options.out_dir) / "vtk").string()}))
+    run.log << "drumdem run: removed " << f << ", left by an interrupted drumdem\n";
   output::write_text_atomically((fs::path(run.options.out_dir) / "scene.toml").string(), run.resolved_scene);
   const RunLog& log = run.log;
   log << "drumdem run: scene \"" << scene.name << "\", " << run.sys.state().layout().discs << " discs (";
