@@ -7,7 +7,7 @@
 namespace drumdem {
 
 // Velocity Verlet for translation and spin (Swope et al. 1982), with the velocity-dependent
-// forces (damping, tangential spring) handled as documented in docs/model.md §Integration:
+// forces (damping, tangential spring) handled as documented in docs/model.md "Time integration (velocity Verlet)":
 //   x_{n+1}   = x_n + dt v_n + dt^2/2 a_n
 //   v*        = v_n + dt a_n                          (predicted velocity for the dashpot)
 //   zeta*     = zeta_n + dt s_n                       (predicted spring for the trial force)

@@ -1,5 +1,5 @@
 // Measured order of velocity Verlet on the public cases over a dt ladder (t_c/25 ... t_c/1600).
-// Bands established by measurement and documented in docs/model.md §Integration:
+// Bands established by measurement and documented in docs/model.md "Time integration (velocity Verlet)":
 //  elastic head-on (P5): t_c and xi_max converge at order 2; e_n at order 3.5 (the error of the
 //   rebound speed is set by the t^(3/2) force onset);
 //  damped head-on (P1, P2): t_c at order ~2; e_n at order 1.5–2 (the sqrt(xi) dashpot term is

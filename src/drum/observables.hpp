@@ -1,5 +1,5 @@
 #pragma once
-// The study's observables of one moment (DESIGN.md "Observables", PHYSICS.md §11):
+// The study's observables of one moment (DESIGN.md "Observables", docs/model.md §9):
 // per species h_p = mean distance of the disc centres from the drum wall, omega_p = mean spin,
 // the mean orbital angular velocity about the drum centre and the kinetic energy; the
 // segregation index chi = 2 (h_b - h_s)/(h_b + h_s) with species[0] as b and species[1] as s;

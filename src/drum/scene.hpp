@@ -2,7 +2,7 @@
 // A drum scene: everything a run needs, in SI units, validated once (DESIGN.md data flow:
 // scene file -> Scene -> State + ForceKernel -> Integrator -> Observers -> writers).
 // Defaults are the study's S-type system with drumdem's choices where the study is silent
-// (PHYSICS.md §11); docs/scenes.md lists every key with unit, default and allowed range.
+// (docs/model.md §9); docs/scenes.md lists every key with unit, default and allowed range.
 #include <cstdint>
 #include <optional>
 #include <string>
