@@ -1,5 +1,5 @@
 // drumdem sweep through the real executable, on a tiny plan (the small test scene shrunk to a
-// 30 mm drum, ~80 discs, 0.05 s settling and a tenth of a rotation: a point takes about a second):
+// 30 mm drum, ~80 discs, 0.02 s settling and spin-up, a tenth of a rotation: a point takes under a second):
 // every point runs, a rerun skips them, two MPI ranks give the pool's results bit for bit, an
 // interrupted or killed point resumes to the uninterrupted result, --list order, the SLURM
 // script, and bad plans (exit 2 naming the key, nothing run).
@@ -23,35 +23,22 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(DRUMDEM_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
-
-// `drumdem args...` in the background, its output to log; returns its pid.
-pid_t start(const std::vector<std::string>& args, const std::string& log) {
+// `program args...` in the background, its stdout and stderr to log; returns its pid.
+pid_t start_program(const std::string& program, const std::vector<std::string>& args, const std::string& log) {
   const pid_t pid = fork();
   if (pid == 0) {
-    std::vector<char*> argv{const_cast<char*>(DRUMDEM_EXE)};
+    std::vector<char*> argv{const_cast<char*>(program.c_str())};
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     if (!freopen(log.c_str(), "w", stdout)) _exit(126);
     dup2(fileno(stdout), STDERR_FILENO);
-    execv(DRUMDEM_EXE, argv.data());
+    execv(program.c_str(), argv.data());
     _exit(127);
   }
   return pid;
 }
+
+pid_t start(const std::vector<std::string>& args, const std::string& log) { return start_program(DRUMDEM_EXE, args, log); }
 
 int wait_exit(pid_t pid) {
   int st = 0;
@@ -65,6 +52,20 @@ std::string read(const fs::path& p) {
 }
 
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read(p)); }
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+// Runs `program args...` to its end: its exit status and output.
+Result run_program(const std::string& program, const std::vector<std::string>& args) {
+  const std::string log = ::testing::TempDir() + "sweep_run_" + std::to_string(getpid()) + ".log";
+  const int status = wait_exit(start_program(program, args, log));
+  return {status, read(log)};
+}
+
+Result run(const std::vector<std::string>& args) { return run_program(DRUMDEM_EXE, args); }
 
 std::size_t lines(const fs::path& p) {
   const std::string s = read(p);
@@ -90,7 +91,7 @@ fs::path test_dir() {
 
 std::string tiny_set(double rotations) {
   return "[set]\n\"drum.diameter_m\" = 0.03\n\"output.rotations\" = " + std::to_string(rotations) +
-         "\n\"fill.settle_max_s\" = 0.05\n\"output.sample_every_rotations\" = 0.05\n"
+         "\n\"fill.settle_max_s\" = 0.02\n\"drum.spin_up_s\" = 0.02\n\"output.sample_every_rotations\" = 0.05\n"
          "\"output.summary_last_rotations\" = 0.1\n\"output.checkpoint_every_rotations\" = 0.05\n";
 }
 
@@ -154,7 +155,7 @@ TEST(SweepPlan, PointOrderFirstAxisSlowestKeysSortedUnlessOrderGiven) {
 TEST(Sweep, ListPrintsThePointsInOrderAndRunsNothing) {
   const fs::path dir = test_dir();
   const fs::path plan = write_plan(dir, "\"species[0].density_kg_m3\" = [500.0, 1000.0]\n\"fill.seed\" = [1, 2, 3]\n");
-  const Result r = run("sweep " + plan.string() + " --out " + (dir / "out").string() + " --list");
+  const Result r = run({"sweep", plan.string(), "--out", (dir / "out").string(), "--list"});
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string expected[] = {"0\t" + (dir / "out/points/0-seed=1_density_kg_m3=500").string() +
                                       "\tfill.seed=1 species[0].density_kg_m3=500\n",
@@ -176,8 +177,8 @@ TEST(Sweep, SbatchWritesAJobArrayOfThePlan) {
   const fs::path dir = test_dir();
   const fs::path plan = write_plan(dir, "\"fill.seed\" = [1, 2, 3, 4]\n");
   const fs::path script = dir / "job.sh";
-  const Result r = run("sweep " + plan.string() + " --out " + (dir / "out").string() + " --threads-per-point 2 --sbatch " +
-                       script.string());
+  const Result r = run({"sweep", plan.string(), "--out", (dir / "out").string(), "--threads-per-point", "2", "--sbatch",
+                        script.string()});
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string s = read(script);
   EXPECT_EQ(s.rfind("#!/bin/bash\n", 0), 0u) << s;
@@ -216,13 +217,13 @@ TEST(Sweep, BadPlansExitTwoNamingTheKeyAndRunNothing) {
   for (const Case& c : cases) {
     const fs::path plan = dir / ("bad" + std::to_string(i++) + ".toml");
     std::ofstream(plan) << c.text;
-    const Result r = run("sweep " + plan.string() + " --out " + (dir / "out").string());
+    const Result r = run({"sweep", plan.string(), "--out", (dir / "out").string()});
     EXPECT_EQ(r.status, 2) << c.text << r.output;
     EXPECT_NE(r.output.find(c.key), std::string::npos) << c.text << r.output;
     EXPECT_NE(r.output.find(c.what), std::string::npos) << c.text << r.output;
   }
   const fs::path good = write_plan(dir, "\"fill.seed\" = [1, 2]\n");
-  const Result r = run("sweep " + good.string() + " --out " + (dir / "out").string() + " --point 2");
+  const Result r = run({"sweep", good.string(), "--out", (dir / "out").string(), "--point", "2"});
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--point = 2"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out" / "points"));
@@ -231,7 +232,7 @@ TEST(Sweep, BadPlansExitTwoNamingTheKeyAndRunNothing) {
 TEST(Sweep, PoolRunsEveryPointARerunSkipsThemAndTheReportReadsThem) {
   const fs::path dir = test_dir(), out = dir / "out";
   const fs::path plan = write_plan(dir, "\"species[0].density_kg_m3\" = [500.0, 1000.0, 2000.0]\n");
-  const Result first = run("sweep " + plan.string() + " --out " + out.string() + " --workers 2");
+  const Result first = run({"sweep", plan.string(), "--out", out.string(), "--workers", "2"});
   ASSERT_EQ(first.status, 0) << first.output;
   const std::vector<fs::path> folders = point_folders(out);
   ASSERT_EQ(folders.size(), 3u);
@@ -248,7 +249,7 @@ TEST(Sweep, PoolRunsEveryPointARerunSkipsThemAndTheReportReadsThem) {
   // The scene each point ran is the plan's: species[0] of point 2 has the third density.
   EXPECT_NE(read(folders[2] / "scene.toml").find("density_kg_m3 = 2000"), std::string::npos);
 
-  const Result again = run("sweep " + plan.string() + " --out " + out.string() + " --workers 2");
+  const Result again = run({"sweep", plan.string(), "--out", out.string(), "--workers", "2"});
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_NE(again.output.find("ran 0, skipped 3"), std::string::npos) << again.output;
   for (std::size_t k = 0; k < folders.size(); ++k) {
@@ -256,7 +257,7 @@ TEST(Sweep, PoolRunsEveryPointARerunSkipsThemAndTheReportReadsThem) {
     EXPECT_EQ(read(folders[k] / "sweep-point.json"), records[k]);
   }
 
-  const Result report = run("sweep " + plan.string() + " --out " + out.string() + " --report");
+  const Result report = run({"sweep", plan.string(), "--out", out.string(), "--report"});
   ASSERT_EQ(report.status, 0) << report.output;
   const nlohmann::json sweep = read_json(out / "sweep.json");
   ASSERT_EQ(sweep["points"].size(), 3u);
@@ -283,16 +284,13 @@ TEST(Sweep, TwoMpiRanksGiveThePoolsResultsBitForBit) {
 #else
   const fs::path dir = test_dir();
   const fs::path plan = write_plan(dir, "\"fill.seed\" = [1, 2]\n");
-  const std::string root = geteuid() == 0 ? " --allow-run-as-root" : "";
   const pid_t pool = start({"sweep", plan.string(), "--out", (dir / "pool").string(), "--workers", "1"}, (dir / "pool.log").string());
-  const std::string mpi_cmd = std::string(DRUMDEM_MPIEXEC) + root + " --oversubscribe -np 2 " + DRUMDEM_EXE + " sweep " +
-                              plan.string() + " --out " + (dir / "mpi").string() + " --mpi 2>&1";
-  FILE* p = popen(mpi_cmd.c_str(), "r");
-  std::string mpi_out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) mpi_out.append(buf, n);
-  const int st = pclose(p);
-  ASSERT_EQ(WIFEXITED(st) ? WEXITSTATUS(st) : -1, 0) << mpi_out;
+  std::vector<std::string> mpirun{"--oversubscribe", "-np", "2", DRUMDEM_EXE, "sweep", plan.string(), "--out",
+                                  (dir / "mpi").string(), "--mpi"};
+  if (geteuid() == 0) mpirun.insert(mpirun.begin(), "--allow-run-as-root");
+  const Result mpi = run_program(DRUMDEM_MPIEXEC, mpirun);
+  const std::string& mpi_out = mpi.output;
+  ASSERT_EQ(mpi.status, 0) << mpi_out;
   ASSERT_EQ(wait_exit(pool), 0) << read(dir / "pool.log");
   EXPECT_NE(mpi_out.find("[rank 1]: point"), std::string::npos) << "rank 1 ran no point:\n" << mpi_out;
   const std::vector<fs::path> a = point_folders(dir / "pool"), b = point_folders(dir / "mpi");
@@ -338,7 +336,7 @@ TEST(Sweep, InterruptedAndKilledPointsResumeToTheUninterruptedResult) {
   EXPECT_EQ(killed["last"]["signal"], SIGKILL);
   EXPECT_FALSE(fs::exists(point / "summary.json"));
 
-  const Result third = run("sweep " + plan.string() + " --out " + out.string());
+  const Result third = run({"sweep", plan.string(), "--out", out.string()});
   ASSERT_EQ(third.status, 0) << third.output;
   EXPECT_NE(third.output.find("resumed from its checkpoint"), std::string::npos) << third.output;
   EXPECT_EQ(read_json(point / "sweep-point.json")["attempts"].size(), 3u);
