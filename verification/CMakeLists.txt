@@ -1,6 +1,7 @@
 # Analytic and reference checks: independent of the integrators they judge.
 add_library(drumdem_verification
   gsl_support.cpp
+  phased_contact.cpp
   reference_solver.cpp
   collision_case.cpp
   collision_run.cpp

@@ -33,7 +33,6 @@
 // maximum compression; events located by Brent's method on single rk8pd steps.
 #include "verification/reference_2d.hpp"
 
-#include <array>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -42,6 +41,7 @@
 #include <vector>
 
 #include "verification/gsl_support.hpp"
+#include "verification/phased_contact.hpp"
 
 namespace drumdem::verification {
 namespace {
@@ -65,7 +65,6 @@ void finite(const char* field, double v) {
 // Tangential modes. stick: the spring holds; slip: truncated law at the cap (z algebraic);
 // capped: untruncated law at the cap (z keeps integrating the slip); free: no tangential force.
 enum class Mode { stick, slip, capped, free };
-enum class Variable { u_forward, tau, u_backward };
 
 struct Problem {
   double b = 0;
@@ -80,42 +79,15 @@ struct Problem {
   double curvature(double x) const { return sigma == 0.0 ? 0.0 : sigma / (rho0 - sigma * x); }
 };
 
-// Vector layout: {first, p, q, theta, w_i, w_j, z, D_n, D_t, W_w}; first = tau (u phases) or x (tau).
+// Components: {x or tau, p, q, theta, w_i, w_j, z, D_n, D_t, W_w} (phased_contact.hpp).
 constexpr std::size_t kDim = 10;
-using Vec = std::array<double, kDim>;
 enum Index : std::size_t { kFirst, kP, kQ, kTheta, kWi, kWj, kZ, kDn, kDt, kWw };
+using State = phased::Point;
 
-struct State {
-  double tau = 0, x = 0, sqrt_x = 0;  // sqrt_x is exactly u in the u phases
-  Vec y{};                            // components 1.. as stored
-};
-
-State unpack(Variable var, double t, const double* y) {
-  State st;
-  for (std::size_t k = 0; k < kDim; ++k) st.y[k] = y[k];
-  if (var == Variable::tau) {
-    st.tau = t;
-    st.x = y[kFirst];
-    st.sqrt_x = std::sqrt(std::max(y[kFirst], 0.0));
-  } else {
-    st.tau = y[kFirst];
-    st.x = t * t;
-    st.sqrt_x = t;
-  }
-  return st;
-}
-
-Vec pack(Variable var, const State& st) {
-  Vec y = st.y;
-  y[kFirst] = (var == Variable::tau) ? st.x : st.tau;
-  return y;
-}
-
-struct Params {
-  const Problem* pb = nullptr;
+// The tangential mode and the sign of the spring while at the cap.
+struct Tangential {
   Mode mode = Mode::free;
-  double s_dir = 0;  // sign of the spring while at the cap
-  Variable var = Variable::u_forward;
+  double s_dir = 0;
 };
 
 double normal_force(const State& st, double b) { return st.sqrt_x * (st.x + b * st.y[kP]); }
@@ -135,58 +107,18 @@ double normal_force_rate(const State& st, const Problem& pb) {
   return rate;
 }
 
-double tangential_force(const State& st, const Params& prm) {
-  const Problem& pb = *prm.pb;
-  switch (prm.mode) {
+double tangential_force(const State& st, const Problem& pb, const Tangential& tg) {
+  switch (tg.mode) {
     case Mode::stick: return -pb.kappa * st.y[kZ];
     case Mode::slip:
-    case Mode::capped: return -prm.s_dir * pb.mu * normal_force(st, pb.b);
+    case Mode::capped: return -tg.s_dir * pb.mu * normal_force(st, pb.b);
     case Mode::free: return 0.0;
   }
   return 0.0;
 }
 
-// Rates with respect to tau.
-Vec tau_rates(const State& st, const Params& prm) {
-  const Problem& pb = *prm.pb;
-  const double fn = normal_force(st, pb.b), ft = tangential_force(st, prm);
-  const double p = st.y[kP], q = st.y[kQ], c = pb.curvature(st.x), s = slip(st, pb);
-  Vec r{};
-  r[kFirst] = p;
-  r[kP] = -fn - c * q * q;
-  r[kQ] = ft + c * p * q;
-  r[kTheta] = c * q;
-  r[kWi] = -pb.g_i * ft;
-  r[kWj] = -pb.g_j * ft;
-  const bool spring_integrates =
-      prm.mode == Mode::stick || prm.mode == Mode::capped || (prm.mode == Mode::free && pb.law == TangentialLaw::untruncated);
-  r[kZ] = spring_integrates ? s : 0.0;
-  r[kDn] = (fn - st.x * st.sqrt_x) * p;
-  // at the cap: -f_t s minus the change of the capped spring's energy (mu f_n)^2 / (2 kappa)
-  if (prm.mode == Mode::slip || prm.mode == Mode::capped)
-    r[kDt] = -ft * s - pb.q_cap * pb.mu * fn * normal_force_rate(st, pb);
-  r[kWw] = -ft * pb.wall;
-  return r;
-}
-
-int rhs(double t, const double y[], double dydt[], void* params) {
-  const auto& prm = *static_cast<const Params*>(params);
-  const State st = unpack(prm.var, t, y);
-  const Vec r = tau_rates(st, prm);
-  if (prm.var == Variable::tau) {
-    for (std::size_t k = 0; k < kDim; ++k) dydt[k] = r[k];
-    return GSL_SUCCESS;
-  }
-  if (st.y[kP] == 0.0) return GSL_EBADFUNC;
-  const double dtau_du = 2.0 * t / st.y[kP];  // u = sqrt(x): dtau/du = 2u/x'
-  dydt[kFirst] = dtau_du;
-  for (std::size_t k = 1; k < kDim; ++k) dydt[k] = dtau_du * r[k];
-  return GSL_SUCCESS;
-}
-
-double energy(const State& st, const Params& prm) {
-  const Problem& pb = *prm.pb;
-  const double p = st.y[kP], q = st.y[kQ], ft = tangential_force(st, prm);
+double energy(const State& st, const Problem& pb, const Tangential& tg) {
+  const double p = st.y[kP], q = st.y[kQ], ft = tangential_force(st, pb, tg);
   double e = 0.5 * (p * p + q * q) + 0.4 * st.x * st.x * st.sqrt_x;
   if (pb.g_i > 0.0) e += 0.5 * st.y[kWi] * st.y[kWi] / pb.g_i;
   if (pb.g_j > 0.0) e += 0.5 * st.y[kWj] * st.y[kWj] / pb.g_j;
@@ -194,233 +126,112 @@ double energy(const State& st, const Params& prm) {
   return e + st.y[kDn] + st.y[kDt] - st.y[kWw];
 }
 
-enum class Event { to_tau, max_overlap, to_u, force_zero, reach_cap, leave_slip, leave_cap };
-bool is_tangential(Event ev) { return ev == Event::reach_cap || ev == Event::leave_slip || ev == Event::leave_cap; }
+// The problem's events (phased::Solver ids).
+enum Event : int { force_zero, reach_cap, leave_slip, leave_cap };
 
-constexpr double kPSwitch = 0.5;
-
-struct Outcome {
-  State end;
-  Mode end_mode = Mode::free;
-  double end_s_dir = 0;
-  double tau_max = 0, x_max = 0;
-  int mode_changes = 0;
-};
-
-class Solver {
+class Solver : public phased::Solver {
  public:
-  explicit Solver(const Problem& pb)
-      : pb_(pb),
-        step_(gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, kDim)),
-        control_(gsl_odeiv2_control_y_new(pb.rel_tol, pb.rel_tol)),
-        evolve_(gsl_odeiv2_evolve_alloc(kDim)),
-        root_(gsl_root_fsolver_alloc(gsl_root_fsolver_brent)) {
-    if (!step_ || !control_ || !evolve_ || !root_) throw std::bad_alloc();
-    prm_.pb = &pb_;
-    sys_ = {rhs, nullptr, kDim, &prm_};
-  }
-  Solver(const Solver&) = delete;
-  Solver& operator=(const Solver&) = delete;
-
-  Outcome run(const State& start);
-  // Energy at a state in the mode the solver is in (for the budget at touch).
-  double energy_now(const State& st) const { return energy(st, prm_); }
+  explicit Solver(const Problem& pb) : phased::Solver(kDim, pb.rel_tol), pb_(pb) {}
+  void initial_mode(const State& st);
+  const Tangential& tangential() const { return tg_; }
+  int mode_changes() const { return mode_changes_; }
 
  private:
-  std::vector<Event> active_events() const;
-  std::optional<double> event_value(Event ev, const State& st) const;
-  State single_step(double t0, const Vec& y0, double h, double theta) const;
-  void enter_phase(Variable var, const State& st, double h_start);
-  bool apply_event(Event ev, State st);  // true when the contact has ended
-  void initial_mode(const State& st);
+  void tau_rates(const State& st, double* r) const override;
+  void active_events(std::vector<int>& events) const override;
+  std::optional<double> event_value(int event, const State& st) const override;
+  bool starts_at_zero(int event) const override { return event != force_zero; }
+  bool apply_event(int event, State& st) override;
 
   Problem pb_;
-  Params prm_;
-  gsl_odeiv2_system sys_{};
-  gsl::Step step_;
-  gsl::Control control_;
-  gsl::Evolve evolve_;
-  gsl::RootSolver root_;
-  double t_ = 0, h_ = 0;
-  Vec y_{};
-  bool max_found_ = false;
-  bool fresh_mode_ = false;  // a tangential mode was entered at the start of the current step
-  double x_switch_ = 0;
-  Outcome out_;
+  Tangential tg_;
+  int mode_changes_ = 0;
 };
 
-std::vector<Event> Solver::active_events() const {
-  std::vector<Event> evs;
-  if (prm_.var == Variable::u_forward) evs.push_back(Event::to_tau);
-  if (prm_.var == Variable::tau) evs.push_back(max_found_ ? Event::to_u : Event::max_overlap);
+void Solver::tau_rates(const State& st, double* r) const {
+  const double fn = normal_force(st, pb_.b), ft = tangential_force(st, pb_, tg_);
+  const double p = st.y[kP], q = st.y[kQ], c = pb_.curvature(st.x), s = slip(st, pb_);
+  r[kP] = -fn - c * q * q;
+  r[kQ] = ft + c * p * q;
+  r[kTheta] = c * q;
+  r[kWi] = -pb_.g_i * ft;
+  r[kWj] = -pb_.g_j * ft;
+  const bool spring_integrates = tg_.mode == Mode::stick || tg_.mode == Mode::capped ||
+                                 (tg_.mode == Mode::free && pb_.law == TangentialLaw::untruncated);
+  r[kZ] = spring_integrates ? s : 0.0;
+  r[kDn] = (fn - st.x * st.sqrt_x) * p;
+  // at the cap: -f_t s minus the change of the capped spring's energy (mu f_n)^2 / (2 kappa)
+  r[kDt] = (tg_.mode == Mode::slip || tg_.mode == Mode::capped)
+               ? -ft * s - pb_.q_cap * pb_.mu * fn * normal_force_rate(st, pb_)
+               : 0.0;
+  r[kWw] = -ft * pb_.wall;
+}
+
+void Solver::active_events(std::vector<int>& evs) const {
   // F_n = 0 ends the contact (force criterion) or removes the Coulomb cap (overlap criterion).
-  const bool force_matters = pb_.end == EndCriterion::force || prm_.mode != Mode::free;
-  if (pb_.b > 0.0 && max_found_ && force_matters) evs.push_back(Event::force_zero);
-  if (prm_.mode == Mode::stick) evs.push_back(Event::reach_cap);
-  if (prm_.mode == Mode::slip) evs.push_back(Event::leave_slip);
-  if (prm_.mode == Mode::capped) evs.push_back(Event::leave_cap);
-  return evs;
+  const bool force_matters = pb_.end == EndCriterion::force || tg_.mode != Mode::free;
+  if (pb_.b > 0.0 && max_found() && force_matters) evs.push_back(force_zero);
+  if (tg_.mode == Mode::stick) evs.push_back(reach_cap);
+  if (tg_.mode == Mode::slip) evs.push_back(leave_slip);
+  if (tg_.mode == Mode::capped) evs.push_back(leave_cap);
 }
 
-// Event functions: the event is a crossing from >= 0 to < 0.
-std::optional<double> Solver::event_value(Event ev, const State& st) const {
+std::optional<double> Solver::event_value(int ev, const State& st) const {
   switch (ev) {
-    case Event::to_tau: return st.y[kP] - kPSwitch;
-    case Event::max_overlap: return st.y[kP];
-    case Event::to_u: return st.x - x_switch_;
-    case Event::force_zero: return st.x + pb_.b * st.y[kP];          // f_n / sqrt(x)
-    case Event::reach_cap: return pb_.q_cap * normal_force(st, pb_.b) - std::abs(st.y[kZ]);  // kappa|z| <= mu f_n
-    case Event::leave_slip:  // sliding persists while kappa s_dir s >= mu d f_n/d tau
+    case force_zero: return st.x + pb_.b * st.y[kP];                                   // f_n / sqrt(x)
+    case reach_cap: return pb_.q_cap * normal_force(st, pb_.b) - std::abs(st.y[kZ]);  // kappa|z| <= mu f_n
+    case leave_slip:  // sliding persists while kappa s_dir s >= mu d f_n/d tau
       if (pb_.b > 0.0 && st.sqrt_x <= 0.0) return std::nullopt;
-      return prm_.s_dir * slip(st, pb_) - pb_.q_cap * normal_force_rate(st, pb_);
-    case Event::leave_cap: return std::abs(st.y[kZ]) - pb_.q_cap * normal_force(st, pb_.b);  // untruncated
+      return tg_.s_dir * slip(st, pb_) - pb_.q_cap * normal_force_rate(st, pb_);
+    case leave_cap: return std::abs(st.y[kZ]) - pb_.q_cap * normal_force(st, pb_.b);  // untruncated
+    default: return std::nullopt;
   }
-  return std::nullopt;
 }
 
-State Solver::single_step(double t0, const Vec& y0, double h, double theta) const {
-  Vec y = y0, yerr{};
-  const double dt = theta * h;
-  if (dt != 0.0) {
-    gsl_odeiv2_step_reset(step_.get());
-    if (gsl_odeiv2_step_apply(step_.get(), t0, dt, y.data(), yerr.data(), nullptr, nullptr, &sys_) != GSL_SUCCESS)
-      throw std::runtime_error("solve_reference_collision_2d: rk8pd step failed");
-  }
-  return unpack(prm_.var, t0 + dt, y.data());
-}
-
-void Solver::enter_phase(Variable var, const State& st, double h_start) {
-  prm_.var = var;
-  t_ = (var == Variable::tau) ? st.tau : st.sqrt_x;
-  y_ = pack(var, st);
-  h_ = h_start;
-  gsl_odeiv2_step_reset(step_.get());
-  gsl_odeiv2_evolve_reset(evolve_.get());
-}
-
-bool Solver::apply_event(Event ev, State st) {
+bool Solver::apply_event(int ev, State& st) {
   const double fn = normal_force(st, pb_.b);
+  if (ev == force_zero && pb_.end == EndCriterion::force) return true;  // the contact's end
+  ++mode_changes_;
   switch (ev) {
-    case Event::to_tau:
-      x_switch_ = st.x;
-      enter_phase(Variable::tau, st, 1e-3);
-      return false;
-    case Event::max_overlap:
-      max_found_ = true;
-      out_.tau_max = st.tau;
-      out_.x_max = st.x;
-      enter_phase(Variable::tau, st, h_);
-      return false;
-    case Event::to_u:
-      enter_phase(Variable::u_backward, st, -1e-3);
-      return false;
-    case Event::force_zero:
-      if (pb_.end == EndCriterion::force) {
-        out_.end = st;
-        return true;
-      }
+    case force_zero:
       // cap mu max(F_n, 0) = 0 from here on (overlap criterion): no tangential force; the truncated
       // spring is released (its energy is 0 at the cap already)
       if (pb_.law == TangentialLaw::truncated) st.y[kZ] = 0.0;
-      prm_.mode = Mode::free;
-      ++out_.mode_changes;
-      enter_phase(prm_.var, st, h_);
+      tg_.mode = Mode::free;
       return false;
-    case Event::reach_cap:
-      prm_.s_dir = (st.y[kZ] >= 0.0) ? 1.0 : -1.0;
+    case reach_cap:
+      tg_.s_dir = (st.y[kZ] >= 0.0) ? 1.0 : -1.0;
       if (pb_.law == TangentialLaw::truncated) {
-        prm_.mode = Mode::slip;
-        st.y[kZ] = prm_.s_dir * pb_.q_cap * fn;  // zeta = s mu F_n / k_t
+        tg_.mode = Mode::slip;
+        st.y[kZ] = tg_.s_dir * pb_.q_cap * fn;  // zeta = s mu F_n / k_t
       } else {
-        prm_.mode = Mode::capped;
+        tg_.mode = Mode::capped;
       }
-      ++out_.mode_changes;
-      fresh_mode_ = true;
-      enter_phase(prm_.var, st, h_);
       return false;
-    case Event::leave_slip:
-      prm_.mode = Mode::stick;
-      st.y[kZ] = prm_.s_dir * pb_.q_cap * fn;  // the spring resumes from the truncated length
-      ++out_.mode_changes;
-      fresh_mode_ = true;
-      enter_phase(prm_.var, st, h_);
+    case leave_slip:
+      tg_.mode = Mode::stick;
+      st.y[kZ] = tg_.s_dir * pb_.q_cap * fn;  // the spring resumes from the truncated length
       return false;
-    case Event::leave_cap:
-      prm_.mode = Mode::stick;
-      ++out_.mode_changes;
-      fresh_mode_ = true;
-      enter_phase(prm_.var, st, h_);
+    case leave_cap:
+      tg_.mode = Mode::stick;
       return false;
+    default: return false;
   }
-  return false;
 }
 
-// Initial tangential mode (docs/model.md "Tangential force"): with damping the cap grows like
-// t^(1/2) and beats the spring (stick); without, it grows like t^(3/2) and a non-zero slip at touch
-// starts at the cap, while zero slip at touch loads the spring only like t^2 (stick).
+// Initial tangential mode (docs/verification.md "Tangential limits"): with damping the cap grows
+// like t^(1/2) and beats the spring (stick); without, it grows like t^(3/2) and a non-zero slip at
+// touch starts at the cap, while zero slip at touch loads the spring only like t^2 (stick).
 void Solver::initial_mode(const State& st) {
   const double s0 = slip(st, pb_);
   if (!pb_.tangential) {
-    prm_.mode = Mode::free;
+    tg_.mode = Mode::free;
   } else if (pb_.b > 0.0 || s0 == 0.0) {
-    prm_.mode = Mode::stick;
+    tg_.mode = Mode::stick;
   } else {
-    prm_.mode = pb_.law == TangentialLaw::truncated ? Mode::slip : Mode::capped;
-    prm_.s_dir = s0 > 0.0 ? 1.0 : -1.0;
+    tg_.mode = pb_.law == TangentialLaw::truncated ? Mode::slip : Mode::capped;
+    tg_.s_dir = s0 > 0.0 ? 1.0 : -1.0;
   }
-}
-
-Outcome Solver::run(const State& start) {
-  initial_mode(start);
-  enter_phase(Variable::u_forward, start, 1e-4);
-  constexpr long kMaxSteps = 2'000'000;
-  constexpr int kMaxEvents = 10'000;
-  int n_events = 0;
-  for (long n = 0; n < kMaxSteps; ++n) {
-    const double t0 = t_;
-    const Vec y0 = y_;
-    const State s0 = unpack(prm_.var, t0, y0.data());
-    const double t_bound = (prm_.var == Variable::u_backward) ? 0.0 : t0 + 1e3;
-    const int status = gsl_odeiv2_evolve_apply(evolve_.get(), control_.get(), step_.get(), &sys_, &t_, t_bound, &h_,
-                                               y_.data());
-    if (status != GSL_SUCCESS)
-      throw std::runtime_error("solve_reference_collision_2d: gsl_odeiv2_evolve_apply failed, status " +
-                               std::to_string(status));
-    const double h_taken = t_ - t0;
-    const State s1 = unpack(prm_.var, t_, y_.data());
-    std::optional<Event> first;
-    double first_theta = 2.0;
-    for (const Event ev : active_events()) {
-      auto g0 = event_value(ev, s0);
-      const auto g1 = event_value(ev, s1);
-      // A tangential mode just entered starts its leaving event at 0; rounding may make it -1e-17.
-      if (g0 && fresh_mode_ && is_tangential(ev)) g0 = std::max(*g0, 0.0);
-      if (!g0 || !g1 || !(*g0 >= 0.0 && *g1 < 0.0)) continue;
-      const auto g = [&](double theta) { return event_value(ev, single_step(t0, y0, h_taken, theta)).value_or(0.0); };
-      const double theta = gsl::locate_event(root_.get(), g, *g0);
-      // The earliest event; of two at the same point (within rounding) the one listed first, so
-      // that F_n = 0 wins over the cap it takes to 0 with it.
-      if (theta < first_theta - 1e-12) {
-        first_theta = theta;
-        first = ev;
-      }
-    }
-    fresh_mode_ = false;
-    if (first) {
-      if (++n_events > kMaxEvents)
-        throw std::runtime_error("solve_reference_collision_2d: too many events (stick/slip chattering?)");
-      if (apply_event(*first, single_step(t0, y0, h_taken, first_theta))) break;
-      continue;
-    }
-    if (prm_.var == Variable::u_backward && t_ == 0.0) {  // overlap back to 0
-      out_.end = s1;
-      break;
-    }
-    if (n + 1 == kMaxSteps) throw std::runtime_error("solve_reference_collision_2d: step limit (contact does not end?)");
-  }
-  out_.end_mode = prm_.mode;
-  out_.end_s_dir = prm_.s_dir;
-  return out_;
 }
 
 void validate(const Reference2dInputs& in) {
@@ -489,14 +300,14 @@ Reference2dResult solve_reference_collision_2d(const Reference2dInputs& in) {
 
   const gsl::ErrorHandlerOff guard;
   Solver solver(pb);
-  const double e_start = solver.energy_now(start);  // no force at touch: the mode does not matter
-  const Outcome o = solver.run(start);
-  const State& e = o.end;
+  solver.initial_mode(start);
+  const double e_start = energy(start, pb, Tangential{});  // no force at touch
+  const State e = solver.run(start);
 
   Reference2dResult r;
   r.t_c_s = T * e.tau;
-  r.xi_max_m = L * o.x_max;
-  r.t_xi_max_s = T * o.tau_max;
+  r.xi_max_m = L * solver.x_max();
+  r.t_xi_max_s = T * solver.tau_max();
   r.xi_end_m = L * e.x;
   r.e_n = -e.y[kP];
   r.v_s0_m_s = v * slip(start, pb);
@@ -524,12 +335,8 @@ Reference2dResult solve_reference_collision_2d(const Reference2dInputs& in) {
   r.damping_J = E0 * e.y[kDn];
   r.friction_J = E0 * e.y[kDt];
   r.wall_work_J = E0 * e.y[kWw];
-  Params end_prm;
-  end_prm.pb = &pb;
-  end_prm.mode = o.end_mode;
-  end_prm.s_dir = o.end_s_dir;
-  r.energy_residual_relative = (energy(e, end_prm) - e_start) / e_start;
-  r.stick_slip_events = o.mode_changes;
+  r.energy_residual_relative = (energy(e, pb, solver.tangential()) - e_start) / e_start;
+  r.stick_slip_events = solver.mode_changes();
   return r;
 }
 

@@ -9,7 +9,8 @@
 //     free:  F_n <= 0 (attractive tail of the overlap criterion): cap = 0, F_t = 0.
 // M_t = tangential_inverse_mass (1/m + r^2/I).
 //
-// The contact is integrated in three phases, each with its own independent variable:
+// The contact is integrated (verification/phased_contact.cpp) in three phases, each with its own
+// independent variable:
 //   1. u = sqrt(x) increasing from 0 until x' = 1/2 (dt/du = 2u/x' makes the right-hand side
 //      polynomial in u and removes the t^(1/2) non-analyticity of the KK force at contact start);
 //   2. tau (dimensionless time) around maximum compression, until x returns to the phase-1 switch value;
@@ -18,14 +19,9 @@
 // located by Brent root finding on the length of a single rk8pd step from the last accepted state.
 #include "verification/reference_solver.hpp"
 
-#include "verification/gsl_support.hpp"
-
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_odeiv2.h>
 #include <gsl/gsl_roots.h>
 #include <gsl/gsl_sf_gamma.h>
 
-#include <array>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -33,6 +29,9 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "verification/gsl_support.hpp"
+#include "verification/phased_contact.hpp"
 
 namespace drumdem::verification {
 namespace {
@@ -73,7 +72,6 @@ void require_finite(const char* where, const char* field, double value) {
 // Dimensionless problem
 
 enum class Mode { stick, slip, free };
-enum class Variable { u_forward, tau, u_backward };  // independent variable of the current phase
 
 struct Problem {
   double b = 0;         // dimensionless damping (docs/verification.md "Closed forms")
@@ -86,338 +84,132 @@ struct Problem {
   double rel_tol = 1e-13;
 };
 
-// Values of the physical state at one point, whatever the current independent variable.
-struct State {
-  double tau = 0;
-  double x = 0;
-  double sqrt_x = 0;  // kept separately: in the u phases it is exactly u (no sqrt of a rounded x)
-  double p = 0;       // x' = dx/dtau
-  double z = 0;
-  double w = 0;
-};
-
-// Integrator vector layout: u phases y = {tau, p, z, w}; tau phase y = {x, p, z, w}.
+// Components {x or tau, p = x', z, w} (phased_contact.hpp).
 constexpr std::size_t kDim = 4;
-using Vec = std::array<double, kDim>;
+enum Index : std::size_t { kP = 1, kZ = 2, kW = 3 };
+using State = phased::Point;
 
-State unpack(Variable var, double t, const double* y) {
-  State st;
-  if (var == Variable::tau) {
-    st.tau = t;
-    st.x = y[0];
-    st.sqrt_x = std::sqrt(std::max(y[0], 0.0));
-  } else {
-    st.tau = y[0];
-    st.x = t * t;
-    st.sqrt_x = t;
-  }
-  st.p = y[1];
-  st.z = y[2];
-  st.w = y[3];
-  return st;
-}
-
-Vec pack(Variable var, const State& st) {
-  const double first = (var == Variable::tau) ? st.x : st.tau;
-  return {first, st.p, st.z, st.w};
-}
-
-// f_n = F_n/F0 = x^(3/2) + b x^(1/2) x'  (docs/model.md "Normal force"; docs/verification.md "Closed forms").
-double normal_force(const State& st, double b) { return st.sqrt_x * (st.x + b * st.p); }
+// f_n = F_n/F0 = x^(3/2) + b x^(1/2) x'  (docs/model.md "Normal force"; docs/verification.md).
+double normal_force(const State& st, double b) { return st.sqrt_x * (st.x + b * st.y[kP]); }
 
 // d f_n / d tau = (3/2) x^(1/2) x' + b (x'^2 / (2 x^(1/2)) + x^(1/2) x''), x'' = -f_n.
 // Singular at x = 0 for b > 0 (F_n ~ t^(1/2) at contact start); only evaluated for x > 0.
 double normal_force_rate(const State& st, double b) {
-  const double fn = normal_force(st, b);
-  double rate = 1.5 * st.sqrt_x * st.p;
-  if (b > 0.0) rate += b * (st.p * st.p / (2.0 * st.sqrt_x) - st.sqrt_x * fn);
+  const double fn = normal_force(st, b), p = st.y[kP];
+  double rate = 1.5 * st.sqrt_x * p;
+  if (b > 0.0) rate += b * (p * p / (2.0 * st.sqrt_x) - st.sqrt_x * fn);
   return rate;
 }
 
-struct Params {
-  const Problem* pb = nullptr;
-  Mode mode = Mode::free;
-  double s = 0;  // slip direction = sign(zeta) at the stick->slip transition (docs/model.md "Tangential force")
-  Variable var = Variable::u_forward;
+// The problem's events (phased::Solver ids).
+enum Event : int {
+  force_zero,     // x + b x' = 0 (Schwager & Pöschel 2008 PRE 78 051304 end; cap -> 0)
+  stick_to_slip,  // k_t |zeta| = mu F_n
+  slip_to_stick,  // k_t s v_s = mu dF_n/dt (spring would unload faster than the cap)
 };
 
-// Rates with respect to tau of (x, p, z, w) in the current tangential mode.
-Vec tau_rates(const State& st, const Params& prm) {
-  const Problem& pb = *prm.pb;
-  const double fn = normal_force(st, pb.b);
+// One collision: the normal problem with the tangential spring along a fixed tangent.
+class Integrator : public phased::Solver {
+ public:
+  explicit Integrator(const Problem& pb) : phased::Solver(kDim, pb.rel_tol), pb_(pb) {}
+  State run();
+
+ private:
+  void tau_rates(const State& st, double* r) const override;
+  void active_events(std::vector<int>& events) const override;
+  std::optional<double> event_value(int event, const State& st) const override;
+  bool starts_at_zero(int event) const override { return event != force_zero; }
+  bool apply_event(int event, State& st) override;
+
+  Problem pb_;
+  Mode mode_ = Mode::free;
+  double s_ = 0;  // slip direction = sign(zeta) at the stick->slip transition (docs/model.md "Tangential force")
+};
+
+// Rates with respect to tau of (p, z, w) in the current tangential mode.
+void Integrator::tau_rates(const State& st, double* r) const {
+  const double fn = normal_force(st, pb_.b);
   double dz = 0;
   double dw = 0;
-  switch (prm.mode) {
+  switch (mode_) {
     case Mode::stick:  // F_t = -k_t zeta, dzeta/dt = v_s, dv_s/dt = M_t F_t (docs/model.md "Tangential force")
-      dz = st.w;
-      dw = -pb.kappa * st.z;
+      dz = st.y[kW];
+      dw = -pb_.kappa * st.y[kZ];
       break;
     case Mode::slip:  // F_t = -s mu F_n; zeta = s mu F_n/k_t is algebraic (set at slip->stick)
-      dw = -prm.s * pb.mu_gamma * fn;
+      dw = -s_ * pb_.mu_gamma * fn;
       break;
     case Mode::free:
       break;
   }
-  return {st.p, -fn, dz, dw};
+  r[kP] = -fn;
+  r[kZ] = dz;
+  r[kW] = dw;
 }
 
-int rhs(double t, const double y[], double dydt[], void* params) {
-  const auto& prm = *static_cast<const Params*>(params);
-  const State st = unpack(prm.var, t, y);
-  const Vec r = tau_rates(st, prm);
-  if (prm.var == Variable::tau) {
-    for (std::size_t i = 0; i < kDim; ++i) dydt[i] = r[i];
-    return GSL_SUCCESS;
+void Integrator::active_events(std::vector<int>& evs) const {
+  // The force zero ends the contact (force criterion) or removes the Coulomb cap (overlap criterion).
+  const bool force_matters = pb_.end == EndCriterion::force || mode_ != Mode::free;
+  if (pb_.b > 0.0 && max_found() && force_matters) evs.push_back(force_zero);
+  if (mode_ == Mode::stick) evs.push_back(stick_to_slip);
+  if (mode_ == Mode::slip) evs.push_back(slip_to_stick);
+}
+
+// Event functions, written so that the event is a crossing from >= 0 to < 0.
+std::optional<double> Integrator::event_value(int ev, const State& st) const {
+  switch (ev) {
+    case force_zero: return st.x + pb_.b * st.y[kP];  // f_n / sqrt(x), docs/verification.md "Closed forms"
+    case stick_to_slip:  // Coulomb cap |k_t zeta| <= mu F_n (docs/model.md "Tangential force")
+      return pb_.q * normal_force(st, pb_.b) - std::abs(st.y[kZ]);
+    case slip_to_stick:  // slip persists while k_t s v_s >= mu dF_n/dt (docs/model.md "Tangential force")
+      if (pb_.b > 0.0 && st.sqrt_x <= 0.0) return std::nullopt;  // F_n ~ t^(1/2): rate undefined
+      return s_ * st.y[kW] - pb_.q * normal_force_rate(st, pb_.b);
+    default: return std::nullopt;
   }
-  // u = sqrt(x): dtau/du = 2u/x' (docs/verification.md "The 1-D reference"); x' stays away from 0 in the u phases.
-  if (st.p == 0.0) return GSL_EBADFUNC;
-  const double dtau_du = 2.0 * t / st.p;
-  dydt[0] = dtau_du;
-  dydt[1] = dtau_du * r[1];
-  dydt[2] = dtau_du * r[2];
-  dydt[3] = dtau_du * r[3];
-  return GSL_SUCCESS;
 }
 
-// ---------------------------------------------------------------------------------------------
-// Events
+bool Integrator::apply_event(int ev, State& st) {
+  switch (ev) {
+    case force_zero:
+      if (pb_.end == EndCriterion::force) return true;
+      mode_ = Mode::free;  // cap mu max(F_n, 0) = 0 from here on: spring fully released
+      st.y[kZ] = 0.0;
+      return false;
+    case stick_to_slip:
+      mode_ = Mode::slip;
+      s_ = (st.y[kZ] >= 0.0) ? 1.0 : -1.0;
+      st.y[kZ] = s_ * pb_.q * normal_force(st, pb_.b);  // zeta = s mu F_n / k_t
+      return false;
+    case slip_to_stick:
+      mode_ = Mode::stick;
+      st.y[kZ] = s_ * pb_.q * normal_force(st, pb_.b);  // spring starts from the truncated value
+      return false;
+    default: return false;
+  }
+}
 
-enum class Event {
-  to_tau,          // phase 1 -> 2 at x' = 1/2
-  max_overlap,     // x' = 0
-  to_u,            // phase 2 -> 3 when x returns to the phase-1 switch value
-  force_zero,      // x + b x' = 0 (Schwager & Pöschel 2008 PRE 78 051304 end; cap -> 0)
-  stick_to_slip,   // k_t |zeta| = mu F_n
-  slip_to_stick,   // k_t s v_s = mu dF_n/dt (spring would unload faster than the cap)
-};
-
-constexpr double kPSwitch = 0.5;  // x' at which the forward u phase hands over to tau
+State Integrator::run() {
+  // Initial tangential mode (docs/verification.md "Tangential limits"): with b > 0 the cap grows
+  // like t^(1/2) and beats the spring (~t): stick. With b = 0 it grows like t^(3/2): any v_s0 != 0
+  // starts in slip.
+  if (!pb_.tangential) {
+    mode_ = Mode::free;
+  } else if (pb_.b > 0.0) {
+    mode_ = Mode::stick;
+  } else {
+    mode_ = Mode::slip;
+    s_ = (pb_.w0 > 0.0) ? 1.0 : -1.0;
+  }
+  State st;
+  st.y[kP] = 1.0;
+  st.y[kW] = pb_.w0;
+  return phased::Solver::run(st);
+}
 
 struct Outcome {
   double tau_end = 0, x_end = 0, p_end = 0, w_end = 0;
   double tau_max = 0, x_max = 0;
 };
-
-// One collision: runs the three phases and handles events.
-class Integrator {
- public:
-  explicit Integrator(const Problem& pb)
-      : pb_(pb),
-        step_(gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, kDim)),
-        control_(gsl_odeiv2_control_y_new(pb.rel_tol, pb.rel_tol)),
-        evolve_(gsl_odeiv2_evolve_alloc(kDim)),
-        root_(gsl_root_fsolver_alloc(gsl_root_fsolver_brent)) {
-    if (!step_ || !control_ || !evolve_ || !root_) throw std::bad_alloc();
-    prm_.pb = &pb_;
-    sys_ = {rhs, nullptr, kDim, &prm_};
-  }
-  // sys_ points at prm_ and prm_ at pb_: neither copyable nor movable.
-  Integrator(const Integrator&) = delete;
-  Integrator& operator=(const Integrator&) = delete;
-
-  Outcome run();
-
- private:
-  // Active event functions and their values at a state.
-  std::optional<double> event_value(Event ev, const State& st) const;
-  std::vector<Event> active_events() const;
-  // Single rk8pd step of fraction theta of h from (t0, y0).
-  State single_step(double t0, const Vec& y0, double h, double theta, Vec* y_out) const;
-  double locate(Event ev, double t0, const Vec& y0, double h, double g0) const;
-  void enter_phase(Variable var, const State& st, double h_start);
-  // Applies an event at state st; returns true when the contact has ended.
-  bool apply_event(Event ev, State st);
-
-  Problem pb_;
-  Params prm_;
-  gsl_odeiv2_system sys_{};
-  gsl::Step step_;
-  gsl::Control control_;
-  gsl::Evolve evolve_;
-  gsl::RootSolver root_;
-
-  double t_ = 0;  // current independent variable (u or tau)
-  Vec y_{};
-  double h_ = 0;
-  bool max_found_ = false;
-  bool fresh_mode_ = false;  // a stick/slip mode was entered at the start of the current step
-  double x_switch_ = 0;  // x at the phase 1 -> 2 handover, reused for 2 -> 3
-  Outcome out_;
-};
-
-std::vector<Event> Integrator::active_events() const {
-  std::vector<Event> evs;
-  if (prm_.var == Variable::u_forward) evs.push_back(Event::to_tau);
-  if (prm_.var == Variable::tau && !max_found_) evs.push_back(Event::max_overlap);
-  if (prm_.var == Variable::tau && max_found_) evs.push_back(Event::to_u);
-  // The force zero ends the contact (force criterion) or removes the Coulomb cap (overlap criterion).
-  const bool force_matters = pb_.end == EndCriterion::force || prm_.mode != Mode::free;
-  if (pb_.b > 0.0 && max_found_ && force_matters) evs.push_back(Event::force_zero);
-  if (prm_.mode == Mode::stick) evs.push_back(Event::stick_to_slip);
-  if (prm_.mode == Mode::slip) evs.push_back(Event::slip_to_stick);
-  return evs;
-}
-
-// Event functions, written so that the event is a crossing from >= 0 to < 0.
-std::optional<double> Integrator::event_value(Event ev, const State& st) const {
-  switch (ev) {
-    case Event::to_tau: return st.p - kPSwitch;
-    case Event::max_overlap: return st.p;
-    case Event::to_u: return st.x - x_switch_;
-    case Event::force_zero: return st.x + pb_.b * st.p;  // f_n / sqrt(x), docs/verification.md "Closed forms"
-    case Event::stick_to_slip:  // Coulomb cap |k_t zeta| <= mu F_n (docs/model.md "Tangential force")
-      return pb_.q * normal_force(st, pb_.b) - std::abs(st.z);
-    case Event::slip_to_stick:  // slip persists while k_t s v_s >= mu dF_n/dt (docs/model.md "Tangential force")
-      if (pb_.b > 0.0 && st.sqrt_x <= 0.0) return std::nullopt;  // F_n ~ t^(1/2): rate undefined
-      return prm_.s * st.w - pb_.q * normal_force_rate(st, pb_.b);
-  }
-  return std::nullopt;
-}
-
-State Integrator::single_step(double t0, const Vec& y0, double h, double theta, Vec* y_out) const {
-  Vec y = y0;
-  Vec yerr{};
-  const double dt = theta * h;
-  if (dt != 0.0) {
-    gsl_odeiv2_step_reset(step_.get());
-    const int status = gsl_odeiv2_step_apply(step_.get(), t0, dt, y.data(), yerr.data(), nullptr,
-                                             nullptr, &sys_);
-    if (status != GSL_SUCCESS) throw std::runtime_error("reference_solver: rk8pd step failed");
-  }
-  if (y_out) *y_out = y;
-  return unpack(prm_.var, t0 + dt, y.data());
-}
-
-// Root of the event function over the step fraction theta in [0, 1] (Brent on single rk8pd steps
-// from the last accepted state; equivalent to the bisection of docs/verification.md "The 1-D reference", converging faster).
-double Integrator::locate(Event ev, double t0, const Vec& y0, double h, double g0) const {
-  const auto g = [&](double theta) {
-    return event_value(ev, single_step(t0, y0, h, theta, nullptr)).value_or(0.0);
-  };
-  return gsl::locate_event(root_.get(), g, g0);
-}
-
-void Integrator::enter_phase(Variable var, const State& st, double h_start) {
-  prm_.var = var;
-  t_ = (var == Variable::tau) ? st.tau : st.sqrt_x;
-  y_ = pack(var, st);
-  h_ = h_start;
-  gsl_odeiv2_step_reset(step_.get());
-  gsl_odeiv2_evolve_reset(evolve_.get());
-}
-
-bool Integrator::apply_event(Event ev, State st) {
-  switch (ev) {
-    case Event::to_tau:
-      x_switch_ = st.x;
-      enter_phase(Variable::tau, st, 1e-3);
-      return false;
-    case Event::max_overlap:
-      max_found_ = true;
-      out_.tau_max = st.tau;
-      out_.x_max = st.x;
-      enter_phase(Variable::tau, st, h_);
-      return false;
-    case Event::to_u:
-      enter_phase(Variable::u_backward, st, -1e-3);
-      return false;
-    case Event::force_zero:
-      if (pb_.end == EndCriterion::force) {
-        out_.tau_end = st.tau;
-        out_.x_end = st.x;
-        out_.p_end = st.p;
-        out_.w_end = st.w;
-        return true;
-      }
-      prm_.mode = Mode::free;  // cap mu max(F_n, 0) = 0 from here on: spring fully released
-      st.z = 0.0;
-      enter_phase(prm_.var, st, h_);
-      return false;
-    case Event::stick_to_slip:
-      prm_.mode = Mode::slip;
-      prm_.s = (st.z >= 0.0) ? 1.0 : -1.0;
-      st.z = prm_.s * pb_.q * normal_force(st, pb_.b);  // zeta = s mu F_n / k_t
-      fresh_mode_ = true;
-      enter_phase(prm_.var, st, h_);
-      return false;
-    case Event::slip_to_stick:
-      prm_.mode = Mode::stick;
-      st.z = prm_.s * pb_.q * normal_force(st, pb_.b);  // spring starts from the truncated value
-      fresh_mode_ = true;
-      enter_phase(prm_.var, st, h_);
-      return false;
-  }
-  return false;
-}
-
-Outcome Integrator::run() {
-  // Initial tangential mode (docs/model.md "Tangential force"): with b > 0 the cap grows like t^(1/2) and beats the
-  // spring (~t): stick. With b = 0 it grows like t^(3/2): any v_s0 != 0 starts in slip.
-  if (!pb_.tangential) {
-    prm_.mode = Mode::free;
-  } else if (pb_.b > 0.0) {
-    prm_.mode = Mode::stick;
-  } else {
-    prm_.mode = Mode::slip;
-    prm_.s = (pb_.w0 > 0.0) ? 1.0 : -1.0;
-  }
-  State st;
-  st.p = 1.0;
-  st.w = pb_.w0;
-  enter_phase(Variable::u_forward, st, 1e-4);
-
-  constexpr long kMaxSteps = 2'000'000;
-  constexpr int kMaxEvents = 10'000;
-  int n_events = 0;
-  for (long n = 0; n < kMaxSteps; ++n) {
-    const double t0 = t_;
-    const Vec y0 = y_;
-    const State s0 = unpack(prm_.var, t0, y0.data());
-    // Far bound: the u phases end at u = 0 (backward) or by the x' = 1/2 event (forward).
-    const double t_bound = (prm_.var == Variable::u_backward) ? 0.0 : t0 + 1e3;
-    const int status = gsl_odeiv2_evolve_apply(evolve_.get(), control_.get(), step_.get(), &sys_,
-                                               &t_, t_bound, &h_, y_.data());
-    if (status != GSL_SUCCESS)
-      throw std::runtime_error("reference_solver: gsl_odeiv2_evolve_apply failed, status " +
-                               std::to_string(status));
-    const double h_taken = t_ - t0;
-    const State s1 = unpack(prm_.var, t_, y_.data());
-
-    // Earliest event with a sign change over this step.
-    std::optional<Event> first;
-    double first_theta = 2.0;
-    for (const Event ev : active_events()) {
-      auto g0 = event_value(ev, s0);
-      const auto g1 = event_value(ev, s1);
-      // A stick/slip mode just entered starts its leaving event at 0; rounding may make it -1e-17,
-      // which would hide the event for good (seen at eps 1e-13 on a case of public_cases_2d.json).
-      const bool tangential = ev == Event::stick_to_slip || ev == Event::slip_to_stick;
-      if (g0 && fresh_mode_ && tangential) g0 = std::max(*g0, 0.0);
-      if (!g0 || !g1 || !(*g0 >= 0.0 && *g1 < 0.0)) continue;
-      const double theta = locate(ev, t0, y0, h_taken, *g0);
-      if (theta < first_theta) {
-        first_theta = theta;
-        first = ev;
-      }
-    }
-    fresh_mode_ = false;
-    if (first) {
-      if (++n_events > kMaxEvents)
-        throw std::runtime_error("reference_solver: too many events (stick/slip chattering?)");
-      const State se = single_step(t0, y0, h_taken, first_theta, nullptr);
-      if (apply_event(*first, se)) return out_;
-      continue;
-    }
-    if (prm_.var == Variable::u_backward && t_ == 0.0) {  // overlap returned to 0 (docs/verification.md)
-      out_.tau_end = s1.tau;
-      out_.x_end = 0.0;
-      out_.p_end = s1.p;
-      out_.w_end = s1.w;
-      return out_;
-    }
-  }
-  throw std::runtime_error("reference_solver: step limit reached (contact does not end?)");
-}
 
 // ---------------------------------------------------------------------------------------------
 
@@ -434,7 +226,8 @@ Scales scales(double m_eff_kg, double k_n, double v_n0_m_s) {
 Outcome solve_dimensionless(const Problem& pb) {
   const gsl::ErrorHandlerOff guard;
   Integrator integ(pb);
-  return integ.run();
+  const State end = integ.run();
+  return {end.tau, end.x, end.y[kP], end.y[kW], integ.tau_max(), integ.x_max()};
 }
 
 Problem dimensionless_normal_problem(double b, EndCriterion end, double rel_tol) {
