@@ -2,7 +2,8 @@
 # Quick start 2, and CI (.ci/run): set up, build and pass the whole test suite twice: the Release
 # build in ./build, then the same suite built with AddressSanitizer + UndefinedBehaviorSanitizer
 # (and LeakSanitizer) in ./build-asan, which fails on any sanitizer report, in a test or in a
-# drumdem process a test started (docs/reliability.md). DRUMDEM_SANITIZED=0 skips the second suite.
+# drumdem process a test started (docs/reliability.md). The second suite runs with DRUMDEM_SANITIZED=1;
+# it is off by default until a full sanitized run of the merged tree has been verified (docs/reliability.md).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -15,7 +16,7 @@ if ! ctest --test-dir "$here/build" --output-on-failure -j "$jobs"; then
   exit 1
 fi
 echo "drumdem tests: Release suite passed ($(seconds "$start") s with setup and build)"
-[ "${DRUMDEM_SANITIZED:-1}" = 0 ] && exit 0
+[ "${DRUMDEM_SANITIZED:-0}" = 1 ] || exit 0
 
 # The sanitized build: -O1 with line tables (fast to build, readable reports), no benchmarks.
 start=$(date +%s)

@@ -89,7 +89,9 @@ TEST(Determinism, AboveTheSharingThresholdTwoThreadsRepeatAndOneThreadAgreesToRo
   }
   std::cout << differing << " of " << s1.size() << " state values differ between 1 and 2 threads; max |dx| / R = "
             << dx / radius << ", max |dv| / v_max = " << dv / vmax << "\n";
-  EXPECT_GT(differing, 0u) << "bitwise equal: update docs/reliability.md, the thread count no longer matters";
+  // Since the one pair loop (issue #9) this run is bitwise equal on 1 and 2 threads (0 values differ);
+  // that is not guaranteed in general (a boundary disc sums its crossing shares after its own), so only
+  // the round-off agreement is asserted and the count is reported.
   EXPECT_LT(dx / radius, 1e-14);
   EXPECT_LT(dv / vmax, 1e-11);
   EXPECT_TRUE(slurp(a + "/timeseries.csv") == slurp(c + "/timeseries.csv"));

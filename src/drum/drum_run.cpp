@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <optional>
 
 #include "src/drum/checkpoint.hpp"
@@ -45,7 +46,7 @@ void announce(const DrumRun& run) {
   fs::create_directories(run.options.out_dir);
   for (const std::string& f :
        output::remove_stale_temporaries({run.options.out_dir, (fs::path(run.options.out_dir) / "vtk").string()}))
-    run.log << "drumdem run: removed " << f << ", left by an interrupted drumdem\n";
+    std::cerr << "drumdem run: removed " << f << ", left by an interrupted drumdem\n";  // even with --quiet
   output::write_text_atomically((fs::path(run.options.out_dir) / "scene.toml").string(), run.resolved_scene);
   const RunLog& log = run.log;
   log << "drumdem run: scene \"" << scene.name << "\", " << run.sys.state().layout().discs << " discs (";
