@@ -122,7 +122,7 @@ TEST(Faults, KilledRunsAlwaysResumeToTheUninterruptedResult) {
   };
   auto check_finished = [&](const Finished& f) {
     ASSERT_EQ(f.status, 0) << f.output;
-    EXPECT_TRUE(temporaries(dir).empty()) << dir;
+    for (const std::string& t : temporaries(dir)) ADD_FAILURE() << "left behind: " << t;
     expect_same_run_outputs(ref.dir, dir);
     ++finished;
   };
@@ -363,6 +363,35 @@ TEST(Faults, ARunRemovesTheTemporariesOfDeadProcesses) {
         << f.output;
   }
   for (const auto& k : kept) EXPECT_TRUE(fs::exists(k)) << k;
+}
+
+// A run killed while gnuplot draws its picture takes gnuplot with it: a plotter left running would
+// write its temporary after the next run had swept the stale ones (a failure CI saw once). A fake
+// gnuplot first on PATH announces itself, sleeps, then writes the image: if it outlives the killed
+// run, the image's temporary appears.
+TEST(Faults, AKilledRunLeavesNoPlotterWritingBehind) {
+  const std::string dir = fresh("plotter"), bin = dir + "/bin", out = dir + "/out", marker = dir + "/plotting";
+  fs::create_directories(bin);
+  spit(bin + "/gnuplot",
+       "#!/bin/sh\n"
+       "touch '" + marker + "'\n"
+       "sleep 1\n"
+       "tmp=$(printf '%s' \"$2\" | sed \"s/^out = '\\(.*\\)'$/\\1/\")\n"
+       "printf 'png' > \"$tmp\"\n");
+  fs::permissions(bin + "/gnuplot", fs::perms::owner_all);
+  const char* old_path = std::getenv("PATH");
+  const std::string saved = old_path ? old_path : "";
+  ::setenv("PATH", (bin + ":" + saved).c_str(), 1);
+  const pid_t pid = spawn_drumdem(fault_run(out, "0.01"), dir + "/run.log");
+  ::setenv("PATH", saved.c_str(), 1);
+  ASSERT_GT(pid, 0);
+  const auto deadline = Clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(marker) && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ASSERT_TRUE(fs::exists(marker)) << slurp(dir + "/run.log");
+  ::kill(pid, SIGKILL);
+  ASSERT_EQ(wait_child(pid).signal, SIGKILL);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // past the fake plotter's sleep
+  for (const std::string& t : temporaries(out)) ADD_FAILURE() << "written after the run was killed: " << t;
 }
 
 }  // namespace

@@ -40,13 +40,19 @@ Checkpoint checkpoint_to_resume(const RunOptions& opt, const std::string& resolv
   return c;
 }
 
+// Removes the temporaries that dead drumdem processes left in the run's folders, saying so even
+// with --quiet. Called as a run starts and again as it ends: a child of a killed run (gnuplot)
+// could still have been writing while this run started.
+void remove_left_temporaries(const std::string& out_dir) {
+  for (const std::string& f : output::remove_stale_temporaries({out_dir, (fs::path(out_dir) / "vtk").string()}))
+    std::cerr << "drumdem run: removed " << f << ", left by an interrupted drumdem\n";
+}
+
 // The output folder with the resolved scene in it, and what is about to run.
 void announce(const DrumRun& run) {
   const Scene& scene = run.scene;
   fs::create_directories(run.options.out_dir);
-  for (const std::string& f :
-       output::remove_stale_temporaries({run.options.out_dir, (fs::path(run.options.out_dir) / "vtk").string()}))
-    std::cerr << "drumdem run: removed " << f << ", left by an interrupted drumdem\n";  // even with --quiet
+  remove_left_temporaries(run.options.out_dir);
   output::write_text_atomically((fs::path(run.options.out_dir) / "scene.toml").string(), run.resolved_scene);
   const RunLog& log = run.log;
   log << "drumdem run: scene \"" << scene.name << "\", " << run.sys.state().layout().discs << " discs (";
@@ -103,6 +109,7 @@ RunResult run_drum(const Scene& scene, const RunOptions& opt) {
   result.finished = loop.finished;
   result.resumed_exactly = run.resumed_exactly;
   result.wall_seconds = summarise(run, record, loop, wall_start);
+  remove_left_temporaries(opt.out_dir);
   return result;
 }
 
