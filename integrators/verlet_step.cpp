@@ -61,16 +61,14 @@ VerletPass make_pass(CommitTarget& c, RatesView before, RatesView out, double dt
           {}};
 }
 
-}  // namespace
-
-struct VerletStep::Share {
+// Thread t's part of the shared pass, inside the parallel region, and the threads' results.
+struct Share {
   const ForceKernel& kernel;
   PairShares& shares;
   const PairLoopInputs& in;
   const VerletPass& pass;
   RatesView out;
   std::vector<CommitSums>& sums;
-  // Thread t's part, inside the parallel region.
   void operator()(std::size_t t) const {
     kernel.initialise_rates(out, shares.disc_begin(t), shares.disc_begin(t + 1));
     shared_pair_pass(t, shares, out, [&](std::size_t p0, std::size_t p1, const ForceOut& o) {
@@ -84,6 +82,8 @@ struct VerletStep::Share {
     return all;
   }
 };
+
+}  // namespace
 
 void VerletStep::advance(System& sys, double dt, RatesView a, RatesView b) {
   const std::size_t n = sys.state().layout().discs;

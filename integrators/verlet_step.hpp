@@ -23,7 +23,6 @@ class VerletStep {
   CommitReport evaluate_and_commit(System& sys, double dt_s, RatesView before, RatesView out);
 
  private:
-  struct Share;  // a thread's part of the shared pass
   struct KickResult {
     double non_finite;  // 0 when every disc of the range is finite after the kick, NaN otherwise
     double max_d2;      // largest squared displacement from the positions at the last build [m^2]
