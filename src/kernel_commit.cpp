@@ -99,8 +99,7 @@ PairKinematics ForceKernel::kinematics(ConstStateView s, const PairList& pairs, 
   pair::Geometry g;
   if (pair_geometry<false>(in, p, g)) {
     const PairLaw& law = pair_law(in, p);
-    k.force_n = contact::normal_force(law.k_n, law.eta_n, g.xi_m, g.vn_m_s);
-    if (capabilities_.clamp) k.force_n = std::max(k.force_n, 0.0);
+    k.force_n = (capabilities_.clamp ? pair::normal_force<true, true>(law, g) : pair::normal_force<true, false>(law, g)).f_n_N;
   }
   k.xi_m = g.xi_m;
   k.vn_m_s = g.vn_m_s;
