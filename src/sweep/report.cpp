@@ -100,7 +100,8 @@ std::string figure_data(const Plan& plan, const nlohmann::json& points, const Fi
   const std::size_t ncurves = f.curves < 0 ? 1 : plan.axes[f.curves].values.size();
   std::vector<std::map<std::size_t, Marker>> curves(ncurves);
   for (const nlohmann::json& p : points) {
-    if (p["status"] != "finished") continue;
+    if (p["status"] != "finished" || !p["chi"]["mean"].is_number() || !p["chi"]["standard_error"].is_number())
+      continue;  // not finished, or no samples in its window (chi written as null)
     const std::vector<std::size_t> c = point_choice(plan, p["index"].get<std::size_t>());
     Marker& m = curves[f.curves < 0 ? 0 : c[f.curves]][c[f.x]];
     m.chi.push_back(p["chi"]["mean"].get<double>());

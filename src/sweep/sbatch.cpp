@@ -1,6 +1,7 @@
 // The text of the SLURM job-array script (docs/sweep.md "SLURM").
 #include "src/sweep/sbatch.hpp"
 
+#include <cctype>
 #include <sstream>
 
 namespace drumdem::sweep {
