@@ -129,3 +129,32 @@ TEST(Kernel2d, TheFixedNormalReferenceMissesTheTurningNormal) {
 
 }  // namespace
 }  // namespace drumdem::verification
+
+namespace drumdem::verification {
+namespace {
+
+// The case-file keys of the 2-D cases are checked like the others: the key, the value, what is allowed.
+TEST(Cases2d, BadKeysAreNamed) {
+  const std::string disc = R"({"cases": [{"id": "X", "inputs": {"partner": "disc", "E_i": 1e7, "nu_i": 0.3,
+      "rho_i": 1000, "rho_j": 1000, "r_i": 0.001, "r_j": 0.001, "thickness": 0.001, "A": 0,
+      "impact_speed": 1, "end_criterion": "overlap", )";
+  const std::string wall = R"({"cases": [{"id": "X", "inputs": {"partner": "concave_wall", "E_i": 1e7, "nu_i": 0.3,
+      "rho_i": 1000, "r_i": 0.001, "thickness": 0.001, "A": 0, "impact_speed": 1, "end_criterion": "overlap", )";
+  auto message = [](const std::string& text) {
+    return testing::input_error([&] { parse_cases(text, "test"); });
+  };
+  std::string m = message(disc + R"("tangential_law": "sticky"}}]})");
+  EXPECT_NE(m.find("tangential_law"), std::string::npos) << m;
+  EXPECT_NE(m.find("sticky"), std::string::npos) << m;
+  EXPECT_NE(m.find("untruncated"), std::string::npos) << m;
+  m = message(disc + R"("drum_omega_rad_s": 15}}]})");
+  EXPECT_NE(m.find("drum_omega_rad_s"), std::string::npos) << m;
+  EXPECT_NE(m.find("concave_wall"), std::string::npos) << m;
+  m = message(wall + R"("omega0_j": 10}}]})");
+  EXPECT_NE(m.find("omega0_j"), std::string::npos) << m;
+  EXPECT_NE(m.find("disc"), std::string::npos) << m;
+  EXPECT_EQ(message(wall + R"("drum_omega_rad_s": -15.7, "tangential_law": "untruncated"}}]})"), "");
+}
+
+}  // namespace
+}  // namespace drumdem::verification
