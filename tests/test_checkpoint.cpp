@@ -164,6 +164,42 @@ TEST(Checkpoint, WrongMagicOrVersionIsRefused) {
       << msg;
 }
 
+// A folder in the checkpoint's place is named as such (not read as an empty file).
+TEST(Checkpoint, AFolderInPlaceOfTheCheckpointIsRefused) {
+  const std::string path = fresh_dir("folder") + "/checkpoint.bin";
+  fs::create_directories(path);
+  const std::string msg = input_error([&] { read_checkpoint(path); });
+  EXPECT_NE(msg.find("checkpoint " + path + ": is a folder, not a file"), std::string::npos) << msg;
+}
+
+// The positions at the last neighbour build must be of the state's discs (both arrays, same size).
+TEST(Checkpoint, NeighbourPositionsOfAnotherDiscCountAreRefused) {
+  Checkpoint c = read_checkpoint(quick_checkpoint_dir() + "/checkpoint.bin");
+  ASSERT_FALSE(c.neighbours.y_at_build.empty());
+  c.neighbours.y_at_build.pop_back();
+  const std::string msg = input_error([&] { decode_checkpoint(encode_checkpoint(c), "edited"); });
+  EXPECT_NE(msg.find("checkpoint edited: section NBRS: "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("positions at the last build for"), std::string::npos) << msg;
+}
+
+// A checkpoint that cannot be written (here: its folder is gone) is an OutputError naming it, and
+// a previous checkpoint at a path that can be written is replaced whole.
+TEST(Checkpoint, AFailedWriteIsAnOutputErrorNamingThePath) {
+  const Checkpoint c = read_checkpoint(quick_checkpoint_dir() + "/checkpoint.bin");
+  const std::string dir = fresh_dir("write_fails");
+  try {
+    write_checkpoint(dir + "/gone/checkpoint.bin", c);
+    ADD_FAILURE() << "no OutputError";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write " + dir + "/gone/checkpoint.bin (creating "), std::string::npos)
+        << e.what();
+  }
+  spit(dir + "/checkpoint.bin", "an older checkpoint");
+  write_checkpoint(dir + "/checkpoint.bin", c);
+  EXPECT_EQ(slurp(dir + "/checkpoint.bin"), encode_checkpoint(c));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // no temporary
+}
+
 // (f) A format-2 checkpoint (written by the drumdem of before the pair map: tests/data, the small
 // test scene after 0.3 rotations) is read and goes on.
 TEST(Checkpoint, AFormatTwoCheckpointIsReadAndGoesOn) {

@@ -13,6 +13,7 @@
 #include "src/drum/scene_io.hpp"
 #include "src/error.hpp"
 #include "tests/process_helpers.hpp"
+#include "tests/test_helpers.hpp"
 #include "verification/collision_case.hpp"
 
 namespace drumdem {
@@ -62,6 +63,17 @@ void expect_clean(const std::string& kind, const std::string& target, Read read,
       EXPECT_NE(std::string(e.what()), "");
     }
   }
+}
+
+// Found by fuzz_scene (fuzz/regressions/fuzz_scene/toml_array_printer_small_float): the message
+// of a value of the wrong type, or of an unknown key, printed an array with toml++, whose printer
+// (3.3) converts log10(|x|) < -1 to an unsigned integer (undefined behaviour) for floats below 0.1.
+// Arrays are now described element by element.
+TEST(FuzzRegressions, AnArrayOfSmallFloatsInAMessageIsDescribedElementByElement) {
+  std::string msg = testing::input_error([] { drum::parse_scene("[drum]\ndiameter_m = [0.05, 0.001]\n", "s.toml"); });
+  EXPECT_NE(msg.find("drum.diameter_m = [0.05, 0.001]: "), std::string::npos) << msg;
+  msg = testing::input_error([] { drum::parse_scene("[[time_stspecies]]\nx = 0.001\n", "s.toml"); });
+  EXPECT_NE(msg.find("time_stspecies = [(a table)]: unknown key"), std::string::npos) << msg;
 }
 
 TEST(FuzzRegressions, SceneInputsAreReadOrRefusedCleanly) {

@@ -480,17 +480,9 @@ Scene resume_scene(const std::string& dir, const std::string& scene_path_or_empt
   const std::string path = (std::filesystem::path(dir) / checkpoint_file_name).string();
   const Checkpoint c = read_checkpoint(path);
   if (!scene_path_or_empty.empty()) return load_scene(scene_path_or_empty, overrides);
-  if (overrides.empty()) return parse_scene(c.scene_toml, "checkpoint " + path);
-  toml::table t;
-  try {
-    t = toml::parse(c.scene_toml, path);
-  } catch (const toml::parse_error& e) {
-    throw InputError("checkpoint " + path + ": its scene is not valid TOML (" + std::string(e.description()) + ")");
-  }
-  for (const std::string& o : overrides) apply_override(t, o);
-  std::ostringstream os;
-  os << t;
-  return parse_scene(os.str(), "checkpoint " + path + " with --set");
+  // (the table is not printed back to text: toml++ 3.3's printer has undefined behaviour for arrays
+  // holding floats below 0.1, docs/reliability.md)
+  return apply_overrides(parse_scene(c.scene_toml, "checkpoint " + path), overrides);
 }
 
 SceneDifference first_scene_difference(const std::string& checkpoint_toml, const std::string& given_toml) {

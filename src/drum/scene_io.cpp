@@ -64,6 +64,11 @@ std::string describe(const toml::node& n) {
   if (const auto* s = n.as_string()) return quoted(s->get());
   if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
   if (n.is_table()) return "(a table)";
+  if (const auto* a = n.as_array()) {  // element by element: toml++ 3.3's array printer has undefined
+    std::string out = "[";             // behaviour for floats below 0.1 (docs/reliability.md)
+    for (std::size_t k = 0; k < a->size(); ++k) out += (k ? ", " : "") + describe(*a->get(k));
+    return out + "]";
+  }
   std::ostringstream os;
   n.visit([&os](const auto& x) { os << x; });
   return os.str();
@@ -652,6 +657,11 @@ Scene load_scene(const std::string& path) { return load_scene(path, {}); }
 Scene load_scene(const std::string& path_or_empty, const std::vector<std::string>& overrides) {
   Scene s;  // the built-in S-type scene, unless a file is given
   if (!path_or_empty.empty()) s = scene_from_file(path_or_empty);
+  return apply_overrides(s, overrides);
+}
+
+Scene apply_overrides(const Scene& scene, const std::vector<std::string>& overrides) {
+  Scene s = scene;
   if (!overrides.empty()) {
     // Overrides act on the resolved scene, so every default key and entry exists to be set.
     toml::table t = parse_table(to_toml(s), "");

@@ -18,6 +18,9 @@ Scene load_scene(const std::string& path);
 // The scene file at path (or the built-in S-type scene, Scene{}, if path is empty) with the
 // overrides applied in order to its resolved form, then validated.
 Scene load_scene(const std::string& path_or_empty, const std::vector<std::string>& overrides);
+// A scene with the overrides applied in order to its resolved form, then validated (load_scene
+// after reading the file; a resume with --set on the checkpoint's scene).
+Scene apply_overrides(const Scene& scene, const std::vector<std::string>& overrides);
 
 // One `--set` assignment "key=value" on a scene table. Keys are dotted paths, array entries
 // as species.0.radius_m or species[0].radius_m; the value is read as a TOML value, and a bare
