@@ -11,6 +11,7 @@
 #include "fuzz/checkpoint_input.hpp"
 #include "src/drum/checkpoint.hpp"
 #include "src/drum/scene_io.hpp"
+#include "src/drum/toml_guard.hpp"
 #include "src/error.hpp"
 #include "tests/process_helpers.hpp"
 #include "tests/test_helpers.hpp"
@@ -74,6 +75,50 @@ TEST(FuzzRegressions, AnArrayOfSmallFloatsInAMessageIsDescribedElementByElement)
   EXPECT_NE(msg.find("drum.diameter_m = [0.05, 0.001]: "), std::string::npos) << msg;
   msg = testing::input_error([] { drum::parse_scene("[[time_stspecies]]\nx = 0.001\n", "s.toml"); });
   EXPECT_NE(msg.find("time_stspecies = [(a table)]: unknown key"), std::string::npos) << msg;
+}
+
+// Found by fuzz_scene (fuzz/regressions/fuzz_scene/toml_non_ascii_whitespace_check, "name = \u00a71)"):
+// toml++ 3.3 tests a non-ASCII character met where whitespace may stand with a switch that reaches
+// TOML_UNREACHABLE (undefined behaviour) for most code points. Such a character outside strings and
+// comments (where TOML allows ASCII only) is now refused before toml++ sees it, naming where.
+TEST(FuzzRegressions, ANonAsciiCharacterOutsideStringsIsRefusedBeforeTomlSeesIt) {
+  std::string msg = testing::input_error([] { drum::parse_scene("name = \u00a71)\n", "s.toml"); });
+  EXPECT_NE(msg.find("s.toml line 1, column 8: not valid TOML: U+00A7 outside a string or a comment"), std::string::npos)
+      << msg;
+  msg = testing::input_error([] { drum::parse_scene("[drum]\ndiameter_m = 0.2\u00d7\n", "s.toml"); });
+  EXPECT_NE(msg.find("line 2, column 17: not valid TOML: U+00D7"), std::string::npos) << msg;
+  // In strings and comments anything goes; a --set bare word with one is a string, as before.
+  EXPECT_EQ(drum::parse_scene("name = \"\u00b5-drum\" # \u00a7 11\n", "s.toml").name, "\u00b5-drum");
+  const std::string path = testing::fresh_dir("drumdem_test_fuzz", "non_ascii") + "/s.toml";
+  testing::spit(path, "name = 'x'\n");
+  EXPECT_EQ(drum::load_scene(path, {"name=\u00b5-drum"}).name, "\u00b5-drum");
+}
+
+TEST(FuzzRegressions, TheNonAsciiScanSkipsEveryKindOfStringAndComment) {
+  using drum::non_ascii_outside_strings;
+  for (const char* ok : {"a = \"\u00e9\\\"\u00e9\"", "a = '\u00e9'", "a = \"\"\"\n\u00e9\"\n\"\"\"", "a = \'\'\'\u00e9\n\'\'\'",
+                         "# \u00e9", "\"\u00e9\" = 1"})
+    EXPECT_FALSE(non_ascii_outside_strings(ok)) << ok;
+  const auto bad = non_ascii_outside_strings("a = \"\"\"x\ny\"\"\"\nb = \u00e9");
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->line, 3u);
+  EXPECT_EQ(bad->column, 5u);
+  EXPECT_EQ(bad->code_point, "U+00E9");
+  EXPECT_EQ(non_ascii_outside_strings("a = \"x\ny = \u00e9")->line, 2u);  // an unclosed string ends with its line
+}
+
+// Found by fuzz_cases (fuzz/regressions/fuzz_cases/number_overflow_1e505): nlohmann::json throws
+// out_of_range, not parse_error, for a number beyond a double; it ended drumdem with exit 1 and the
+// library's message. Also a description that is not a string (a type_error from json::value).
+TEST(FuzzRegressions, ACaseFileNumberBeyondADoubleIsAnInputError) {
+  std::string msg = testing::input_error([] { verification::parse_cases("{\"cases\": [1e505]}", "c.json"); });
+  EXPECT_NE(msg.find("c.json = (not JSON): the file must be JSON: "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("number overflow"), std::string::npos) << msg;
+  std::string text = testing::slurp(testing::data_path("public_cases.json"));
+  const std::size_t at = text.find("\"description\": ");  // P1's, the first
+  text.replace(at, text.find('\n', at) - at, "\"description\": 5,");
+  msg = testing::input_error([&] { verification::parse_cases(text, "c.json"); });
+  EXPECT_NE(msg.find("cases[0] (P1).description = 5: must be a string"), std::string::npos) << msg;
 }
 
 TEST(FuzzRegressions, SceneInputsAreReadOrRefusedCleanly) {

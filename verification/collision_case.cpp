@@ -72,6 +72,8 @@ CollisionCase parse_case(const json& j, std::size_t index) {
   if (!j.contains("id") || !j["id"].is_string()) reject(label + ".id", "(missing)", "a string id is required");
   c.id = j["id"].get<std::string>();
   label += " (" + c.id + ")";
+  if (j.contains("description") && !j["description"].is_string())
+    reject(label + ".description", j["description"].dump(), "must be a string");
   c.description = j.value("description", "");
   if (!j.contains("inputs") || !j["inputs"].is_object()) reject(label + ".inputs", "(missing)", "an object is required");
   Reader r{j["inputs"], label + ".inputs.", {}};
@@ -148,7 +150,7 @@ std::vector<CollisionCase> parse_cases(const std::string& text, const std::strin
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number beyond a double (1e505)
     reject(origin, "(not JSON)", std::string("the file must be JSON: ") + e.what());
   }
   if (!doc.is_object() || !doc.contains("cases") || !doc["cases"].is_array())

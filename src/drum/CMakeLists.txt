@@ -1,6 +1,7 @@
 # The drum simulation: scenes and what runs them.
 add_library(drumdem_drum
   scene_io.cpp
+  toml_guard.cpp
   drum_setup.cpp
   observables.cpp
   drum_run.cpp

@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "integrators/integrator.hpp"
+#include "src/drum/toml_guard.hpp"
 #include "src/error.hpp"
 
 namespace drumdem::drum {
@@ -308,6 +309,10 @@ Scene scene_from_table(const toml::table& root) {
 }
 
 toml::table parse_table(const std::string& text, const std::string& origin) {
+  if (const auto bad = non_ascii_outside_strings(text))  // toml++ 3.3 would meet undefined behaviour
+    throw InputError((origin.empty() ? std::string("scene") : origin) + " line " + std::to_string(bad->line) +
+                     ", column " + std::to_string(bad->column) + ": not valid TOML: " + bad->code_point +
+                     " outside a string or a comment; allowed there: ASCII only (numbers as 1.5e-3)");
   try {
     return toml::parse(std::string_view(text), std::string_view(origin));
   } catch (const toml::parse_error& e) {
@@ -389,8 +394,11 @@ std::string step_text(const std::string& path, const PathStep& s) {
 // as a string (bare words like gear5 or #ff0000).
 toml::table parse_value(const std::string& text) {
   try {
-    toml::table t = toml::parse("value = " + text, std::string_view(kOverrideOrigin));
-    if (t.size() == 1 && t.contains("value")) return t;
+    const std::string line = "value = " + text;
+    if (!non_ascii_outside_strings(line)) {  // else not a TOML value (and toml++ 3.3 would meet undefined behaviour)
+      toml::table t = toml::parse(line, std::string_view(kOverrideOrigin));
+      if (t.size() == 1 && t.contains("value")) return t;
+    }
   } catch (const toml::parse_error&) {
   }
   toml::table t;
