@@ -37,7 +37,7 @@ find_package(MPI COMPONENTS CXX)
 # ./build-asan with address,undefined); any report aborts the program (no recovery), so a test fails.
 # DRUMDEM_FUZZ: the libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh): every target built
 # with libFuzzer's coverage and ASan + UBSan, and toml++ compiled from its headers so that its
-# parser is instrumented too.
+# parser is instrumented too (with its assertions as in the shipped library: fuzz/toml_as_shipped.hpp).
 set(DRUMDEM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
 option(DRUMDEM_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 if(DRUMDEM_FUZZ)
@@ -46,7 +46,8 @@ if(DRUMDEM_FUZZ)
   endif()
   set(DRUMDEM_SANITIZE "address,undefined")
   add_compile_options(-fsanitize=fuzzer-no-link)
-  set_target_properties(tomlplusplus::tomlplusplus PROPERTIES INTERFACE_COMPILE_OPTIONS "-DTOML_HEADER_ONLY=1")
+  set_target_properties(tomlplusplus::tomlplusplus PROPERTIES INTERFACE_COMPILE_OPTIONS
+                        "-DTOML_HEADER_ONLY=1;-include;${PROJECT_SOURCE_DIR}/fuzz/toml_as_shipped.hpp")
 endif()
 if(DRUMDEM_SANITIZE)
   add_compile_options(-fsanitize=${DRUMDEM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -6,6 +6,7 @@ add_library(drumdem_drum
   scene_overrides.cpp
   scene_writer.cpp
   scene_validate.cpp
+  toml_guard.cpp
   drum_setup.cpp
   observables.cpp
   drum_context.cpp

@@ -119,7 +119,8 @@ void SampleRecorder::write(const Observables& o) {
   const std::string text = row.str();
   csv_.write(text.data(), static_cast<std::streamsize>(text.size()));
   csv_.flush();
-  if (!csv_) throw std::runtime_error("error while writing " + csv_path_);
+  if (!csv_)  // exit 4; a resume cuts the file back to the rows its checkpoint records
+    throw OutputError("cannot write " + csv_path_ + " (appending a row failed); the last checkpoint and its rows stay");
   rc.csv_bytes += text.size();
   rc.samples.push_back(o);
   if (!pvd_) return;
@@ -143,7 +144,7 @@ void SampleRecorder::snapshots_up_to(double rotations) {
 void SampleRecorder::finish(double rotations) {
   output::write_snapshot_png((fs::path(run_.options.out_dir) / "final.png").string(), frame_of(run_, rotations));
   csv_.close();
-  if (!csv_) throw std::runtime_error("error while writing " + csv_path_);
+  if (!csv_) throw OutputError("cannot write " + csv_path_ + " (closing it failed); the last checkpoint and its rows stay");
 }
 
 }  // namespace drumdem::drum

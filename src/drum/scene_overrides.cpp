@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "src/drum/scene_text.hpp"
+#include "src/drum/toml_guard.hpp"
 #include "src/error.hpp"
 
 namespace drumdem::drum {
@@ -73,8 +74,11 @@ std::string step_text(const std::string& path, const PathStep& s) {
 // as a string (bare words like gear5 or #ff0000).
 toml::table parse_value(const std::string& text) {
   try {
-    toml::table t = toml::parse("value = " + text, std::string_view(kOverrideOrigin));
-    if (t.size() == 1 && t.contains("value")) return t;
+    const std::string line = "value = " + text;
+    if (!non_ascii_outside_strings(line)) {  // else not a TOML value (and toml++ 3.3 would meet undefined behaviour)
+      toml::table t = toml::parse(line, std::string_view(kOverrideOrigin));
+      if (t.size() == 1 && t.contains("value")) return t;
+    }
   } catch (const toml::parse_error&) {
   }
   toml::table t;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "src/drum/scene_text.hpp"
+#include "src/drum/toml_guard.hpp"
 #include "src/error.hpp"
 
 namespace drumdem::drum {
@@ -240,6 +241,10 @@ Scene scene_from_table(const toml::table& root) {
 }
 
 toml::table parse_scene_table(const std::string& text, const std::string& origin) {
+  if (const auto bad = non_ascii_outside_strings(text))  // toml++ 3.3 would meet undefined behaviour
+    throw InputError((origin.empty() ? std::string("scene") : origin) + " line " + std::to_string(bad->line) +
+                     ", column " + std::to_string(bad->column) + ": not valid TOML: " + bad->code_point +
+                     " outside a string or a comment; allowed there: ASCII only (numbers as 1.5e-3)");
   try {
     return toml::parse(std::string_view(text), std::string_view(origin));
   } catch (const toml::parse_error& e) {

@@ -49,6 +49,11 @@ std::string describe(const toml::node& n) {
   if (const auto* s = n.as_string()) return quoted(s->get());
   if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
   if (n.is_table()) return "(a table)";
+  if (const auto* a = n.as_array()) {  // element by element: toml++ 3.3's array printer has undefined
+    std::string out = "[";             // behaviour for floats below 0.1 (docs/reliability.md)
+    for (std::size_t k = 0; k < a->size(); ++k) out += (k ? ", " : "") + describe(*a->get(k));
+    return out + "]";
+  }
   std::ostringstream os;
   n.visit([&os](const auto& x) { os << x; });
   return os.str();

@@ -172,7 +172,7 @@ void write_snapshot_png(const std::string& path, const Frame& f, int width_px) {
   AtomicTarget target(path);
   const cairo_status_t st = cairo_surface_write_to_png(surface.get(), target.temporary_path().c_str());
   if (st != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error("cannot write " + path + ": " + cairo_status_to_string(st));
+    fail_output(path, std::string("cairo: ") + cairo_status_to_string(st));  // exit 4
   target.commit();
 }
 
