@@ -96,8 +96,8 @@ void integrator_step(benchmark::State& state, const std::string& name) {
     maintain_neighbours(*f.sys, f.nl);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(f.discs()));
-  state.counters["force_evals_per_step"] =
-      static_cast<double>(it->stats().force_evaluations) / static_cast<double>(std::max<std::uint64_t>(1, it->stats().steps));
+  state.counters["force_evals_per_step"] = static_cast<double>(it->stats().force_evaluations) /
+                                           static_cast<double>(std::max<std::uint64_t>(1, it->stats().steps));
 }
 BENCHMARK_CAPTURE(integrator_step, verlet, std::string("verlet"));
 BENCHMARK_CAPTURE(integrator_step, gear5, std::string("gear5"));

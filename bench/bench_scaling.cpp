@@ -45,18 +45,22 @@ void time_steps(benchmark::State& state, const KernelSetup& setup, const std::ve
   state.counters["discs"] = n;
   state.counters["pairs_per_disc"] = static_cast<double>(sys.pairs().size()) / n;
   state.counters["contacts_per_disc"] = static_cast<double>(sys.last_commit().contacts) / n;
-  state.counters["ns_per_particle_step"] =
-      benchmark::Counter(n * static_cast<double>(state.iterations()) * 1e-9,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_particle_step"] = benchmark::Counter(
+      n * static_cast<double>(state.iterations()) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void dense_gas_step(benchmark::State& state) {
-  const verification::ManyDiscScene gas =
-      verification::granular_gas(static_cast<std::size_t>(state.range(0)), 7, 0.5);
+  const verification::ManyDiscScene gas = verification::granular_gas(static_cast<std::size_t>(state.range(0)), 7, 0.5);
   time_steps(state, gas.setup, gas.discs, gas.skin_m, gas.contact_time_s / 50);
 }
 // A fixed 300 steps after the warm-up at every size: the same simulated time, so the same state of the gas.
-BENCHMARK(dense_gas_step)->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(300);
+BENCHMARK(dense_gas_step)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(300);
 
 void fill_step(benchmark::State& state) {
   const double discs = static_cast<double>(state.range(0));

@@ -40,8 +40,10 @@ void write_scratch(const std::string& text) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string> parts(1);
   for (std::size_t k = 0; k < size; ++k) {
-    if (data[k] == 0) parts.emplace_back();
-    else parts.back() += static_cast<char>(data[k]);
+    if (data[k] == 0)
+      parts.emplace_back();
+    else
+      parts.back() += static_cast<char>(data[k]);
   }
   write_scratch(parts.front());
   const std::vector<std::string> overrides(parts.begin() + 1, parts.end());

@@ -394,9 +394,8 @@ IntegratorInfo ArkodeErk::info() const {
   std::ostringstream os;
   os << "SUNDIALS ARKODE ERKStep, adaptive "
      << (id == ARKODE_ZONNEVELD_5_3_4 ? std::string("Zonneveld 4(3)") : "ERK table " + std::to_string(id)) << " ("
-     << (t ? t->stages : 0) << " stages), rel_tol "
-     << c.options.rel_tol << ", abs_tol " << c.options.abs_tol << " x (r_min for lengths, "
-     << c.speed_scale_m_s << " m/s for speeds)";
+     << (t ? t->stages : 0) << " stages), rel_tol " << c.options.rel_tol << ", abs_tol " << c.options.abs_tol
+     << " x (r_min for lengths, " << c.speed_scale_m_s << " m/s for speeds)";
   return {"arkode", t ? t->q : 0, true, os.str()};
 }
 

@@ -61,7 +61,7 @@ struct ArkodeErkSettings {
   // adaptive: largest step = max_travel_fraction * L / (2 v_max), v_max the fastest disc at the
   // start of each advance (0 = no limit). See "Tunnelling" above.
   double max_travel_fraction = 0.5;
-  int max_recoveries = 60;       // consecutive rejected trial stages before giving up
+  int max_recoveries = 60;  // consecutive rejected trial stages before giving up
 };
 
 class ArkodeErk final : public Integrator {

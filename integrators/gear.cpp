@@ -77,7 +77,7 @@ void Gear::prime(System& sys, double dt) {
   stats_.force_evaluations += 3;
   // Disc part: r0 = [x | y | theta = 0], r1 = dt [vx | vy | spin], r2 = dt^2/2 [ax | ay | alpha],
   // r3 = dt^3/6 a', r4 = dt^4/24 a'' (r5 = 0 for 6 values).
-  const double* v = s.vx().data();  // [vx | vy | spin] are contiguous in the State
+  const double* v = s.vx().data();     // [vx | vy | spin] are contiguous in the State
   const double* acc = a0.ax().data();  // [ax | ay | alpha] are contiguous in the rates
   const double* am = side_[0].view().ax().data();
   const double* ap = side_[1].view().ax().data();
@@ -178,7 +178,7 @@ StepReport Gear::advance(System& sys, double dt) {
 
   // The predicted state is the trial state of the one force evaluation.
   const auto s = sys.state().view();
-  double* x = s.x().data();  // [x | y]
+  double* x = s.x().data();   // [x | y]
   double* v = s.vx().data();  // [vx | vy | spin]
   double* zeta = s.zeta().data();
   const double inv_dt = 1.0 / dt;

@@ -89,7 +89,7 @@ class Gear final : public Integrator {
   std::vector<double> r_;  // values_ blocks of 3n: [x | y | theta], block k at k * 3n
   std::vector<double> z_;  // values_ blocks of p: zeta
   Rates rates_;
-  State trial_;   // start only: the Taylor states at t -+ dt
+  State trial_;    // start only: the Taylor states at t -+ dt
   Rates side_[2];  // start only: the rates there
   double dt_ = 0;
   bool primed_ = false;

@@ -13,13 +13,13 @@
 namespace drumdem {
 
 struct StepReport {
-  double t_s = 0;              // time reached
+  double t_s = 0;                    // time reached
   std::uint64_t internal_steps = 0;  // accepted steps taken to get there (1 for fixed-step)
 };
 
 struct IntegratorInfo {
   std::string name;
-  int nominal_order = 0;       // the textbook order; the measured one is in docs/integrators.md
+  int nominal_order = 0;  // the textbook order; the measured one is in docs/integrators.md
   bool adaptive = false;
   std::string description;
 };

@@ -104,8 +104,8 @@ void OdeintAdaptive::bind(System& sys) {
   dxdt_.assign(size, 0.0);
   x_new_.assign(size, 0.0);
   dxdt_new_.assign(size, 0.0);
-  controlled_.emplace(odeint_adapter::LayoutErrorChecker(options_.abs_tol, options_.rel_tol,
-                                                        2 * sys.state().layout().discs));
+  controlled_.emplace(
+      odeint_adapter::LayoutErrorChecker(options_.abs_tol, options_.rel_tol, 2 * sys.state().layout().discs));
   ode_.derivative(sys.state().buffer(), dxdt_, sys.time());
   bound_ = &sys;
   epoch_ = sys.epoch();

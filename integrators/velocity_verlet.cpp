@@ -48,7 +48,8 @@ bool VelocityVerlet::carry_rates(System& sys) {
     if (p != System::PairCarry::kNewPair && p >= a.layout().pairs) return false;
   Rates carried(l);
   const RatesView from = a.view(), to = carried.view();
-  std::copy(a.buffer().begin(), a.buffer().begin() + 3 * static_cast<std::ptrdiff_t>(l.discs), carried.buffer().begin());
+  std::copy(a.buffer().begin(), a.buffer().begin() + 3 * static_cast<std::ptrdiff_t>(l.discs),
+            carried.buffer().begin());
   for (std::size_t q = 0; q < l.pairs; ++q)
     to.slip()[q] = c.old_of_new[q] == System::PairCarry::kNewPair ? 0.0 : from.slip()[c.old_of_new[q]];
   a = std::move(carried);
@@ -79,8 +80,8 @@ bool VelocityVerlet::restore_state(System& sys, const std::vector<double>& in) {
     return true;
   };
   double tag = 0, primed = 0, current = 0, epoch = 0, steps = 0, rejected = 0, evals = 0;
-  if (!next(tag) || tag != 1.0 || !next(primed) || !next(current) || !next(epoch) || !next(steps) ||
-      !next(rejected) || !next(evals) || (current != 0.0 && current != 1.0))
+  if (!next(tag) || tag != 1.0 || !next(primed) || !next(current) || !next(epoch) || !next(steps) || !next(rejected) ||
+      !next(evals) || (current != 0.0 && current != 1.0))
     return false;
   Rates restored[2];
   for (Rates& r : restored) {

@@ -33,8 +33,8 @@ struct VerletPass {
                                       const pair::NormalForce& f, bool wall, double spring, double v_floor_m_s) {
     slip[p] = Friction ? g.vs_m_s : 0.0;
     // zeta_{n+1} = zeta* + dt/2 (s_{n+1} - s_n), the trapezoid rule, then the commit rules
-    pair::commit_contact<Friction, Damping>(law, g, f, wall, spring + half_dt_s * (g.vs_m_s - slip_before[p]), v_floor_m_s, h,
-                                   p, sums);
+    pair::commit_contact<Friction, Damping>(law, g, f, wall, spring + half_dt_s * (g.vs_m_s - slip_before[p]),
+                                            v_floor_m_s, h, p, sums);
   }
 };
 
@@ -123,7 +123,7 @@ bool VerletStep::advance_shared(const ForceKernel& kernel, CommitTarget& c, Pair
   const Share share{kernel, shares, in, pass, b, sums_};
   const MutableStateView s = c.state;
   bool complete = true;
-#pragma omp parallel num_threads(static_cast<int>(threads))
+#pragma omp parallel num_threads(static_cast <int>(threads))
   {
     if (static_cast<std::size_t>(omp_get_num_threads()) != threads) {
       complete = false;  // every thread sees the same count: all skip, no barrier is left waiting

@@ -22,11 +22,11 @@
 namespace drumdem::calibration {
 namespace {
 
-constexpr int kOrder = 30;                // Taylor order of a step
-constexpr double kTruncation = 1e-18;     // target size of the first omitted term (u, p are O(1))
-constexpr double kLongestStep = 1.0;      // in s; keeps Horner's sums well conditioned
-constexpr int kMaxSteps = 200000;         // a contact that has not ended by then never will
-constexpr int kSamples = 16;              // points per step at which the end event is looked for
+constexpr int kOrder = 30;             // Taylor order of a step
+constexpr double kTruncation = 1e-18;  // target size of the first omitted term (u, p are O(1))
+constexpr double kLongestStep = 1.0;   // in s; keeps Horner's sums well conditioned
+constexpr int kMaxSteps = 200000;      // a contact that has not ended by then never will
+constexpr int kSamples = 16;           // points per step at which the end event is looked for
 
 struct Point {
   double u = 0, p = 0, tau = 0;
@@ -39,7 +39,7 @@ class TaylorStep {
     u_[0] = start.u;
     p_[0] = start.p;
     tau_[0] = start.tau;
-    std::array<double, kOrder + 1> w{};  // u^2
+    std::array<double, kOrder + 1> w{};   // u^2
     std::array<double, kOrder + 1> w2{};  // u^4
     std::array<double, kOrder + 1> wp{};  // u^2 p
     for (int k = 0; k < kOrder; ++k) {
@@ -117,7 +117,7 @@ NormalCollision normal_collision(double b, EndCriterion end) {
     // out u may fall by at most half of itself per step, so no step jumps over the window.
     if (force_end && !compressing) h = std::min(h, at.u / std::abs(at.p));
     const Point next = poly.at(h);
-    double lo = 0;  // events of this step lie after lo
+    double lo = 0;                     // events of this step lie after lo
     if (compressing && next.p <= 0) {  // maximum compression: x' = 0
       lo = crossing([&](double s) { return poly.at(s).p; }, 0.0, h);
       out.max_overlap = std::pow(poly.at(lo).u, 2);

@@ -32,9 +32,7 @@ inline double effective_mass(double m_i_kg, double m_j_kg) {
 }
 
 // eta_n = (3/2) A k_n  (Brilliantov et al. 1996 PRE 53, 5382).
-inline double damping_coefficient(double dissipation_a_s, double k_n) {
-  return 1.5 * dissipation_a_s * k_n;
-}
+inline double damping_coefficient(double dissipation_a_s, double k_n) { return 1.5 * dissipation_a_s * k_n; }
 
 // Kuwabara–Kono normal force, repulsive positive: F_n = sqrt(xi) (k_n xi + eta_n dxi/dt)
 // (Kuwabara & Kono 1987; Brilliantov et al. 1996). xi^(3/2) is xi*sqrt(xi): one sqrt, no pow.
@@ -49,9 +47,7 @@ inline double normal_force(double k_n, double eta_n, double xi_m, double vn_m_s)
 inline double normal_elastic_force(double k_n, double xi_m, double sqrt_xi) { return k_n * xi_m * sqrt_xi; }
 
 // Elastic energy stored in the normal spring, U = (2/5) k_n xi^(5/2)  (the integral of k_n xi^(3/2)).
-inline double normal_elastic_energy(double k_n, double xi_m) {
-  return 0.4 * k_n * xi_m * xi_m * std::sqrt(xi_m);
-}
+inline double normal_elastic_energy(double k_n, double xi_m) { return 0.4 * k_n * xi_m * xi_m * std::sqrt(xi_m); }
 
 // Hertz duration constant C = (4/5)^(3/5) B(2/5, 1/2) of the elastic contact time (docs/model.md
 // "Tangential force"; the study prints it truncated to 3.21).
@@ -69,9 +65,7 @@ inline double tangential_factor(double c_tn, double m_eff_kg, double k_n) {
   const double pi_over_c = std::numbers::pi / c_tn;
   return 2.0 / 7.0 * m_eff_kg * pi_over_c * pi_over_c * std::pow(k_n / m_eff_kg, 0.8);
 }
-inline double tangential_stiffness(double factor, double v_n0_m_s) {
-  return factor * std::pow(v_n0_m_s, 0.4);
-}
+inline double tangential_stiffness(double factor, double v_n0_m_s) { return factor * std::pow(v_n0_m_s, 0.4); }
 
 // Coulomb-capped history spring: F_t = -sign(zeta) min(k_t |zeta|, mu max(F_n, 0))
 // (Cundall & Strack 1979). Positive F_t acts along the contact tangent.

@@ -11,15 +11,21 @@ namespace drumdem {
 struct PairList {
   std::vector<std::uint32_t> i, j;
   std::size_t size() const { return i.size(); }
-  void add(std::uint32_t a, std::uint32_t b) { i.push_back(a); j.push_back(b); }
-  void clear() { i.clear(); j.clear(); }
+  void add(std::uint32_t a, std::uint32_t b) {
+    i.push_back(a);
+    j.push_back(b);
+  }
+  void clear() {
+    i.clear();
+    j.clear();
+  }
 };
 
 struct ContactHistory {
-  std::vector<double> k_t;             // tangential stiffness fixed at onset [N/m]; 0 while apart
-  std::vector<double> inv_k_t;         // 1 / k_t (0 with k_t): derived, so that the commit needs no division
+  std::vector<double> k_t;               // tangential stiffness fixed at onset [N/m]; 0 while apart
+  std::vector<double> inv_k_t;           // 1 / k_t (0 with k_t): derived, so that the commit needs no division
   std::vector<double> impact_speed_m_s;  // normal speed at onset (floored), for reports
-  std::vector<std::uint8_t> touching;  // 1 while the pair is a committed contact
+  std::vector<std::uint8_t> touching;    // 1 while the pair is a committed contact
   void resize(std::size_t pairs) {
     k_t.assign(pairs, 0.0);
     inv_k_t.assign(pairs, 0.0);

@@ -39,12 +39,11 @@ ForceKernel::ForceKernel(KernelSetup setup, const std::vector<std::uint32_t>& sp
     validate(setup_.species[s], setup_.materials.size(), "species[" + std::to_string(s) + "].");
   validate(setup_.contact, "contact.");
   if (!(setup_.thickness_m > 0)) reject("thickness_m", setup_.thickness_m, "must be > 0 [m]");
-  table_ = PairTable(setup_.materials, setup_.species, setup_.thickness_m, setup_.contact,
-                     setup_.flat_walls, setup_.drums);
+  table_ =
+      PairTable(setup_.materials, setup_.species, setup_.thickness_m, setup_.contact, setup_.flat_walls, setup_.drums);
   const std::size_t n = species_of_disc.size();
   discs_.species = species_of_disc;
-  for (auto* v : {&discs_.radius_m, &discs_.mass_kg, &discs_.inertia_kg_m2, &discs_.inv_mass,
-                  &discs_.inv_inertia})
+  for (auto* v : {&discs_.radius_m, &discs_.mass_kg, &discs_.inertia_kg_m2, &discs_.inv_mass, &discs_.inv_inertia})
     v->resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (species_of_disc[i] >= setup_.species.size())
@@ -114,8 +113,8 @@ void ForceKernel::initialise_rates(RatesView out, std::size_t lo, std::size_t hi
   }
 }
 
-void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s,
-                           RatesView out, PairShares* shares) const {
+void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s, RatesView out,
+                           PairShares* shares) const {
   const PairLoopInputs in = loop_inputs(s, pairs, t_s);
   const EvaluatePass pass{s.zeta().data(), h.k_t.data(), h.touching.data(), out.slip().data()};
   const int threads = shares ? shares->threads() : 1;

@@ -49,8 +49,8 @@ struct PairKinematics {
 };
 
 struct CommitReport {
-  std::size_t contacts = 0;          // touching pairs after the commit
-  double max_overlap_fraction = 0;   // largest xi / min(r_i, r_j)
+  std::size_t contacts = 0;         // touching pairs after the commit
+  double max_overlap_fraction = 0;  // largest xi / min(r_i, r_j)
 };
 
 class ForceKernel {

@@ -38,7 +38,8 @@ CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, Cont
   check_discs(s, t_s);
   const PairLoopInputs in = loop_inputs(s, pairs, t_s);
   CommitPass pass{{s.zeta().data(), h.k_t.data(), h.inv_k_t.data(), h.impact_speed_m_s.data(), h.touching.data()}, {}};
-  with_capabilities(capabilities_, [&]<bool F, bool D, bool C>() { pair_loop<F, D, C>(in, 0, pairs.size(), pass, {}); });
+  with_capabilities(capabilities_,
+                    [&]<bool F, bool D, bool C>() { pair_loop<F, D, C>(in, 0, pairs.size(), pass, {}); });
   pass.sums.contacts = count_contacts(h.touching.data(), 0, pairs.size());
   return finish_commit(s, pairs, pass.sums, t_s, ledger);
 }
@@ -99,7 +100,8 @@ PairKinematics ForceKernel::kinematics(ConstStateView s, const PairList& pairs, 
   pair::Geometry g;
   if (pair_geometry<false>(in, p, g)) {
     const PairLaw& law = pair_law(in, p);
-    k.force_n = (capabilities_.clamp ? pair::normal_force<true, true>(law, g) : pair::normal_force<true, false>(law, g)).f_n_N;
+    k.force_n =
+        (capabilities_.clamp ? pair::normal_force<true, true>(law, g) : pair::normal_force<true, false>(law, g)).f_n_N;
   }
   k.xi_m = g.xi_m;
   k.vn_m_s = g.vn_m_s;

@@ -34,15 +34,15 @@ void validate(const Species& s, std::size_t n_materials, const std::string& p) {
     reject(p + "radius_m", s.radius_m, "must be a finite number > 0 [m]");
   if (!(s.density_kg_m3 > 0) || !std::isfinite(s.density_kg_m3))
     reject(p + "density_kg_m3", s.density_kg_m3, "must be a finite number > 0 [kg/m^3]");
-  if (s.material >= n_materials)
-    reject(p + "material", s.material, "must name a defined material");
+  if (s.material >= n_materials) reject(p + "material", s.material, "must name a defined material");
 }
 
 void validate(const ContactSettings& c, const std::string& p) {
   if (!(c.friction_mu >= 0) || !std::isfinite(c.friction_mu))
     reject(p + "friction_mu", c.friction_mu, "must be a finite number >= 0");
   if (!(c.c_tn > 0) || !std::isfinite(c.c_tn)) reject(p + "c_tn", c.c_tn, "must be > 0 (3.21 or 3.2180654597)");
-  if (!(c.impact_speed_floor_m_s > 0)) reject(p + "impact_speed_floor_m_s", c.impact_speed_floor_m_s, "must be > 0 [m/s]");
+  if (!(c.impact_speed_floor_m_s > 0))
+    reject(p + "impact_speed_floor_m_s", c.impact_speed_floor_m_s, "must be > 0 [m/s]");
   if (!(c.max_overlap_fraction > 0 && c.max_overlap_fraction < 1))
     reject(p + "max_overlap_fraction", c.max_overlap_fraction, "must lie in (0, 1)");
 }

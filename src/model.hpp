@@ -31,7 +31,7 @@ struct Species {
 // Settings of the contact law shared by every pair (docs/model.md "Tangential force").
 struct ContactSettings {
   double friction_mu = 0.5;
-  double c_tn = 3.21;                 // t_n constant: 3.21 as printed, or 3.2180654597 exact
+  double c_tn = 3.21;  // t_n constant: 3.21 as printed, or 3.2180654597 exact
   EndCriterion end = EndCriterion::overlap;
   double impact_speed_floor_m_s = 0.1;  // v_ref: k_t uses max(v_n0, v_ref) so resting contacts keep a stiff spring
   double max_overlap_fraction = 0.5;    // a contact deeper than this fraction of the smaller radius is an instability

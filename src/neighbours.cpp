@@ -37,8 +37,7 @@ PairList NeighbourList::build(ConstStateView s, const DiscProperties& d, const K
   return out;
 }
 
-void NeighbourList::build_into(ConstStateView s, const DiscProperties& d, const KernelSetup& k,
-                               PairList& out) {
+void NeighbourList::build_into(ConstStateView s, const DiscProperties& d, const KernelSetup& k, PairList& out) {
   const std::size_t n = s.layout.discs;
   if (d.size() != n)
     throw std::invalid_argument("NeighbourList::build: " + std::to_string(d.size()) +
@@ -102,48 +101,48 @@ void NeighbourList::build_into(ConstStateView s, const DiscProperties& d, const 
   const double* const radius = d.radius_m.data();
   // The pairs of discs [i0, i1) into `list`, with `partners` as scratch.
   auto pairs_of = [&](std::uint32_t i0, std::uint32_t i1, PairList& list, std::vector<std::uint32_t>& partners) {
-  for (std::uint32_t i = i0; i < i1; ++i) {
-    const double xi = x[i], yi = y[i], ri = radius[i];
-    const std::size_t cx = cell_of_disc_[i] % cells_x_, cy = cell_of_disc_[i] / cells_x_;
-    // Full 3x3 stencil with j > i (not the half stencil): each disc's partners then come out
-    // together, so the list is sorted by i without a global sort.
-    // Branch-free test of each candidate (j > i and within reach are coin flips, and mispredicted
-    // branches were most of the build's time): every candidate is written, the count advances
-    // only for a partner.
-    const std::size_t gy0 = cy > 0 ? cy - 1 : 0, gy1 = std::min(cy + 1, cells_y_ - 1);
-    const std::size_t gx0 = cx > 0 ? cx - 1 : 0, gx1 = std::min(cx + 1, cells_x_ - 1);
-    std::size_t candidates = 0;
-    for (std::size_t gy = gy0; gy <= gy1; ++gy)
-      candidates += cell_start_[gy * cells_x_ + gx1 + 1] - cell_start_[gy * cells_x_ + gx0];
-    if (partners.size() < candidates) partners.resize(2 * candidates);
-    std::uint32_t* const partner = partners.data();
-    std::size_t m = 0;
-    for (std::size_t gy = gy0; gy <= gy1; ++gy) {
-      // the cells gx0..gx1 of a row are consecutive in the counting sort: one run of discs
-      for (std::uint32_t q = cell_start_[gy * cells_x_ + gx0]; q < cell_start_[gy * cells_x_ + gx1 + 1]; ++q) {
-        const std::uint32_t j = sorted_[q];
-        const double dx = xi - x[j], dy = yi - y[j];
-        const double reach = ri + radius[j] + skin_m_;
-        partner[m] = j;
-        m += static_cast<std::size_t>((j > i) & (dx * dx + dy * dy < reach * reach));
+    for (std::uint32_t i = i0; i < i1; ++i) {
+      const double xi = x[i], yi = y[i], ri = radius[i];
+      const std::size_t cx = cell_of_disc_[i] % cells_x_, cy = cell_of_disc_[i] / cells_x_;
+      // Full 3x3 stencil with j > i (not the half stencil): each disc's partners then come out
+      // together, so the list is sorted by i without a global sort.
+      // Branch-free test of each candidate (j > i and within reach are coin flips, and mispredicted
+      // branches were most of the build's time): every candidate is written, the count advances
+      // only for a partner.
+      const std::size_t gy0 = cy > 0 ? cy - 1 : 0, gy1 = std::min(cy + 1, cells_y_ - 1);
+      const std::size_t gx0 = cx > 0 ? cx - 1 : 0, gx1 = std::min(cx + 1, cells_x_ - 1);
+      std::size_t candidates = 0;
+      for (std::size_t gy = gy0; gy <= gy1; ++gy)
+        candidates += cell_start_[gy * cells_x_ + gx1 + 1] - cell_start_[gy * cells_x_ + gx0];
+      if (partners.size() < candidates) partners.resize(2 * candidates);
+      std::uint32_t* const partner = partners.data();
+      std::size_t m = 0;
+      for (std::size_t gy = gy0; gy <= gy1; ++gy) {
+        // the cells gx0..gx1 of a row are consecutive in the counting sort: one run of discs
+        for (std::uint32_t q = cell_start_[gy * cells_x_ + gx0]; q < cell_start_[gy * cells_x_ + gx1 + 1]; ++q) {
+          const std::uint32_t j = sorted_[q];
+          const double dx = xi - x[j], dy = yi - y[j];
+          const double reach = ri + radius[j] + skin_m_;
+          partner[m] = j;
+          m += static_cast<std::size_t>((j > i) & (dx * dx + dy * dy < reach * reach));
+        }
+      }
+      std::sort(partner, partner + m);  // a handful of entries
+      for (std::size_t k = 0; k < m; ++k) list.add(i, partner[k]);
+      // Walls, flat first then drums: their partner indices n + wall are above every disc's.
+      for (std::size_t wall = 0; wall < k.flat_walls.size(); ++wall) {
+        const FlatWall& f = k.flat_walls[wall];
+        const double distance = (xi - f.x_m) * f.nx + (yi - f.y_m) * f.ny;
+        if (distance < ri + skin_m_) list.add(i, static_cast<std::uint32_t>(n + wall));
+      }
+      for (std::size_t drum = 0; drum < k.drums.size(); ++drum) {
+        const DrumWall& dr = k.drums[drum];
+        // R - |x - c| < r_i + skin, without a square root: |x - c|^2 > (R - r_i - skin)^2
+        const double rx = xi - dr.cx_m, ry = yi - dr.cy_m, inner = dr.radius_m - ri - skin_m_;
+        if (inner <= 0 || rx * rx + ry * ry > inner * inner)
+          list.add(i, static_cast<std::uint32_t>(n + k.flat_walls.size() + drum));
       }
     }
-    std::sort(partner, partner + m);  // a handful of entries
-    for (std::size_t k = 0; k < m; ++k) list.add(i, partner[k]);
-    // Walls, flat first then drums: their partner indices n + wall are above every disc's.
-    for (std::size_t wall = 0; wall < k.flat_walls.size(); ++wall) {
-      const FlatWall& f = k.flat_walls[wall];
-      const double distance = (xi - f.x_m) * f.nx + (yi - f.y_m) * f.ny;
-      if (distance < ri + skin_m_) list.add(i, static_cast<std::uint32_t>(n + wall));
-    }
-    for (std::size_t drum = 0; drum < k.drums.size(); ++drum) {
-      const DrumWall& dr = k.drums[drum];
-      // R - |x - c| < r_i + skin, without a square root: |x - c|^2 > (R - r_i - skin)^2
-      const double rx = xi - dr.cx_m, ry = yi - dr.cy_m, inner = dr.radius_m - ri - skin_m_;
-      if (inner <= 0 || rx * rx + ry * ry > inner * inner)
-        list.add(i, static_cast<std::uint32_t>(n + k.flat_walls.size() + drum));
-    }
-  }
   };
   const auto n32 = static_cast<std::uint32_t>(n);
   const int threads = n >= kParallelBuildDiscs ? omp_get_max_threads() : 1;

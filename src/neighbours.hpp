@@ -117,7 +117,7 @@ class NeighbourList {
   std::vector<std::uint32_t> partners_;  // scratch: the partners j > i of one disc
   // Scenes of at least this many discs are listed by all OpenMP threads, a share of the discs each.
   static constexpr std::size_t kParallelBuildDiscs = 2048;
-  std::vector<PairList> pieces_;                         // per-thread lists, concatenated in order
+  std::vector<PairList> pieces_;                              // per-thread lists, concatenated in order
   std::vector<std::vector<std::uint32_t>> scratch_partners_;  // per-thread partners_
   friend void maintain_neighbours(System&, NeighbourList&);
 };

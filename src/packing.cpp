@@ -32,9 +32,11 @@ class Random {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   // Uniform integer in [0, n), n > 0, without modulo bias (rejection of the incomplete last block).
   std::uint64_t below(std::uint64_t n) {
-    const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
+    const std::uint64_t limit =
+        std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
     std::uint64_t r;
-    do r = g_(); while (r >= limit);
+    do r = g_();
+    while (r >= limit);
     return r % n;
   }
 
@@ -51,9 +53,9 @@ void shuffle(std::vector<T>& v, Random& rng) {
 // Where the centre of a disc of radius r with clearance g may go: a box, or a circle above a height.
 struct Region {
   bool circle = false;
-  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;     // box
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;         // box
   double cx = 0, cy = 0, radius = 0, y_min = 0;  // circle
-  std::string name;                           // for messages
+  std::string name;                              // for messages
 
   double area_m2() const {
     if (!circle) return (x1 - x0) * (y1 - y0);
@@ -152,12 +154,14 @@ std::vector<Disc> place(const Region& region, const std::vector<Species>& specie
 
   // Cell grid for the overlap tests, over the region's bounding box, cell >= the longest reach.
   double bx0, by0, bx1, by1;
-  if (!region.centre_bounds(0, 0, bx0, by0, bx1, by1)) cannot_fit(region, species, counts, fraction, gap, "empty region");
+  if (!region.centre_bounds(0, 0, bx0, by0, bx1, by1))
+    cannot_fit(region, species, counts, fraction, gap, "empty region");
   double cell = 2 * r_max + gap;
   const double budget = std::max(64.0, 4.0 * static_cast<double>(n));  // never a grid far larger than the fill
   auto along = [](double extent, double c) { return std::floor(extent / c) + 1; };
   while (along(bx1 - bx0, cell) * along(by1 - by0, cell) > budget) cell *= 1.25;
-  const auto nx = static_cast<std::size_t>(along(bx1 - bx0, cell)), ny = static_cast<std::size_t>(along(by1 - by0, cell));
+  const auto nx = static_cast<std::size_t>(along(bx1 - bx0, cell)),
+             ny = static_cast<std::size_t>(along(by1 - by0, cell));
   auto cell_of = [&](double x, double y, std::size_t& gx, std::size_t& gy) {
     gx = std::min(nx - 1, static_cast<std::size_t>(std::max(0.0, (x - bx0) / cell)));
     gy = std::min(ny - 1, static_cast<std::size_t>(std::max(0.0, (y - by0) / cell)));
@@ -189,7 +193,10 @@ std::vector<Disc> place(const Region& region, const std::vector<Species>& specie
           for (std::size_t q = head[cy * nx + cx]; q != none; q = next[q]) {
             const double dx = x - out[q].x_m, dy = y - out[q].y_m;
             const double reach = r + species[out[q].species].radius_m + gap;
-            if (dx * dx + dy * dy < reach * reach) { ok = false; break; }
+            if (dx * dx + dy * dy < reach * reach) {
+              ok = false;
+              break;
+            }
           }
     }
     if (!ok) {
@@ -220,19 +227,23 @@ double circular_segment_area_m2(double r, double h) {
 std::vector<Disc> random_discs_in_box(const std::vector<Species>& species, const std::vector<std::size_t>& counts,
                                       double x0_m, double y0_m, double x1_m, double y1_m, std::uint64_t seed,
                                       double min_gap_m) {
-  if (!(x1_m > x0_m) || !std::isfinite(x1_m - x0_m)) reject("random_discs_in_box.x1_m", x1_m, "must be finite and > x0_m");
-  if (!(y1_m > y0_m) || !std::isfinite(y1_m - y0_m)) reject("random_discs_in_box.y1_m", y1_m, "must be finite and > y0_m");
+  if (!(x1_m > x0_m) || !std::isfinite(x1_m - x0_m))
+    reject("random_discs_in_box.x1_m", x1_m, "must be finite and > x0_m");
+  if (!(y1_m > y0_m) || !std::isfinite(y1_m - y0_m))
+    reject("random_discs_in_box.y1_m", y1_m, "must be finite and > y0_m");
   Region region;
   region.name = "random_discs_in_box";
   region.x0 = x0_m, region.y0 = y0_m, region.x1 = x1_m, region.y1 = y1_m;
   return place(region, species, counts, seed, min_gap_m);
 }
 
-std::vector<Disc> random_discs_in_circle(const std::vector<Species>& species,
-                                         const std::vector<std::size_t>& counts, double cx_m, double cy_m,
-                                         double radius_m, double y_min_m, std::uint64_t seed, double min_gap_m) {
-  if (!(radius_m > 0) || !std::isfinite(radius_m)) reject("random_discs_in_circle.radius_m", radius_m, "must be > 0 [m]");
-  if (!std::isfinite(cx_m) || !std::isfinite(cy_m)) reject("random_discs_in_circle.cy_m", cy_m, "the centre must be finite");
+std::vector<Disc> random_discs_in_circle(const std::vector<Species>& species, const std::vector<std::size_t>& counts,
+                                         double cx_m, double cy_m, double radius_m, double y_min_m, std::uint64_t seed,
+                                         double min_gap_m) {
+  if (!(radius_m > 0) || !std::isfinite(radius_m))
+    reject("random_discs_in_circle.radius_m", radius_m, "must be > 0 [m]");
+  if (!std::isfinite(cx_m) || !std::isfinite(cy_m))
+    reject("random_discs_in_circle.cy_m", cy_m, "the centre must be finite");
   if (std::isnan(y_min_m)) reject("random_discs_in_circle.y_min_m", y_min_m, "must be a height [m] (or -inf)");
   Region region;
   region.name = "random_discs_in_circle";

@@ -31,9 +31,9 @@ std::vector<Disc> random_discs_in_box(const std::vector<Species>& species, const
 
 // counts[s] discs of species[s] inside the circle of centre (cx, cy) and radius `radius_m`, each
 // disc wholly above the height y_min_m (pass cy - radius or lower for the whole circle).
-std::vector<Disc> random_discs_in_circle(const std::vector<Species>& species,
-                                         const std::vector<std::size_t>& counts, double cx_m, double cy_m,
-                                         double radius_m, double y_min_m, std::uint64_t seed, double min_gap_m);
+std::vector<Disc> random_discs_in_circle(const std::vector<Species>& species, const std::vector<std::size_t>& counts,
+                                         double cx_m, double cy_m, double radius_m, double y_min_m, std::uint64_t seed,
+                                         double min_gap_m);
 
 // counts[s] discs of species[s] in rows inside the circle of radius `radius_m` about the origin,
 // from its top down: rows 2 r_max + gap apart (gap = 0.02 r_max, also kept from the circle), each

@@ -152,8 +152,8 @@ struct HistoryArrays {
 // (A later option such as an untruncated spring changes only the truncation here.)
 template <bool Friction, bool Damping>
 [[gnu::always_inline]] inline void commit_contact(const PairLaw& law, const Geometry& g, const NormalForce& f,
-                                                  bool wall, double zeta_m, double v_floor_m_s,
-                                                  const HistoryArrays& h, std::size_t p, CommitSums& sums) {
+                                                  bool wall, double zeta_m, double v_floor_m_s, const HistoryArrays& h,
+                                                  std::size_t p, CommitSums& sums) {
   sums.worst_fraction = std::max(sums.worst_fraction, g.xi_m * law.inv_r_min);  // xi / min(r_i, r_j)
   if (!h.touching[p]) {
     h.touching[p] = 1;

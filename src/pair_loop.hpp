@@ -35,8 +35,8 @@ struct ForceOut {
   std::size_t lo, hi;
   double *cx, *cy, *ct;
   static ForceOut whole(RatesView r) {
-    return {r.ax().data(), r.ay().data(), r.alpha().data(), 0, r.layout.discs,
-            r.ax().data(), r.ay().data(), r.alpha().data()};
+    return {r.ax().data(),  r.ay().data(), r.alpha().data(), 0,
+            r.layout.discs, r.ax().data(), r.ay().data(),    r.alpha().data()};
   }
 };
 
@@ -49,14 +49,22 @@ struct Capabilities {
 template <class F>
 void with_capabilities(const Capabilities& c, F&& f) {
   switch ((c.friction ? 4 : 0) | (c.damping ? 2 : 0) | (c.clamp ? 1 : 0)) {
-    case 0: return f.template operator()<false, false, false>();
-    case 1: return f.template operator()<false, false, true>();
-    case 2: return f.template operator()<false, true, false>();
-    case 3: return f.template operator()<false, true, true>();
-    case 4: return f.template operator()<true, false, false>();
-    case 5: return f.template operator()<true, false, true>();
-    case 6: return f.template operator()<true, true, false>();
-    default: return f.template operator()<true, true, true>();
+    case 0:
+      return f.template operator()<false, false, false>();
+    case 1:
+      return f.template operator()<false, false, true>();
+    case 2:
+      return f.template operator()<false, true, false>();
+    case 3:
+      return f.template operator()<false, true, true>();
+    case 4:
+      return f.template operator()<true, false, false>();
+    case 5:
+      return f.template operator()<true, false, true>();
+    case 6:
+      return f.template operator()<true, true, false>();
+    default:
+      return f.template operator()<true, true, true>();
   }
 }
 
@@ -141,8 +149,9 @@ void shared_pair_pass(std::size_t t, PairShares& shares, RatesView rates, Run&& 
   const ThreadPartition& part = shares.partition();
   double* const c = shares.crossing(t);
   const std::size_t stride = shares.stride();
-  const ForceOut out{rates.ax().data(), rates.ay().data(), rates.alpha().data(), part.disc_begin[t],
-                     part.disc_begin[t + 1], c, c + stride, c + 2 * stride};
+  const ForceOut out{rates.ax().data(),  rates.ay().data(),      rates.alpha().data(),
+                     part.disc_begin[t], part.disc_begin[t + 1], c,
+                     c + stride,         c + 2 * stride};
   run(part.pair_begin[t], part.pair_begin[t + 1], out);
 #pragma omp barrier
   shares.gather(t, out.ax, out.ay, out.alpha);

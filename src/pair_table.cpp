@@ -15,13 +15,11 @@ double disc_mass(const Species& s, double thickness_m) {
 double disc_inertia(const Species& s, double thickness_m) {
   return 0.5 * disc_mass(s, thickness_m) * s.radius_m * s.radius_m;
 }
-double pair_dissipation(const Material& a, const Material& b) {
-  return 0.5 * (a.dissipation_a_s + b.dissipation_a_s);
-}
+double pair_dissipation(const Material& a, const Material& b) { return 0.5 * (a.dissipation_a_s + b.dissipation_a_s); }
 
 namespace {
-PairLaw make_law(const Material& mi, const Material& mj, double r_i, double r_j, double m_i,
-                 double m_j, const ContactSettings& c) {
+PairLaw make_law(const Material& mi, const Material& mj, double r_i, double r_j, double m_i, double m_j,
+                 const ContactSettings& c) {
   using namespace contact;
   PairLaw law;
   law.k_n = hertz_stiffness(plane_modulus(mi.youngs_modulus_pa, mi.poisson_ratio),
@@ -35,9 +33,9 @@ PairLaw make_law(const Material& mi, const Material& mj, double r_i, double r_j,
 }
 }  // namespace
 
-PairTable::PairTable(const std::vector<Material>& materials, const std::vector<Species>& species,
-                     double thickness_m, const ContactSettings& contact,
-                     const std::vector<FlatWall>& flat_walls, const std::vector<DrumWall>& drums)
+PairTable::PairTable(const std::vector<Material>& materials, const std::vector<Species>& species, double thickness_m,
+                     const ContactSettings& contact, const std::vector<FlatWall>& flat_walls,
+                     const std::vector<DrumWall>& drums)
     : species_(species.size()), columns_(species.size() + flat_walls.size() + drums.size()) {
   const double inf = std::numeric_limits<double>::infinity();
   laws_.resize(species_ * columns_);
@@ -46,14 +44,14 @@ PairTable::PairTable(const std::vector<Material>& materials, const std::vector<S
     const double m_i = disc_mass(si, thickness_m);
     std::size_t col = 0;
     for (const Species& sj : species)
-      laws_[a * columns_ + col++] = make_law(materials[si.material], materials[sj.material], si.radius_m,
-                                             sj.radius_m, m_i, disc_mass(sj, thickness_m), contact);
+      laws_[a * columns_ + col++] = make_law(materials[si.material], materials[sj.material], si.radius_m, sj.radius_m,
+                                             m_i, disc_mass(sj, thickness_m), contact);
     for (const FlatWall& flat : flat_walls)  // flat wall: R_j = inf, m_j = inf
       laws_[a * columns_ + col++] =
           make_law(materials[si.material], materials[flat.material], si.radius_m, inf, m_i, inf, contact);
     for (const DrumWall& drum : drums)  // concave wall: R_j = -R_drum, m_j = inf
-      laws_[a * columns_ + col++] = make_law(materials[si.material], materials[drum.material], si.radius_m,
-                                             -drum.radius_m, m_i, inf, contact);
+      laws_[a * columns_ + col++] =
+          make_law(materials[si.material], materials[drum.material], si.radius_m, -drum.radius_m, m_i, inf, contact);
   }
 }
 

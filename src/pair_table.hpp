@@ -23,9 +23,9 @@ class PairTable {
  public:
   PairTable() = default;
   // Disc–disc laws for every species pair, and a column per wall (shape, radius, material).
-  PairTable(const std::vector<Material>& materials, const std::vector<Species>& species,
-            double thickness_m, const ContactSettings& contact,
-            const std::vector<FlatWall>& flat_walls, const std::vector<DrumWall>& drums);
+  PairTable(const std::vector<Material>& materials, const std::vector<Species>& species, double thickness_m,
+            const ContactSettings& contact, const std::vector<FlatWall>& flat_walls,
+            const std::vector<DrumWall>& drums);
   const PairLaw& disc(std::size_t si, std::size_t sj) const { return laws_[si * columns_ + sj]; }
   const PairLaw& wall(std::size_t si, std::size_t wall) const { return laws_[si * columns_ + species_ + wall]; }
   std::size_t species() const { return species_; }

@@ -30,8 +30,7 @@ struct StateView {
   std::span<T> zeta() const { return {data + 5 * layout.discs, layout.pairs}; }
   std::span<T> all() const { return {data, layout.size()}; }
   operator StateView<const T>() const  // NOLINT(google-explicit-constructor): views convert to const
-    requires(!std::is_const_v<T>)
-  {
+      requires(!std::is_const_v<T>) {
     return {layout, data};
   }
 };
@@ -74,7 +73,10 @@ class State {
 class Rates {
  public:
   explicit Rates(Layout l = {}) : layout_(l), data_(RatesView::size(l), 0.0) {}
-  void resize(Layout l) { layout_ = l; data_.assign(RatesView::size(l), 0.0); }
+  void resize(Layout l) {
+    layout_ = l;
+    data_.assign(RatesView::size(l), 0.0);
+  }
   RatesView view() { return {layout_, data_.data()}; }
   const Layout& layout() const { return layout_; }
   // The raw buffer, for an integrator saving its cached rates to a checkpoint.

@@ -8,10 +8,7 @@
 namespace drumdem {
 
 System::System(ForceKernel kernel, const std::vector<Disc>& discs, PairList pairs, double t0_s)
-    : kernel_(std::move(kernel)),
-      state_(Layout{discs.size(), pairs.size()}),
-      pairs_(std::move(pairs)),
-      t_s_(t0_s) {
+    : kernel_(std::move(kernel)), state_(Layout{discs.size(), pairs.size()}), pairs_(std::move(pairs)), t_s_(t0_s) {
   auto v = state_.view();
   for (std::size_t i = 0; i < discs.size(); ++i) {
     v.x()[i] = discs[i].x_m;
@@ -48,9 +45,7 @@ CommitReport System::commit(double t_s) {
 
 namespace {
 
-std::uint64_t pair_key(const PairList& l, std::size_t p) {
-  return (static_cast<std::uint64_t>(l.i[p]) << 32) | l.j[p];
-}
+std::uint64_t pair_key(const PairList& l, std::size_t p) { return (static_cast<std::uint64_t>(l.i[p]) << 32) | l.j[p]; }
 
 // Indices of l in increasing (i, j), stable. Empty when l is already in order (the NeighbourList
 // output), so the common case allocates nothing.
@@ -200,8 +195,8 @@ void System::restore(const SystemSnapshot& s) {
   epoch_ = s.epoch;
   carry_ = s.carry;
   if (carry_.old_of_new.size() != l.pairs) carry_ = PairCarry{};  // not of this pair list: unusable
-  shares_epoch_ = ~std::uint64_t{0};  // the snapshot's epoch may number another pair list
-  watch_ = NeighbourWatch{};          // the neighbour list's to set again
+  shares_epoch_ = ~std::uint64_t{0};                              // the snapshot's epoch may number another pair list
+  watch_ = NeighbourWatch{};                                      // the neighbour list's to set again
   for (std::size_t k = 0; k < s.drums.size(); ++k)
     kernel_.set_drum_motion(k, s.drums[k].omega_rad_s, s.drums[k].spin_up_start_s, s.drums[k].spin_up_duration_s);
 }

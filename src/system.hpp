@@ -33,9 +33,10 @@ struct SystemSnapshot {
   CommitReport last_commit;
   double t_s = 0;
   std::uint64_t steps = 0, evaluations = 0, epoch = 0;
-  std::vector<DrumWall> drums;  // the kernel's drum walls (their motion: omega, spin-up start, duration)
+  std::vector<DrumWall> drums;         // the kernel's drum walls (their motion: omega, spin-up start, duration)
   std::vector<std::uint32_t> species;  // per disc, in the current (possibly reordered) disc order
-  PairCarry carry;  // the last rebuild's pair map: an integrator restored between it and its next step carries across it
+  PairCarry
+      carry;  // the last rebuild's pair map: an integrator restored between it and its next step carries across it
 };
 
 // What a commit writes, handed to an integrator's own commit pass (System::evaluate_and_commit).

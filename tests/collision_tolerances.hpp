@@ -15,7 +15,7 @@ namespace drumdem::verification {
 
 // The tolerances of issue #10 on the values `against` (the reference, or the published outputs).
 inline void expect_2d_tolerances(const CollisionCase& c, const std::map<std::string, double>& m,
-                          const std::map<std::string, double>& against, const char* what) {
+                                 const std::map<std::string, double>& against, const char* what) {
   SCOPED_TRACE(c.id + " against the " + what);
   const double v = c.impact_speed_m_s, w = v / c.radius_i_m;
   auto rel = [&](const char* k) { return std::abs(m.at(k) / against.at(k) - 1); };
@@ -45,8 +45,8 @@ inline void expect_2d_tolerances(const CollisionCase& c, const std::map<std::str
 // trapezoid booking adds up to 1.1e-5 (measured on the head-on cases P1-P6), so 5e-5 is added.
 inline double friction_booking_bound(const CollisionCase& c, const CollisionOutcome& o) {
   const ReferenceInputs in = reference_inputs(c);
-  const double v_s_max = std::abs(o.reference.at("v_s0")) +
-                         2 * in.tangential_inverse_mass_per_kg * in.m_eff_kg * c.mu * in.v_n0_m_s;
+  const double v_s_max =
+      std::abs(o.reference.at("v_s0")) + 2 * in.tangential_inverse_mass_per_kg * in.m_eff_kg * c.mu * in.v_n0_m_s;
   const double per_step = 0.5 * in.k_t * (v_s_max * o.dt_s) * (v_s_max * o.dt_s);
   return per_step * (o.reference.at("t_c") / o.dt_s) / o.energy.initial_kinetic_J + 5e-5;
 }

@@ -14,8 +14,8 @@
 //   P5 elastic head-on: e_n 5.40, t_c 2.13, xi_max 2.46  (bands [4.5, 6], [1.9, 2.8], [2.2, 2.9])
 //   P1 damped head-on:  e_n 1.28, t_c 1.41, xi_max 1.60  (bands [1.1, 1.8], [1.2, 2], [1.3, 2])
 // The nominal order 4 is not reached: the Kuwabara–Kono force is non-analytic at contact onset
-// (xi^(3/2), and sqrt(xi) xi' for the dashpot; Danby et al. 2013, Comput. Chem. Eng. 58, 211); t_c and xi_max also carry the
-// event-location interpolation error. P1 needs n ~ 10 for e_n error 1e-3, n ~ 65 for 1e-4.
+// (xi^(3/2), and sqrt(xi) xi' for the dashpot; Danby et al. 2013, Comput. Chem. Eng. 58, 211); t_c and xi_max also
+// carry the event-location interpolation error. P1 needs n ~ 10 for e_n error 1e-3, n ~ 65 for 1e-4.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -153,9 +153,8 @@ TEST(ArkodeRecovery, HugeFirstStepIsRetriedAndTheRunSucceeds) {
   EXPECT_EQ(sys.history().touching[0], 0);  // apart again
   const ReferenceResult ref = solve_reference_collision(reference_inputs(c));
   EXPECT_NEAR(restitution(sys, c.impact_speed_m_s), ref.e_n, 1e-5);
-  std::printf("recoveries %lu, steps %lu, rejected %lu, e_n error %.2e\n",
-              static_cast<unsigned long>(ark.recoveries()), static_cast<unsigned long>(ark.stats().steps),
-              static_cast<unsigned long>(ark.stats().rejected_steps),
+  std::printf("recoveries %lu, steps %lu, rejected %lu, e_n error %.2e\n", static_cast<unsigned long>(ark.recoveries()),
+              static_cast<unsigned long>(ark.stats().steps), static_cast<unsigned long>(ark.stats().rejected_steps),
               std::abs(restitution(sys, c.impact_speed_m_s) - ref.e_n));
 }
 

@@ -111,9 +111,12 @@ TEST(AtomicOutput, StaleTemporariesOfDeadProcessesAreRemovedOthersKept) {
   ASSERT_EQ(drumdem::testing::wait_status(dead), 0);
   const std::string dir = fresh("stale"), self = std::to_string(::getpid());
   const std::string stale = dir + "/checkpoint.bin.tmp." + std::to_string(dead);
-  const std::string own_stale = dir + "/summary.json.tmp." + self;  // this pid, but no live target
+  const std::string own_stale = dir + "/summary.json.tmp." + self;                       // this pid, but no live target
   const std::vector<std::string> kept = {dir + "/x.tmp." + std::to_string(::getppid()),  // a running process
-                                         dir + "/x.tmp.", dir + "/x.tmp.0", dir + "/.tmp.1", dir + "/x.tmp.99999999999",
+                                         dir + "/x.tmp.",
+                                         dir + "/x.tmp.0",
+                                         dir + "/.tmp.1",
+                                         dir + "/x.tmp.99999999999",
                                          dir + "/notes.txt"};
   for (const auto& f : kept) spit(f, "keep");
   spit(stale, "partial");

@@ -24,9 +24,15 @@ using testing::spawn_drumdem;
 // A quick preparation: a short settling, the spin-up and one rotation at 600 rpm (about 60,000
 // steps), then 100 timed steps.
 std::vector<std::string> bench_args(const std::string& cache) {
-  return {"bench", std::string(DRUMDEM_SCENES) + "/small_test.toml", "--set", "fill.settle_max_s=0.01", "--set",
-          "drum.rotation_rpm=600", "--set", "drum.spin_up_s=0.05", "--steps", "100", "--repeats", "1", "--threads", "1",
-          "--json", "--cache", cache};
+  return {"bench",     std::string(DRUMDEM_SCENES) + "/small_test.toml",
+          "--set",     "fill.settle_max_s=0.01",
+          "--set",     "drum.rotation_rpm=600",
+          "--set",     "drum.spin_up_s=0.05",
+          "--steps",   "100",
+          "--repeats", "1",
+          "--threads", "1",
+          "--json",    "--cache",
+          cache};
 }
 
 // The one bench-<hash> folder of a cache ("" while there is none).
@@ -51,8 +57,9 @@ TEST(BenchCache, AnInterruptedPreparationIsResumedNotTakenForACacheHit) {
   ASSERT_GT(pid, 0);
   // The preparation's first checkpoint is written when its rotation starts: stop it there, as a
   // time limit (SIGTERM) would.
-  ASSERT_TRUE(testing::wait_until([&] { return !entry_of(cache).empty() && fs::exists(entry_of(cache) + "/checkpoint.bin"); }))
-      << slurp(log);
+  ASSERT_TRUE(testing::wait_until([&] {
+    return !entry_of(cache).empty() && fs::exists(entry_of(cache) + "/checkpoint.bin");
+  })) << slurp(log);
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
   EXPECT_EQ(exit_status(pid), 143) << slurp(log);
   EXPECT_NE(slurp(log).find("resumes it"), std::string::npos) << slurp(log);

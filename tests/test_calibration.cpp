@@ -34,7 +34,8 @@ TEST(Calibration, SmallDampingFollowsTheSeries) {
   const double c1 = std::pow(0.8, 0.4) * std::beta(0.6, 1.5), c2 = 0.7982666;
   for (const double b : {1e-3, 2e-3}) {
     const double series = 1 - c1 * b + c2 * b * b;
-    EXPECT_NEAR(normal_collision(b, EndCriterion::overlap).restitution, series, 1e-9 * (b / 1e-3) * (b / 1e-3) * (b / 1e-3))
+    EXPECT_NEAR(normal_collision(b, EndCriterion::overlap).restitution, series,
+                1e-9 * (b / 1e-3) * (b / 1e-3) * (b / 1e-3))
         << b;
   }
 }

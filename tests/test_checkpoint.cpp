@@ -35,8 +35,8 @@ const std::string small_scene = std::string(DRUMDEM_SCENES) + "/small_test.toml"
 
 std::string fresh_dir(const std::string& name) { return drumdem::testing::fresh_dir("drumdem_test_checkpoint", name); }
 using drumdem::testing::slurp;
-using drumdem::testing::spit;
 using drumdem::testing::spawn_drumdem;
+using drumdem::testing::spit;
 using drumdem::testing::wait_status;
 
 RunOptions quiet(const std::string& out) {
@@ -52,8 +52,8 @@ using drumdem::testing::input_error;
 const std::string& quick_checkpoint_dir() {
   static const std::string dir = [] {
     const std::string d = fresh_dir("quick");
-    run_drum(load_scene(small_scene, {"fill.settle_max_s=0.005", "output.rotations=0.01",
-                                      "output.summary_last_rotations=0.01"}),
+    run_drum(load_scene(small_scene,
+                        {"fill.settle_max_s=0.005", "output.rotations=0.01", "output.summary_last_rotations=0.01"}),
              quiet(d));
     return d;
   }();
@@ -241,7 +241,8 @@ TEST(Checkpoint, MismatchedSceneOnResumeIsRefusedNamingTheKey) {
   EXPECT_EQ(first_scene_difference(to_toml(load_scene(small_scene, {})), to_toml(other_file)).key,
             "species[1].radius_m");
   // The checkpoint's own scene, with a --set that changes nothing, is accepted.
-  EXPECT_EQ(to_toml(resume_scene(dir, "", {"output.rotations=0.01"})), read_checkpoint(dir + "/checkpoint.bin").scene_toml);
+  EXPECT_EQ(to_toml(resume_scene(dir, "", {"output.rotations=0.01"})),
+            read_checkpoint(dir + "/checkpoint.bin").scene_toml);
 }
 
 // The timeseries.csv of another run (shorter than the checkpoint records) is refused.

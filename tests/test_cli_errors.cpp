@@ -45,8 +45,8 @@ std::string mutated_cases(const std::string& key, const std::string& raw_value) 
   // the key is written out again rather than as $1: "$1" followed by a digit would read as $10
   text = std::regex_replace(text, re, "\"" + key + "\": " + raw_value, std::regex_constants::format_first_only);
   // one file per test: ctest runs the tests in parallel
-  const std::string path = ::testing::TempDir() + "cases_" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".json";
+  const std::string path =
+      ::testing::TempDir() + "cases_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".json";
   std::ofstream(path) << text;
   return path;
 }
@@ -106,7 +106,8 @@ TEST(CliErrors, UnknownIntegrator) {
 
 TEST(Cli, JsonOutputHasTheSchemaNames) {
   const std::string out_json = ::testing::TempDir() + "p1.json";
-  const Result r = run("collide --cases " + drumdem::testing::data_path("public_cases.json") + " --id P1 --id P7 --json " + out_json);
+  const Result r = run("collide --cases " + drumdem::testing::data_path("public_cases.json") +
+                       " --id P1 --id P7 --json " + out_json);
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string j = read(out_json);
   for (const char* key : {"\"P1\"", "\"P7\"", "\"t_c\"", "\"e_n\"", "\"xi_max\"", "\"reference\"", "\"energy\"",
@@ -120,7 +121,8 @@ TEST(Cli, JsonOutputHasTheSchemaNames) {
 std::string quick_run(const std::string& name) {
   const std::string out = ::testing::TempDir() + "quick_run_" + name;
   std::filesystem::remove_all(out);
-  return "run " + std::string(DRUMDEM_SCENES) + "/small_test.toml --set fill.settle_max_s=0 --set output.rotations=0.02 " +
+  return "run " + std::string(DRUMDEM_SCENES) +
+         "/small_test.toml --set fill.settle_max_s=0 --set output.rotations=0.02 " +
          "--set output.sample_every_rotations=0.005 --set output.summary_last_rotations=0.01 --out " + out;
 }
 

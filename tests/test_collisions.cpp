@@ -34,8 +34,7 @@ TEST_P(PublicCase, VerletMatchesTheReference) {
   EXPECT_GT(std::abs(m.at("t_c") / o.dt_s - std::round(m.at("t_c") / o.dt_s)), 1e-6);
 }
 
-INSTANTIATE_TEST_SUITE_P(Foundation, PublicCase,
-                         ::testing::Values("P1", "P2", "P3", "P4", "P5", "P6", "P7", "P8"));
+INSTANTIATE_TEST_SUITE_P(Foundation, PublicCase, ::testing::Values("P1", "P2", "P3", "P4", "P5", "P6", "P7", "P8"));
 
 TEST(Collisions, ElasticHeadOnMatchesClosedForms) {
   const CollisionCase& c = testing::public_case("P5");
@@ -44,7 +43,8 @@ TEST(Collisions, ElasticHeadOnMatchesClosedForms) {
   EXPECT_LT(relative_error(o.reference.at("xi_max"), o.reference.at("xi_max_hertz")), 1e-12);
   // After an elastic head-on contact the only energy error is that of the rebound speed: the budget
   // shows (m_eff / m_i)(e_n^2 - 1) of the initial kinetic energy m_i v^2 / 2 (measured 1.3e-8).
-  const double m_i = c.density_i_kg_m3 * c.radius_i_m * c.radius_i_m, m_j = c.density_j_kg_m3 * c.radius_j_m * c.radius_j_m;
+  const double m_i = c.density_i_kg_m3 * c.radius_i_m * c.radius_i_m,
+               m_j = c.density_j_kg_m3 * c.radius_j_m * c.radius_j_m;
   const double e = o.measured.at("e_n");
   EXPECT_NEAR(o.energy.residual_relative, m_j / (m_i + m_j) * (e * e - 1), 1e-12);
   EXPECT_LT(std::abs(o.energy.residual_relative), 5e-8);
@@ -80,7 +80,7 @@ TEST(Collisions, HugeStepIsDetectedAsInstability) {
     FAIL() << "no instability reported";
   } catch (const InstabilityError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("t_c"), std::string::npos) << what;   // names the step against t_c
+    EXPECT_NE(what.find("t_c"), std::string::npos) << what;     // names the step against t_c
     EXPECT_NE(what.find("disc 0"), std::string::npos) << what;  // and the pair
   }
 }

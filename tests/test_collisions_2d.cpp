@@ -46,7 +46,8 @@ class Kernel2d : public ::testing::TestWithParam<std::string> {};
 TEST_P(Kernel2d, VerletMatchesTheReferenceAndThePublishedValues) {
   const CollisionCase& c = case_of("", GetParam());
   if (c.tangential_law != TangentialLaw::truncated)
-    GTEST_SKIP() << c.id << " uses the untruncated (literal) tangential law, which the force kernel does not "
+    GTEST_SKIP() << c.id
+                 << " uses the untruncated (literal) tangential law, which the force kernel does not "
                     "implement yet (issue #13); the 2-D reference is tested against it in test_reference_2d";
   const CollisionOutcome o = run_collision(c, CollisionOptions{});
   print_errors(c, o);
@@ -113,7 +114,8 @@ TEST(Kernel2d, OnsetPhaseErrorOfTheSpringIsFirstOrder) {
       worst = std::max(worst, std::abs(o.measured.at("e_t") - o.reference.at("e_t")));
       EXPECT_LT(std::abs(o.measured.at("e_n") - o.reference.at("e_n")), 3e-4) << n << " " << flight;
     }
-    std::printf("[ kernel 2-D ] Q1 at t_c/%g: largest e_t error over the onset phase %.2e (issue #10: 2e-3)\n", n, worst);
+    std::printf("[ kernel 2-D ] Q1 at t_c/%g: largest e_t error over the onset phase %.2e (issue #10: 2e-3)\n", n,
+                worst);
     EXPECT_LT(worst, 1.0 / n);
   }
 }
@@ -140,9 +142,7 @@ TEST(Cases2d, BadKeysAreNamed) {
       "impact_speed": 1, "end_criterion": "overlap", )";
   const std::string wall = R"({"cases": [{"id": "X", "inputs": {"partner": "concave_wall", "E_i": 1e7, "nu_i": 0.3,
       "rho_i": 1000, "r_i": 0.001, "thickness": 0.001, "A": 0, "impact_speed": 1, "end_criterion": "overlap", )";
-  auto message = [](const std::string& text) {
-    return testing::input_error([&] { parse_cases(text, "test"); });
-  };
+  auto message = [](const std::string& text) { return testing::input_error([&] { parse_cases(text, "test"); }); };
   std::string m = message(disc + R"("tangential_law": "sticky"}}]})");
   EXPECT_NE(m.find("tangential_law"), std::string::npos) << m;
   EXPECT_NE(m.find("sticky"), std::string::npos) << m;

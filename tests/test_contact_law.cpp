@@ -42,7 +42,7 @@ TEST(ContactLaw, CoulombCapAndTruncation) {
   EXPECT_DOUBLE_EQ(contact::tangential_force(kt, 1e-6, mu, fn), -kt * 1e-6);  // stick
   EXPECT_DOUBLE_EQ(contact::tangential_force(kt, 1.0, mu, fn), -mu * fn);     // slip, capped
   EXPECT_DOUBLE_EQ(contact::tangential_force(kt, -1.0, mu, fn), mu * fn);
-  EXPECT_DOUBLE_EQ(contact::tangential_force(kt, 1.0, mu, -0.3), 0.0);       // attractive F_n: no friction
+  EXPECT_DOUBLE_EQ(contact::tangential_force(kt, 1.0, mu, -0.3), 0.0);  // attractive F_n: no friction
   EXPECT_DOUBLE_EQ(contact::truncate_spring(1 / kt, 1.0, mu, fn), mu * fn / kt);
   EXPECT_DOUBLE_EQ(contact::truncate_spring(1 / kt, -1.0, mu, fn), -mu * fn / kt);
   EXPECT_EQ(contact::truncate_spring(1 / kt, 1e-6, mu, fn), 1e-6);  // stick: untouched
@@ -65,8 +65,8 @@ System two_discs(double gap_m, double vx_rel, double mu, EndCriterion end, doubl
 TEST(ForceKernel, NewtonsThirdLawAndTorques) {
   System sys = two_discs(2e-5, -0.3, 0.5, EndCriterion::overlap, 2e-6);
   auto s = sys.state().view();
-  s.vy()[1] = 0.2;      // tangential relative motion
-  s.zeta()[0] = 1e-7;   // a small stretched spring
+  s.vy()[1] = 0.2;     // tangential relative motion
+  s.zeta()[0] = 1e-7;  // a small stretched spring
   Rates r(sys.state().layout());
   sys.evaluate(sys.state().view(), 0, r.view());
   const auto& d = sys.kernel().discs();

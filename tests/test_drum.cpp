@@ -52,7 +52,8 @@ TEST(DrumSetup, RestitutionIsCalibratedAndAnUnreachableOneNamesTheKey) {
   const double m = 1000 * std::numbers::pi * 1e-3 * 1e-3 * 1e-3;
   EXPECT_EQ(kernel_setup(s).materials[0].dissipation_a_s,
             calibration::dissipation_for_restitution_s(0.5 * m, k_n, 1.0, 0.9, EndCriterion::overlap));
-  s.materials[0].restitution = 0.5 * calibration::normal_collision(calibration::kMaxDamping, EndCriterion::overlap).restitution;
+  s.materials[0].restitution =
+      0.5 * calibration::normal_collision(calibration::kMaxDamping, EndCriterion::overlap).restitution;
   const std::string msg = drumdem::testing::input_error([&] { kernel_setup(s); });
   EXPECT_NE(msg.find("materials[0].restitution = "), std::string::npos) << msg;
   EXPECT_NE(msg.find("not reachable"), std::string::npos) << msg;
@@ -117,9 +118,9 @@ TEST(DrumRun, HeavierBigDiscsSitFurtherOut) {
   for (const int seed : {1, 2}) {
     auto chi_of = [&](const char* rho) {
       const std::string dir = "drum_rho" + std::string(rho) + "_seed" + std::to_string(seed);
-      const nlohmann::json sum = run_small(dir, {"output.rotations=6", "output.summary_last_rotations=2",
-                                                 "output.sample_every_rotations=0.5", "fill.seed=" + std::to_string(seed),
-                                                 std::string("species.0.density_kg_m3=") + rho});
+      const nlohmann::json sum =
+          run_small(dir, {"output.rotations=6", "output.summary_last_rotations=2", "output.sample_every_rotations=0.5",
+                          "fill.seed=" + std::to_string(seed), std::string("species.0.density_kg_m3=") + rho});
       return double(sum["chi"]["mean"]);
     };
     const double chi_s = chi_of("1000"), chi_sd = chi_of("3000");

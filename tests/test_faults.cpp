@@ -37,13 +37,31 @@ std::string fresh(const std::string& name) { return fresh_dir("drumdem_test_faul
 // The fault scene: the small test scene made short (settling 0.02 s, dt = t_c/20, a 0.02 s spin-up,
 // 0.15 rotations), with a checkpoint every 0.01 rotation: 15 checkpoints in about 10^4 steps.
 std::vector<std::string> fault_run(const std::string& out, const std::string& rotations = "0.15") {
-  return {"run", small_scene, "--quiet", "--threads", "1",
-          "--set", "fill.settle_max_s=0.02", "--set", "time_step.fraction_of_tc=0.05",
-          "--set", "drum.spin_up_s=0.02", "--set", "output.rotations=" + rotations,
-          "--set", "output.sample_every_rotations=0.03", "--set", "output.checkpoint_every_rotations=0.01",
-          "--set", "output.summary_last_rotations=" + rotations, "--out", out};
+  return {"run",
+          small_scene,
+          "--quiet",
+          "--threads",
+          "1",
+          "--set",
+          "fill.settle_max_s=0.02",
+          "--set",
+          "time_step.fraction_of_tc=0.05",
+          "--set",
+          "drum.spin_up_s=0.02",
+          "--set",
+          "output.rotations=" + rotations,
+          "--set",
+          "output.sample_every_rotations=0.03",
+          "--set",
+          "output.checkpoint_every_rotations=0.01",
+          "--set",
+          "output.summary_last_rotations=" + rotations,
+          "--out",
+          out};
 }
-std::vector<std::string> resume(const std::string& dir) { return {"run", "--resume", dir, "--quiet", "--threads", "1"}; }
+std::vector<std::string> resume(const std::string& dir) {
+  return {"run", "--resume", dir, "--quiet", "--threads", "1"};
+}
 
 // The uninterrupted run of the fault scene, and how long it took.
 struct Reference {
@@ -188,7 +206,8 @@ TEST(Faults, KilledRunsAlwaysResumeToTheUninterruptedResult) {
 // A tmpfs of `bytes` mounted at a fresh folder, in a mount namespace of this test process alone (it
 // goes away with the process); empty if this process may not mount (not root, no CAP_SYS_ADMIN).
 std::string private_tmpfs(const std::string& name, std::size_t bytes) {
-  static const bool unshared = ::unshare(CLONE_NEWNS) == 0 && ::mount("none", "/", nullptr, MS_REC | MS_PRIVATE, nullptr) == 0;
+  static const bool unshared =
+      ::unshare(CLONE_NEWNS) == 0 && ::mount("none", "/", nullptr, MS_REC | MS_PRIVATE, nullptr) == 0;
   if (!unshared) return "";
   const std::string dir = fresh(name);
   if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, ("size=" + std::to_string(bytes)).c_str()) != 0) return "";
@@ -259,8 +278,9 @@ TEST(Faults, AFullDiskStopsTheRunWithExitFourAndLosesNothing) {
 TEST(Faults, CollideJsonOntoAFullDiskIsExitFourAndKeepsTheEarlierFile) {
   const std::string mnt = private_tmpfs("full_json", 1u << 20);
   if (mnt.empty()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root or CAP_SYS_ADMIN)";
-  const std::vector<std::string> collide = {"collide", "--cases", std::string(DRUMDEM_TEST_DATA) + "/public_cases.json",
-                                            "--id", "P1", "--json", mnt + "/p1.json"};
+  const std::vector<std::string> collide = {
+      "collide", "--cases",       std::string(DRUMDEM_TEST_DATA) + "/public_cases.json", "--id", "P1",
+      "--json",  mnt + "/p1.json"};
   ASSERT_EQ(run_drumdem(collide, mnt + "/../drumdem_test_faults_json1.log").status, 0);
   const std::string earlier = slurp(mnt + "/p1.json");
   fill_leaving_pages(mnt, 0);
@@ -313,9 +333,9 @@ TEST(Faults, CollideJsonToAnUnwritablePathIsExitFour) {
   fs::create_directories(dir + "/a_folder/inside");
   for (const std::string& target : {dir + "/missing/p1.json", dir + "/a_folder"}) {
     SCOPED_TRACE(target);
-    const Finished f = run_drumdem({"collide", "--cases", std::string(DRUMDEM_TEST_DATA) + "/public_cases.json", "--id",
-                                    "P1", "--json", target},
-                                   dir + "/../drumdem_test_faults_collide.log");
+    const Finished f = run_drumdem(
+        {"collide", "--cases", std::string(DRUMDEM_TEST_DATA) + "/public_cases.json", "--id", "P1", "--json", target},
+        dir + "/../drumdem_test_faults_collide.log");
     EXPECT_EQ(f.status, 4) << f.output;
     EXPECT_NE(f.output.find("drumdem: output error: cannot write " + target + " ("), std::string::npos) << f.output;
   }
@@ -374,10 +394,12 @@ TEST(Faults, AKilledRunLeavesNoPlotterWritingBehind) {
   fs::create_directories(bin);
   spit(bin + "/gnuplot",
        "#!/bin/sh\n"
-       "touch '" + marker + "'\n"
-       "sleep 1\n"
-       "tmp=$(printf '%s' \"$2\" | sed \"s/^out = '\\(.*\\)'$/\\1/\")\n"
-       "printf 'png' > \"$tmp\"\n");
+       "touch '" +
+           marker +
+           "'\n"
+           "sleep 1\n"
+           "tmp=$(printf '%s' \"$2\" | sed \"s/^out = '\\(.*\\)'$/\\1/\")\n"
+           "printf 'png' > \"$tmp\"\n");
   fs::permissions(bin + "/gnuplot", fs::perms::owner_all);
   const char* old_path = std::getenv("PATH");
   const std::string saved = old_path ? old_path : "";

@@ -36,8 +36,10 @@ std::vector<fs::path> inputs(const std::string& kind, const std::string& target)
 void read_scene_input(const std::string& bytes) {
   std::vector<std::string> parts(1);
   for (const char c : bytes) {
-    if (c == 0) parts.emplace_back();
-    else parts.back() += c;
+    if (c == 0)
+      parts.emplace_back();
+    else
+      parts.back() += c;
   }
   const std::string path = testing::fresh_dir("drumdem_test_fuzz", "scene") + "/scene.toml";
   testing::spit(path, parts.front());
@@ -83,7 +85,8 @@ TEST(FuzzRegressions, AnArrayOfSmallFloatsInAMessageIsDescribedElementByElement)
 // comments (where TOML allows ASCII only) is now refused before toml++ sees it, naming where.
 TEST(FuzzRegressions, ANonAsciiCharacterOutsideStringsIsRefusedBeforeTomlSeesIt) {
   std::string msg = testing::input_error([] { drum::parse_scene("name = \u00a71)\n", "s.toml"); });
-  EXPECT_NE(msg.find("s.toml line 1, column 8: not valid TOML: U+00A7 outside a string or a comment"), std::string::npos)
+  EXPECT_NE(msg.find("s.toml line 1, column 8: not valid TOML: U+00A7 outside a string or a comment"),
+            std::string::npos)
       << msg;
   msg = testing::input_error([] { drum::parse_scene("[drum]\ndiameter_m = 0.2\u00d7\n", "s.toml"); });
   EXPECT_NE(msg.find("line 2, column 17: not valid TOML: U+00D7"), std::string::npos) << msg;
@@ -96,8 +99,8 @@ TEST(FuzzRegressions, ANonAsciiCharacterOutsideStringsIsRefusedBeforeTomlSeesIt)
 
 TEST(FuzzRegressions, TheNonAsciiScanSkipsEveryKindOfStringAndComment) {
   using drum::non_ascii_outside_strings;
-  for (const char* ok : {"a = \"\u00e9\\\"\u00e9\"", "a = '\u00e9'", "a = \"\"\"\n\u00e9\"\n\"\"\"", "a = \'\'\'\u00e9\n\'\'\'",
-                         "# \u00e9", "\"\u00e9\" = 1"})
+  for (const char* ok : {"a = \"\u00e9\\\"\u00e9\"", "a = '\u00e9'", "a = \"\"\"\n\u00e9\"\n\"\"\"",
+                         "a = \'\'\'\u00e9\n\'\'\'", "# \u00e9", "\"\u00e9\" = 1"})
     EXPECT_FALSE(non_ascii_outside_strings(ok)) << ok;
   const auto bad = non_ascii_outside_strings("a = \"\"\"x\ny\"\"\"\nb = \u00e9");
   ASSERT_TRUE(bad);

@@ -10,7 +10,8 @@
 //   [gear5 2.38 2.45 2.45, gear6 2.53 2.50 2.50]: the t^(3/2) onset of the Hertz force perturbs the
 //   Nordsieck values by O(dt^3.5) and v = r1/dt turns that into O(dt^2.5).
 //  damped head-on P1: t_c, xi_max at order 1.5 [1.52 1.56 / 1.57 1.58] (the t^(1/2) onset of the
-//   dashpot; Danby et al. 2013, Comput. Chem. Eng. 58, 211); e_n at 1.0-2.0 only [1.32 / 1.17]: its error changes sign near t_c/50.
+//   dashpot; Danby et al. 2013, Comput. Chem. Eng. 58, 211); e_n at 1.0-2.0 only [1.32 / 1.17]: its error changes sign
+//   near t_c/50.
 //  public cases P1..P8 at t_c/50 (gear5 and gear6): the foundation tolerances, t_c and xi_max 5e-4
 //   relative, e_n 3e-4 absolute, e_t and v_s_final/v_s0 1e-2, xi_end 1e-3 relative, linear momentum
 //   1e-12; the energy budget closes to 1e-3 [worst P7 9.3e-4]; Gear is not symplectic, so the elastic
@@ -96,8 +97,8 @@ TEST(GearSmooth, FourthAndFifthOrderWithVelocityDependentForces) {
       ez.push_back(std::abs(s.zeta - ref.zeta) / kZetaScale);
     }
     const double oy = fit_order(dt, ey).order, ovx = fit_order(dt, evx).order, oz = fit_order(dt, ez).order;
-    std::printf("%s smooth contact: order y %.2f vx %.2f zeta %.2f; errors at %.0f steps %.1e %.1e %.1e\n", name,
-                oy, ovx, oz, kDuration / dt[0], ey[0], evx[0], ez[0]);
+    std::printf("%s smooth contact: order y %.2f vx %.2f zeta %.2f; errors at %.0f steps %.1e %.1e %.1e\n", name, oy,
+                ovx, oz, kDuration / dt[0], ey[0], evx[0], ez[0]);
     const double lo = five ? 3.7 : 4.7, hi = five ? 4.5 : 6.2;
     for (double o : {oy, ovx, oz}) {
       EXPECT_GT(o, lo) << name;
@@ -205,8 +206,8 @@ OrderFit measured_order(const std::string& integrator, const std::string& id, co
     err.push_back(output_error(o, output));
   }
   const OrderFit f = fit_order(dt, err);
-  std::printf("%s %s %-7s measured order %.3f (r^2 %.3f)\n", integrator.c_str(), id.c_str(), output.c_str(),
-              f.order, f.r_squared);
+  std::printf("%s %s %-7s measured order %.3f (r^2 %.3f)\n", integrator.c_str(), id.c_str(), output.c_str(), f.order,
+              f.r_squared);
   return f;
 }
 
@@ -266,8 +267,7 @@ TEST_P(GearPublicCase, MeetsTheFoundationTolerancesAtFiftyStepsPerContact) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Foundation, GearPublicCase,
-                         ::testing::Values("P1", "P2", "P3", "P4", "P5", "P6", "P7", "P8"));
+INSTANTIATE_TEST_SUITE_P(Foundation, GearPublicCase, ::testing::Values("P1", "P2", "P3", "P4", "P5", "P6", "P7", "P8"));
 
 }  // namespace
 }  // namespace drumdem::verification

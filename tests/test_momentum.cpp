@@ -33,8 +33,10 @@ TEST(MomentumCloud, LinearMomentumIsKeptToRoundOff) {
   const double eps = std::numeric_limits<double>::epsilon();
   const double random_walk = std::sqrt(static_cast<double>(r.steps) / static_cast<double>(r.discs)) * eps;
   const double relative = r.linear_change_Ns / r.momentum_scale_Ns;
-  std::printf("[ momentum ] linear: |P_end - P_start| = %.2e N s = %.2e of sum m|v| (random-walk bound %.1e, "
-              "worst case %.1e)\n", r.linear_change_Ns, relative, random_walk, r.linear_bound_Ns / r.momentum_scale_Ns);
+  std::printf(
+      "[ momentum ] linear: |P_end - P_start| = %.2e N s = %.2e of sum m|v| (random-walk bound %.1e, "
+      "worst case %.1e)\n",
+      r.linear_change_Ns, relative, random_walk, r.linear_bound_Ns / r.momentum_scale_Ns);
   EXPECT_LT(r.linear_change_Ns, r.linear_bound_Ns);
   EXPECT_LT(relative, random_walk);
 }
@@ -47,10 +49,11 @@ TEST(MomentumCloud, LinearMomentumIsKeptToRoundOff) {
 // (1.5e-4, 9.8e-6, 1.6e-6 at t_c/25, /100, /200), asserted at 2.5e-4 (about 5x).
 TEST(MomentumCloud, AngularMomentumChangesByTheUnbalancedLeverArmTorque) {
   const CloudResult& r = cloud();
-  std::printf("[ momentum ] angular: L_end - L_start = %.4e J s = %.2e of sum(m|x x v| + I|omega|); "
-              "-int sum xi F_t dt = %.4e; int sum xi |F_t| dt = %.4e (%.2e per contact)\n",
-              r.angular_change_Js, r.angular_change_Js / r.angular_scale_Js, r.torque_integral_Js, r.torque_bound_Js,
-              r.torque_bound_Js / r.collisions_estimate);
+  std::printf(
+      "[ momentum ] angular: L_end - L_start = %.4e J s = %.2e of sum(m|x x v| + I|omega|); "
+      "-int sum xi F_t dt = %.4e; int sum xi |F_t| dt = %.4e (%.2e per contact)\n",
+      r.angular_change_Js, r.angular_change_Js / r.angular_scale_Js, r.torque_integral_Js, r.torque_bound_Js,
+      r.torque_bound_Js / r.collisions_estimate);
   EXPECT_LT(std::abs(r.angular_change_Js), r.torque_bound_Js);
   EXPECT_LT(std::abs(r.angular_change_Js - r.torque_integral_Js), 2.5e-4 * r.torque_bound_Js);
   EXPECT_GT(std::abs(r.angular_change_Js), 1e6 * std::numeric_limits<double>::epsilon() * r.angular_scale_Js)

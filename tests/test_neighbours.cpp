@@ -74,7 +74,8 @@ Scene random_scene(std::size_t n, double side_m, std::uint64_t seed, bool walls)
   }
   if (walls) {
     sc.setup.flat_walls = {FlatWall{0, 0.01, 0, 1}, FlatWall{side_m, 0, -std::sqrt(0.5), std::sqrt(0.5)}};
-    sc.setup.drums = {DrumWall{0.5 * side_m, 0.5 * side_m, 0.45 * side_m}, DrumWall{0.3 * side_m, 0.6 * side_m, 0.1 * side_m}};
+    sc.setup.drums = {DrumWall{0.5 * side_m, 0.5 * side_m, 0.45 * side_m},
+                      DrumWall{0.3 * side_m, 0.6 * side_m, 0.1 * side_m}};
   }
   return sc;
 }
@@ -227,8 +228,7 @@ TEST(System, ReplacePairsMergesSortedAndUnsortedAlike) {
   const bool had = find_pair(sys.pairs(), 0, 99) < sys.pairs().size();
   sys.replace_pairs(scrambled);
   const auto l = sys.pairs();
-  for (std::size_t p = 0; p + 1 < l.size(); ++p)
-    EXPECT_EQ(sys.state().view().zeta()[p], double(l.i[p]) * 1e4 + l.j[p]);
+  for (std::size_t p = 0; p + 1 < l.size(); ++p) EXPECT_EQ(sys.state().view().zeta()[p], double(l.i[p]) * 1e4 + l.j[p]);
   EXPECT_EQ(sys.state().view().zeta()[l.size() - 1], had ? 99.0 : 0.0);
 }
 
@@ -346,10 +346,11 @@ TEST(NeighbourList, DrumSettlesUnderGravity) {
   const auto s = std::as_const(sys).state().view();
   for (std::size_t i = 0; i < d.size(); ++i) EXPECT_LT(std::hypot(s.x()[i], s.y()[i]), R) << "disc " << i;
 
-  std::printf("[ settle   ] %zu steps in %.2f s, %llu builds (%.0f steps per build) at skin %.1f mm, "
-              "KE max %.3g J end %.3g J, max overlap %.3g of r\n",
-              steps, wall_s, static_cast<unsigned long long>(nl.builds()), double(steps) / double(nl.builds()),
-              skin * 1e3, ke_max, ke_end, sys.last_commit().max_overlap_fraction);
+  std::printf(
+      "[ settle   ] %zu steps in %.2f s, %llu builds (%.0f steps per build) at skin %.1f mm, "
+      "KE max %.3g J end %.3g J, max overlap %.3g of r\n",
+      steps, wall_s, static_cast<unsigned long long>(nl.builds()), double(steps) / double(nl.builds()), skin * 1e3,
+      ke_max, ke_end, sys.last_commit().max_overlap_fraction);
   for (const double sk : {0.5e-3, 1e-3}) {  // build cost and list size for the settled pile
     NeighbourList probe(sk);
     PairList out;
@@ -358,10 +359,11 @@ TEST(NeighbourList, DrumSettlesUnderGravity) {
     const auto b0 = std::chrono::steady_clock::now();
     for (int r = 0; r < reps; ++r) probe.build_into(s, d, k, out);
     const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - b0).count();
-    std::printf("[ settle   ] skin %.1f mm: %.1f ns per disc per build, %.2f pairs per disc (%zu pairs, "
-                "%zu touching at the end)\n",
-                sk * 1e3, ns / reps / double(d.size()), double(out.size()) / double(d.size()), out.size(),
-                sys.last_commit().contacts);
+    std::printf(
+        "[ settle   ] skin %.1f mm: %.1f ns per disc per build, %.2f pairs per disc (%zu pairs, "
+        "%zu touching at the end)\n",
+        sk * 1e3, ns / reps / double(d.size()), double(out.size()) / double(d.size()), out.size(),
+        sys.last_commit().contacts);
   }
 }
 

@@ -64,8 +64,8 @@ Ladder run_ladder(const std::string& integrator, const std::string& id, bool fix
 
 double order(const Ladder& l, const std::string& integrator, const std::string& id, const std::string& output) {
   const OrderFit f = fit_order(l.dt, l.error.at(output));
-  std::printf("%s %s %-7s measured order %.3f (r^2 %.3f)\n", integrator.c_str(), id.c_str(), output.c_str(),
-              f.order, f.r_squared);
+  std::printf("%s %s %-7s measured order %.3f (r^2 %.3f)\n", integrator.c_str(), id.c_str(), output.c_str(), f.order,
+              f.r_squared);
   return f.order;
 }
 
@@ -123,15 +123,15 @@ TEST(OdeintAdaptive, RestitutionErrorFollowsTheTolerance) {
   for (double tol : {1e-6, 1e-7, 1e-8, 1e-9}) {
     runs.push_back(adaptive_run("P1", tol, 20));
     const CollisionOutcome& o = runs.back();
-    std::printf("odeint-adaptive P1 rel_tol %.0e: e_n error %.2e, %llu steps, %llu rejected, %llu evaluations\n",
-                tol, error_of(o, "e_n"), static_cast<unsigned long long>(o.stats.steps),
+    std::printf("odeint-adaptive P1 rel_tol %.0e: e_n error %.2e, %llu steps, %llu rejected, %llu evaluations\n", tol,
+                error_of(o, "e_n"), static_cast<unsigned long long>(o.stats.steps),
                 static_cast<unsigned long long>(o.stats.rejected_steps),
                 static_cast<unsigned long long>(o.stats.force_evaluations));
     EXPECT_LT(error_of(o, "e_n"), 5 * tol);
   }
   EXPECT_LT(error_of(runs.back(), "e_n"), 1e-2 * error_of(runs.front(), "e_n"));
   EXPECT_GT(runs.back().stats.steps, 2 * runs.front().stats.steps);  // tighter: more internal steps
-  EXPECT_GT(runs.back().stats.rejected_steps, 0u);                    // the onset is found by rejections
+  EXPECT_GT(runs.back().stats.rejected_steps, 0u);                   // the onset is found by rejections
 }
 
 TEST(OdeintAdaptive, CostPerTryIsSixEvaluations) {
@@ -163,12 +163,13 @@ TEST_P(OdeintPublicCase, MatchesTheReference) {
   } else {
     EXPECT_GE(o.stats.steps, o.steps);  // internal steps
   }
-  std::printf("%s %s: t_c %.1e xi_max %.1e e_n %.1e e_t %.1e energy %.1e; %llu steps, %llu rejected, %llu evaluations\n",
-              integrator.c_str(), id.c_str(), relative_error(m.at("t_c"), r.at("t_c")),
-              relative_error(m.at("xi_max"), r.at("xi_max")), std::abs(m.at("e_n") - r.at("e_n")),
-              o.tangential ? std::abs(m.at("e_t") - r.at("e_t")) : 0.0, o.energy.residual_relative,
-              static_cast<unsigned long long>(o.stats.steps), static_cast<unsigned long long>(o.stats.rejected_steps),
-              static_cast<unsigned long long>(o.stats.force_evaluations));
+  std::printf(
+      "%s %s: t_c %.1e xi_max %.1e e_n %.1e e_t %.1e energy %.1e; %llu steps, %llu rejected, %llu evaluations\n",
+      integrator.c_str(), id.c_str(), relative_error(m.at("t_c"), r.at("t_c")),
+      relative_error(m.at("xi_max"), r.at("xi_max")), std::abs(m.at("e_n") - r.at("e_n")),
+      o.tangential ? std::abs(m.at("e_t") - r.at("e_t")) : 0.0, o.energy.residual_relative,
+      static_cast<unsigned long long>(o.stats.steps), static_cast<unsigned long long>(o.stats.rejected_steps),
+      static_cast<unsigned long long>(o.stats.force_evaluations));
 }
 
 INSTANTIATE_TEST_SUITE_P(Foundation, OdeintPublicCase,

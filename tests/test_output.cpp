@@ -58,9 +58,8 @@ struct SampleFrame {
 class OutputTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("drumdem_test_output_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("drumdem_test_output_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -180,12 +179,12 @@ print(repr(g.GetFieldData().GetArray("TimeValue").GetValue(0)))
   int cell_type = 0, species = -1, components = 0;
   double x = 0, y = 0, z = 1, radius = 0, vy = 0, spin = 0, time = 0;
   std::string species_type;
-  out >> points >> cells >> cell_type >> x >> y >> z >> species_type >> species >> radius >> components >> vy >>
-      spin >> time;
+  out >> points >> cells >> cell_type >> x >> y >> z >> species_type >> species >> radius >> components >> vy >> spin >>
+      time;
   ASSERT_TRUE(out) << out.str();
   EXPECT_EQ(points, 3u);
   EXPECT_EQ(cells, 3u);
-  EXPECT_EQ(cell_type, 1);  // VTK_VERTEX
+  EXPECT_EQ(cell_type, 1);    // VTK_VERTEX
   EXPECT_EQ(x, sample.x[1]);  // exact: written in shortest round-trip form
   EXPECT_EQ(y, sample.y[1]);
   EXPECT_EQ(z, 0.0);
@@ -341,8 +340,9 @@ TEST(Progress, PlainModePrintsOneLinePerWholeUnit) {
 // A drum run's progress to a log: one line per sample (line_every_units = the sample interval) at
 // most; updates that skip a sample print the latest one only.
 TEST(Progress, PlainModePrintsAtMostOneLinePerSample) {
-  const std::vector<std::string> got = plain_lines(Progress(1, "rotations", /*force_plain=*/true, /*line_every_units=*/0.25),
-                                                   {0.1, 0.26, 0.3, 0.74, 0.76, 0.9, 1.0}, 1.0);
+  const std::vector<std::string> got =
+      plain_lines(Progress(1, "rotations", /*force_plain=*/true, /*line_every_units=*/0.25),
+                  {0.1, 0.26, 0.3, 0.74, 0.76, 0.9, 1.0}, 1.0);
   ASSERT_EQ(got.size(), 4u);
   EXPECT_EQ(got[0].rfind("0.25/1 rotations  t = 0.260 s", 0), 0u) << got[0];
   EXPECT_EQ(got[1].rfind("0.5/1 rotations  t = 0.740 s", 0), 0u) << got[1];

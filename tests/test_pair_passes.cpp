@@ -112,7 +112,8 @@ TEST_P(PairPasses, PlainEvaluateAndCommitAgreeWithTheFusedPass) {
     separations += !h.touching[p] && h0.touching[p];
     floor_contacts += h.touching[p] && plain.pairs().j[p] == layout.discs;
     drum_contacts += h.touching[p] && plain.pairs().j[p] == layout.discs + 1;
-    if (h.touching[p]) clamped += plain.kernel().kinematics(plain.state().view(), plain.pairs(), p, plain.time()).force_n == 0;
+    if (h.touching[p])
+      clamped += plain.kernel().kinematics(plain.state().view(), plain.pairs(), p, plain.time()).force_n == 0;
   }
   EXPECT_GT(onsets, 50u);
   EXPECT_GT(separations, 50u);

@@ -133,8 +133,8 @@ TEST(Reference2d, EnergyBudgetCloses) {
           ++runs;
         }
   }
-  std::printf("[ reference 2-D ] energy budget: largest residual %.1e of the initial kinetic energy in %d runs\n", worst,
-              runs);
+  std::printf("[ reference 2-D ] energy budget: largest residual %.1e of the initial kinetic energy in %d runs\n",
+              worst, runs);
 }
 
 // A wall moving at U along its surface is, seen from a frame moving with it, a wall at rest hit at

@@ -1,7 +1,7 @@
 // Tests of the high-accuracy 1-D reference collision solver (verification/reference_solver.hpp)
 // against the closed forms and series of docs/verification.md and the published cases
-// tests/data/public_cases.json (computed independently, docs/verification.md "The 1-D reference"). Each tolerance says where it
-// comes from: the solver's eps, the published rounding, or the next term of a series.
+// tests/data/public_cases.json (computed independently, docs/verification.md "The 1-D reference"). Each tolerance says
+// where it comes from: the solver's eps, the published rounding, or the next term of a series.
 #include "verification/reference_solver.hpp"
 
 #include <gtest/gtest.h>
@@ -25,11 +25,10 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kHertzDurationConstant = 3.2180654597;  // (4/5)^(3/5) B(2/5,1/2), docs/verification.md
-constexpr double kC1 = 1.1534488581;                    // docs/verification.md "Closed forms"
-constexpr double kC2 = 0.7982666;                       // docs/verification.md "Closed forms" (fit, +-1e-7)
+constexpr double kC1 = 1.1534488581;                     // docs/verification.md "Closed forms"
+constexpr double kC2 = 0.7982666;                        // docs/verification.md "Closed forms" (fit, +-1e-7)
 
-dv::ReferenceInputs normal_inputs(double m_eff_kg, double k_n, double eta_n, double v_n0_m_s,
-                                  dv::EndCriterion end) {
+dv::ReferenceInputs normal_inputs(double m_eff_kg, double k_n, double eta_n, double v_n0_m_s, dv::EndCriterion end) {
   dv::ReferenceInputs in;
   in.m_eff_kg = m_eff_kg;
   in.k_n = k_n;
@@ -94,8 +93,8 @@ TEST(ReferenceSolver, ElasticDurationConstantFromBetaFunction) {
 
 struct CaseRun {
   std::string id;
-  std::map<std::string, double> got;   // same keys as "outputs"
-  std::map<std::string, double> scale; // scale for absolute errors of zero outputs
+  std::map<std::string, double> got;    // same keys as "outputs"
+  std::map<std::string, double> scale;  // scale for absolute errors of zero outputs
 };
 
 CaseRun run_public_case(const json& c) {
@@ -114,21 +113,26 @@ CaseRun run_public_case(const json& c) {
   in.k_n = der.at("k_n").get<double>();
   in.eta_n = der.at("eta_n").get<double>();
   in.v_n0_m_s = v * std::cos(angle_rad);
-  in.end = (inp.at("end_criterion").get<std::string>() == "force") ? dv::EndCriterion::force
-                                                                   : dv::EndCriterion::overlap;
+  in.end =
+      (inp.at("end_criterion").get<std::string>() == "force") ? dv::EndCriterion::force : dv::EndCriterion::overlap;
   in.mu = inp.value("mu", 0.0);
   in.k_t = der.value("k_t", 0.0);
   in.v_s0_m_s = out.contains("v_s0") ? out.at("v_s0").get<double>() : v_t0 + r_i * omega0;
   const double m_i = der.at("m_i").get<double>();
-  const double I = der.value("I", 0.5 * m_i * r_i * r_i);  // disc: I = m r^2 / 2
+  const double I = der.value("I", 0.5 * m_i * r_i * r_i);         // disc: I = m r^2 / 2
   in.tangential_inverse_mass_per_kg = 1.0 / m_i + r_i * r_i / I;  // = 3/m_i (docs/model.md "Tangential force")
 
   const auto r = dv::solve_reference_collision(in);
   CaseRun run;
   run.id = c.at("id").get<std::string>();
-  run.got = {{"t_c", r.t_c_s},           {"xi_max", r.xi_max_m}, {"t_xi_max", r.t_xi_max_s},
-             {"e_n", r.e_n},             {"xi_end", r.xi_end_m}, {"t_hertz_elastic", r.elastic_duration_s},
-             {"v_s0", in.v_s0_m_s},      {"v_s_final", r.v_s_final_m_s},
+  run.got = {{"t_c", r.t_c_s},
+             {"xi_max", r.xi_max_m},
+             {"t_xi_max", r.t_xi_max_s},
+             {"e_n", r.e_n},
+             {"xi_end", r.xi_end_m},
+             {"t_hertz_elastic", r.elastic_duration_s},
+             {"v_s0", in.v_s0_m_s},
+             {"v_s_final", r.v_s_final_m_s},
              // Schema: F_t acts along +x on the disc, lever arm r_i (torque r_i F_t, omega ccw)
              {"v_t_final", v_t0 + r.tangential_impulse_Ns / m_i},
              {"omega_final", omega0 + r_i * r.tangential_impulse_Ns / I},
@@ -154,8 +158,7 @@ TEST(ReferenceSolver, ReproducesPublicCases) {
       const double err = relative_error(run.got.at(key), value, scale);
       // The published values are rounded to 12 significant digits (<= 5e-12 relative) from a solve
       // at eps 1e-13, ours at the same eps: 1e-11 (measured <= 4.5e-12).
-      EXPECT_LT(err, 1e-11) << run.id << " " << key << ": got " << run.got.at(key) << ", published "
-                            << value;
+      EXPECT_LT(err, 1e-11) << run.id << " " << key << ": got " << run.got.at(key) << ", published " << value;
       worst[key] = std::max(worst[key], err);
     }
   }
@@ -168,8 +171,7 @@ TEST(ReferenceSolver, ReproducesPublicCases) {
 
 TEST(ReferenceSolver, FirstCoefficientIsExact) {
   // C1 = sqrt(pi) Gamma(3/5) / (2^(1/5) 5^(2/5) Gamma(21/10)) (docs/verification.md, Ramirez et al. 1999)
-  const double c1 = std::sqrt(kPi) * std::tgamma(0.6) /
-                    (std::pow(2.0, 0.2) * std::pow(5.0, 0.4) * std::tgamma(2.1));
+  const double c1 = std::sqrt(kPi) * std::tgamma(0.6) / (std::pow(2.0, 0.2) * std::pow(5.0, 0.4) * std::tgamma(2.1));
   EXPECT_NEAR(c1, kC1, 1e-10);
   for (const auto end : {dv::EndCriterion::overlap, dv::EndCriterion::force}) {
     // (1 + C2 b^2 - e_series)/b = C1 + O(b^(3/2)); b = 1e-6 leaves < 1e-9
@@ -216,8 +218,7 @@ TEST(ReferenceSolver, FullSeriesMatchesSolver) {
     EXPECT_LT(std::abs(e_overlap - dv::restitution_series(b, dv::EndCriterion::overlap)),
               0.5 * std::pow(b, 5) + fit_floor);
     const double e_force = restitution_at(b, dv::EndCriterion::force);
-    EXPECT_LT(std::abs(e_force - dv::restitution_series(b, dv::EndCriterion::force)),
-              std::pow(b, 4.5) + fit_floor);
+    EXPECT_LT(std::abs(e_force - dv::restitution_series(b, dv::EndCriterion::force)), std::pow(b, 4.5) + fit_floor);
     // Delayed recovery (Schwager & Pöschel 2008): e_force - e_overlap = (4/15) b^(5/2) + h7 b^(7/2) + ...,
     // h7 = -0.46145 (docs/verification.md): the deviation is -0.46 b at small b (measured -0.417 b at b = 0.1).
     EXPECT_NEAR((e_force - e_overlap) / std::pow(b, 2.5), 4.0 / 15.0, 0.5 * b);
@@ -348,12 +349,9 @@ TEST(ReferenceSolver, BadInputsThrow) {
   in.tangential_inverse_mass_per_kg = 0.0;  // needed once the tangential part is active
   expect_invalid(in, "tangential_inverse_mass_per_kg");
 
-  EXPECT_THROW(dv::solve_dissipation_for_restitution(1, 1, 1, 0.0, dv::EndCriterion::overlap),
-               std::invalid_argument);
-  EXPECT_THROW(dv::solve_dissipation_for_restitution(1, 1, 1, 1.1, dv::EndCriterion::overlap),
-               std::invalid_argument);
-  EXPECT_THROW(dv::solve_dissipation_for_restitution(-1, 1, 1, 0.9, dv::EndCriterion::overlap),
-               std::invalid_argument);
+  EXPECT_THROW(dv::solve_dissipation_for_restitution(1, 1, 1, 0.0, dv::EndCriterion::overlap), std::invalid_argument);
+  EXPECT_THROW(dv::solve_dissipation_for_restitution(1, 1, 1, 1.1, dv::EndCriterion::overlap), std::invalid_argument);
+  EXPECT_THROW(dv::solve_dissipation_for_restitution(-1, 1, 1, 0.9, dv::EndCriterion::overlap), std::invalid_argument);
   EXPECT_THROW(dv::dimensionless_damping(1, 0, 1, 1), std::invalid_argument);
   EXPECT_THROW(dv::restitution_series(-0.1, dv::EndCriterion::overlap), std::invalid_argument);
 }

@@ -120,8 +120,9 @@ TEST(SceneIo, OverrideOfDissipationReplacesRestitution) {
 }
 
 TEST(SceneIo, OverrideCanAppendASpecies) {
-  const Scene s = load_scene("", {"species[2].name=medium", "species[2].radius_m=1.2e-3", "species[0].volume_fraction=0.4",
-                                  "species[1].volume_fraction=0.4", "species[2].volume_fraction=0.2"});
+  const Scene s =
+      load_scene("", {"species[2].name=medium", "species[2].radius_m=1.2e-3", "species[0].volume_fraction=0.4",
+                      "species[1].volume_fraction=0.4", "species[2].volume_fraction=0.2"});
   ASSERT_EQ(s.species.size(), 3u);
   EXPECT_EQ(s.species[2].name, "medium");
 }
@@ -201,7 +202,9 @@ TEST(SceneIo, BadValuesNameTheKeyAndTheValue) {
       {{"species[0].volume_fraction=0.6"}, "sum of species[*].volume_fraction", "1.1"},
       {{"species=[{name=\"only\"}]"}, "species", "1 entry"},
       {{"species[0].radius_m=0.06"}, "species[0].radius_m", "0.06"},
-      {{"species[0].volume_fraction=1e-6", "species[1].volume_fraction=0.999999"}, "species[0].volume_fraction", "1e-06"},
+      {{"species[0].volume_fraction=1e-6", "species[1].volume_fraction=0.999999"},
+       "species[0].volume_fraction",
+       "1e-06"},
       {{"fill.height_fraction=1"}, "fill.height_fraction", "1"},
       {{"fill.height_fraction=0"}, "fill.height_fraction", "0"},
       {{"fill.height_fraction=0.01"}, "fill.height_fraction", "0.01"},
@@ -242,9 +245,8 @@ TEST(SceneIo, BadValuesNameTheKeyAndTheValue) {
 }
 
 TEST(SceneIo, BothOrNeitherOfDissipationAndRestitution) {
-  const std::string both = input_error([] {
-    parse_scene("[[materials]]\nname = \"disc\"\ndissipation_a_s = 1e-6\nrestitution = 0.9\n", "b.toml");
-  });
+  const std::string both = input_error(
+      [] { parse_scene("[[materials]]\nname = \"disc\"\ndissipation_a_s = 1e-6\nrestitution = 0.9\n", "b.toml"); });
   EXPECT_NE(both.find("materials[0].dissipation_a_s = 1e-06"), std::string::npos) << both;
   EXPECT_NE(both.find("exactly one"), std::string::npos) << both;
   Scene neither;

@@ -52,9 +52,9 @@ TEST(StopSignals, CatchSighupSigtermSigintAndRestoreTheHandlers) {
 // phase with timeseries.csv complete to it, and a resume that finishes.
 TEST(StopSignals, SighupWritesACheckpointAndTheRunResumes) {
   const std::string dir = fresh_test_dir("sighup"), log = dir + ".log";
-  const pid_t pid = spawn_drumdem({"run", small_scene, "--set", "fill.settle_max_s=0.02", "--set", "output.rotations=0.5",
-                                   "--quiet", "--out", dir},
-                                  log);
+  const pid_t pid = spawn_drumdem(
+      {"run", small_scene, "--set", "fill.settle_max_s=0.02", "--set", "output.rotations=0.5", "--quiet", "--out", dir},
+      log);
   ASSERT_GT(pid, 0);
   // The first checkpoint is written when the rotation starts.
   ASSERT_TRUE(testing::wait_until([&] { return fs::exists(dir + "/checkpoint.bin"); })) << slurp(log);
@@ -86,9 +86,9 @@ TEST(StopSignals, AnIgnoredSighupStaysIgnored) {
 // `nohup drumdem run`: a hang-up leaves the run going; SIGTERM still stops it with a checkpoint.
 TEST(StopSignals, UnderNohupSighupDoesNotStopTheRun) {
   const std::string dir = fresh_test_dir("nohup"), log = dir + ".log";
-  const pid_t pid = spawn_drumdem({"run", small_scene, "--set", "fill.settle_max_s=0.02", "--set", "output.rotations=1",
-                                   "--quiet", "--out", dir},
-                                  log, {SIGHUP});
+  const pid_t pid = spawn_drumdem(
+      {"run", small_scene, "--set", "fill.settle_max_s=0.02", "--set", "output.rotations=1", "--quiet", "--out", dir},
+      log, {SIGHUP});
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(testing::wait_until([&] { return fs::exists(dir + "/checkpoint.bin"); })) << slurp(log);
   ASSERT_EQ(::kill(pid, SIGHUP), 0);
@@ -104,8 +104,9 @@ TEST(StopSignals, ARunLeavesTheHandlersAsItFoundThem) {
   o.out_dir = dir;
   o.quiet = true;
   void (*before[3])(int) = {handler_of(SIGHUP), handler_of(SIGTERM), handler_of(SIGINT)};
-  run_drum(load_scene(small_scene, {"fill.settle_max_s=0", "output.rotations=0.002", "output.summary_last_rotations=0.002"}),
-           o);
+  run_drum(
+      load_scene(small_scene, {"fill.settle_max_s=0", "output.rotations=0.002", "output.summary_last_rotations=0.002"}),
+      o);
   EXPECT_EQ(handler_of(SIGHUP), before[0]);
   EXPECT_EQ(handler_of(SIGTERM), before[1]);
   EXPECT_EQ(handler_of(SIGINT), before[2]);

@@ -38,7 +38,9 @@ pid_t start_program(const std::string& program, const std::vector<std::string>& 
   return pid;
 }
 
-pid_t start(const std::vector<std::string>& args, const std::string& log) { return start_program(DRUMDEM_EXE, args, log); }
+pid_t start(const std::vector<std::string>& args, const std::string& log) {
+  return start_program(DRUMDEM_EXE, args, log);
+}
 
 int wait_exit(pid_t pid) {
   int st = 0;
@@ -99,7 +101,9 @@ std::string tiny_set(double rotations) {
 fs::path write_plan(const fs::path& dir, const std::string& axes, double rotations = 0.1,
                     const std::string& name = "plan.toml") {
   const fs::path p = dir / name;
-  std::ofstream(p) << "base = \"" << DRUMDEM_SCENES << "/small_test.toml\"\n" << tiny_set(rotations) << "[axes]\n" << axes;
+  std::ofstream(p) << "base = \"" << DRUMDEM_SCENES << "/small_test.toml\"\n"
+                   << tiny_set(rotations) << "[axes]\n"
+                   << axes;
   return p;
 }
 
@@ -134,8 +138,8 @@ TEST(SweepPlan, PointOrderFirstAxisSlowestKeysSortedUnlessOrderGiven) {
   EXPECT_EQ(ov.back(), "fill.seed=2");
   EXPECT_EQ(ov[ov.size() - 2], "drum.rotation_rpm=200.5");
 
-  const auto ordered = drumdem::sweep::parse_plan("order = [\"fill.seed\", \"drum.rotation_rpm\"]\n" + tiny_set(0.2) +
-                                                      "[axes]\n" + axes, "p.toml");
+  const auto ordered = drumdem::sweep::parse_plan(
+      "order = [\"fill.seed\", \"drum.rotation_rpm\"]\n" + tiny_set(0.2) + "[axes]\n" + axes, "p.toml");
   EXPECT_EQ(ordered.axes[0].key, "fill.seed");
   EXPECT_EQ(drumdem::sweep::point_description(ordered, 1), "fill.seed=1 drum.rotation_rpm=200.5");
   // A nested table is the same key as a quoted dotted one, and an integer rpm stays an integer.
@@ -145,8 +149,8 @@ TEST(SweepPlan, PointOrderFirstAxisSlowestKeysSortedUnlessOrderGiven) {
   EXPECT_EQ(nested.fixed, std::vector<std::string>{"fill.seed=3"});
   // A base axis: scene files relative to the plan; the point starts from one, with no --set for it.
   const std::string scenes = DRUMDEM_SCENES;
-  const auto systems = drumdem::sweep::parse_plan("[axes]\nbase = [\"s_type.toml\", \"d_type.toml\"]\n\"fill.seed\" = [1, 2]\n",
-                                                  scenes + "/plan.toml");
+  const auto systems = drumdem::sweep::parse_plan(
+      "[axes]\nbase = [\"s_type.toml\", \"d_type.toml\"]\n\"fill.seed\" = [1, 2]\n", scenes + "/plan.toml");
   EXPECT_EQ(drumdem::sweep::point_base(systems, 3), fs::path(scenes + "/d_type.toml").lexically_normal().string());
   EXPECT_EQ(drumdem::sweep::point_overrides(systems, 3), std::vector<std::string>{"fill.seed=2"});
   EXPECT_EQ(drumdem::sweep::point_folder_name(systems, 1), "1-base=s_type_seed=2");
@@ -157,12 +161,12 @@ TEST(Sweep, ListPrintsThePointsInOrderAndRunsNothing) {
   const fs::path plan = write_plan(dir, "\"species[0].density_kg_m3\" = [500.0, 1000.0]\n\"fill.seed\" = [1, 2, 3]\n");
   const Result r = run({"sweep", plan.string(), "--out", (dir / "out").string(), "--list"});
   ASSERT_EQ(r.status, 0) << r.output;
-  const std::string expected[] = {"0\t" + (dir / "out/points/0-seed=1_density_kg_m3=500").string() +
-                                      "\tfill.seed=1 species[0].density_kg_m3=500\n",
-                                  "1\t" + (dir / "out/points/1-seed=1_density_kg_m3=1000").string() +
-                                      "\tfill.seed=1 species[0].density_kg_m3=1000\n",
-                                  "5\t" + (dir / "out/points/5-seed=3_density_kg_m3=1000").string() +
-                                      "\tfill.seed=3 species[0].density_kg_m3=1000\n"};
+  const std::string expected[] = {
+      "0\t" + (dir / "out/points/0-seed=1_density_kg_m3=500").string() + "\tfill.seed=1 species[0].density_kg_m3=500\n",
+      "1\t" + (dir / "out/points/1-seed=1_density_kg_m3=1000").string() +
+          "\tfill.seed=1 species[0].density_kg_m3=1000\n",
+      "5\t" + (dir / "out/points/5-seed=3_density_kg_m3=1000").string() +
+          "\tfill.seed=3 species[0].density_kg_m3=1000\n"};
   std::size_t at = 0;
   for (const std::string& line : expected) {
     const std::size_t found = r.output.find(line, at);
@@ -209,8 +213,8 @@ TEST(Sweep, BadPlansExitTwoNamingTheKeyAndRunNothing) {
        "drum.rotation_rpm"},
       {base + "[set]\n\"fill.seed\" = 1\n[axes]\n\"fill.seed\" = [2]\n", "axes.\"fill.seed\"", "not both"},
       {base + "[report]\nx = \"fill.seed\"\n", "report.x", "not an [axes] key"},
-      {"[axes]\nbase = [\"" + std::string(DRUMDEM_SCENES) + "/small_test.toml\", \"nowhere.toml\"]\n", "axes.\"base\"[1]",
-       "no such file"},
+      {"[axes]\nbase = [\"" + std::string(DRUMDEM_SCENES) + "/small_test.toml\", \"nowhere.toml\"]\n",
+       "axes.\"base\"[1]", "no such file"},
       {base + "[set]\n\"fill.seed\" = [{a = 1}]\n", "set.\"fill.seed\"", "array of scalars"},
   };
   int i = 0;
@@ -284,8 +288,9 @@ TEST(Sweep, TwoMpiRanksGiveThePoolsResultsBitForBit) {
 #else
   const fs::path dir = test_dir();
   const fs::path plan = write_plan(dir, "\"fill.seed\" = [1, 2]\n");
-  const pid_t pool = start({"sweep", plan.string(), "--out", (dir / "pool").string(), "--workers", "1"}, (dir / "pool.log").string());
-  std::vector<std::string> mpirun{"--oversubscribe", "-np", "2", DRUMDEM_EXE, "sweep", plan.string(), "--out",
+  const pid_t pool =
+      start({"sweep", plan.string(), "--out", (dir / "pool").string(), "--workers", "1"}, (dir / "pool.log").string());
+  std::vector<std::string> mpirun{"--oversubscribe",      "-np",  "2", DRUMDEM_EXE, "sweep", plan.string(), "--out",
                                   (dir / "mpi").string(), "--mpi"};
   if (geteuid() == 0) mpirun.insert(mpirun.begin(), "--allow-run-as-root");
   const Result mpi = run_program(DRUMDEM_MPIEXEC, mpirun);
@@ -311,7 +316,8 @@ TEST(Sweep, TwoMpiRanksGiveThePoolsResultsBitForBit) {
 TEST(Sweep, InterruptedAndKilledPointsResumeToTheUninterruptedResult) {
   const fs::path dir = test_dir();
   const fs::path plan = write_plan(dir, "\"fill.seed\" = [1]\n", 0.6);
-  const pid_t reference = start({"sweep", plan.string(), "--out", (dir / "reference").string()}, (dir / "ref.log").string());
+  const pid_t reference =
+      start({"sweep", plan.string(), "--out", (dir / "reference").string()}, (dir / "ref.log").string());
 
   const fs::path out = dir / "out", point = out / "points" / "0-seed=1";
   const pid_t sweep = start({"sweep", plan.string(), "--out", out.string()}, (dir / "sweep1.log").string());

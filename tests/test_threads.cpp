@@ -148,7 +148,8 @@ TEST(SharedStep, TheKickNotesTheDisplacementThatDecidesRebuilds) {
       const auto v = sys.state().view();
       double direct = 0;
       for (std::size_t i = 0; i < scene.discs.size(); ++i)
-        direct = std::max(direct, std::pow(v.x()[i] - ref.x_at_build[i], 2) + std::pow(v.y()[i] - ref.y_at_build[i], 2));
+        direct =
+            std::max(direct, std::pow(v.x()[i] - ref.x_at_build[i], 2) + std::pow(v.y()[i] - ref.y_at_build[i], 2));
       ASSERT_NEAR(noted, direct, 1e-18) << "step " << k;
       ASSERT_EQ(nl.needs_rebuild_for(noted), nl.needs_rebuild(v)) << "step " << k;
       crossings += nl.needs_rebuild(v);
@@ -236,8 +237,7 @@ TEST_P(Restore, AfterARebuildTheRunGoesOnBitForBit) {
   EXPECT_EQ(resumed, straight);
 }
 
-INSTANTIATE_TEST_SUITE_P(Threads, Restore,
-                         ::testing::Values(std::pair{1, 0}, std::pair{2, 0}, std::pair{2, 50}));
+INSTANTIATE_TEST_SUITE_P(Threads, Restore, ::testing::Values(std::pair{1, 0}, std::pair{2, 0}, std::pair{2, 50}));
 
 }  // namespace
 }  // namespace drumdem

@@ -15,9 +15,12 @@ const char* to_string(TangentialLaw l) { return l == TangentialLaw::truncated ? 
 
 const char* to_string(Partner p) {
   switch (p) {
-    case Partner::disc: return "disc";
-    case Partner::flat_wall: return "flat_wall";
-    default: return "concave_wall";
+    case Partner::disc:
+      return "disc";
+    case Partner::flat_wall:
+      return "flat_wall";
+    default:
+      return "concave_wall";
   }
 }
 
@@ -83,7 +86,8 @@ CollisionCase parse_case(const json& j, std::size_t index) {
   if (j.contains("description") && !j["description"].is_string())
     reject(label + ".description", j["description"].dump(), "must be a string");
   c.description = j.value("description", "");
-  if (!j.contains("inputs") || !j["inputs"].is_object()) reject(label + ".inputs", "(missing)", "an object is required");
+  if (!j.contains("inputs") || !j["inputs"].is_object())
+    reject(label + ".inputs", "(missing)", "an object is required");
   Reader r{j["inputs"], label + ".inputs.", {}};
   c.partner = parse_partner(r.where + "partner", r.text("partner"));
   c.youngs_i_pa = r.number("E_i");
@@ -118,7 +122,8 @@ CollisionCase parse_case(const json& j, std::size_t index) {
   if (c.omega0_j_rad_s != 0 && c.partner != Partner::disc)
     reject(r.where + "omega0_j", c.omega0_j_rad_s, "is the spin of a disc partner: only with partner \"disc\"");
   c.drum_omega_rad_s = r.number("drum_omega_rad_s", 0.0);
-  if (!std::isfinite(c.drum_omega_rad_s)) reject(r.where + "drum_omega_rad_s", c.drum_omega_rad_s, "must be finite [rad/s]");
+  if (!std::isfinite(c.drum_omega_rad_s))
+    reject(r.where + "drum_omega_rad_s", c.drum_omega_rad_s, "must be finite [rad/s]");
   if (c.drum_omega_rad_s != 0 && c.partner != Partner::concave_wall)
     reject(r.where + "drum_omega_rad_s", c.drum_omega_rad_s, "turns the drum wall: only with partner \"concave_wall\"");
   c.tangential_law = parse_law(r.where + "tangential_law", r.text("tangential_law", "truncated"));
@@ -150,10 +155,29 @@ CollisionCase parse_case(const json& j, std::size_t index) {
   }
   r.find("partner");
   for (const auto& [key, value] : r.inputs.items()) {
-    static const std::set<std::string> known = {
-        "partner", "E_i", "nu_i", "E_j", "nu_j", "rho_i", "rho_j", "r_i", "r_j", "thickness", "A",
-        "restitution", "restitution_speed", "impact_speed", "impact_angle_deg", "omega0", "mu", "C_tn",
-        "end_criterion", "R_drum", "omega0_j", "drum_omega_rad_s", "tangential_law"};
+    static const std::set<std::string> known = {"partner",
+                                                "E_i",
+                                                "nu_i",
+                                                "E_j",
+                                                "nu_j",
+                                                "rho_i",
+                                                "rho_j",
+                                                "r_i",
+                                                "r_j",
+                                                "thickness",
+                                                "A",
+                                                "restitution",
+                                                "restitution_speed",
+                                                "impact_speed",
+                                                "impact_angle_deg",
+                                                "omega0",
+                                                "mu",
+                                                "C_tn",
+                                                "end_criterion",
+                                                "R_drum",
+                                                "omega0_j",
+                                                "drum_omega_rad_s",
+                                                "tangential_law"};
     if (!known.count(key)) reject(r.where + key, value.dump(), "unknown key");
   }
   if (j.contains("outputs") && j["outputs"].is_object())
@@ -176,7 +200,8 @@ std::vector<CollisionCase> parse_cases(const std::string& text, const std::strin
   std::set<std::string> ids;
   for (std::size_t k = 0; k < doc["cases"].size(); ++k) {
     out.push_back(parse_case(doc["cases"][k], k));
-    if (!ids.insert(out.back().id).second) reject("cases[" + std::to_string(k) + "].id", out.back().id, "ids must be unique");
+    if (!ids.insert(out.back().id).second)
+      reject("cases[" + std::to_string(k) + "].id", out.back().id, "ids must be unique");
   }
   if (out.empty()) reject(origin + ": cases", "[]", "at least one case is required");
   return out;

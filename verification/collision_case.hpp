@@ -26,13 +26,13 @@ struct CollisionCase {
   double density_i_kg_m3 = 0, density_j_kg_m3 = 0;
   double radius_i_m = 0, radius_j_m = 0;
   double thickness_m = 0;
-  double dissipation_a_s = 0;        // given as "A", or solved from "restitution" at "restitution_speed"
+  double dissipation_a_s = 0;  // given as "A", or solved from "restitution" at "restitution_speed"
   std::optional<double> restitution_target, restitution_speed_m_s;  // when A was solved for
   double impact_speed_m_s = 0;
-  double impact_angle_deg = 0;       // from the normal
-  double omega0_rad_s = 0;           // initial spin of disc i, counter-clockwise positive
-  double omega0_j_rad_s = 0;         // initial spin of a disc partner
-  double drum_omega_rad_s = 0;       // concave wall: constant angular velocity, counter-clockwise positive
+  double impact_angle_deg = 0;  // from the normal
+  double omega0_rad_s = 0;      // initial spin of disc i, counter-clockwise positive
+  double omega0_j_rad_s = 0;    // initial spin of a disc partner
+  double drum_omega_rad_s = 0;  // concave wall: constant angular velocity, counter-clockwise positive
   TangentialLaw tangential_law = TangentialLaw::truncated;
   double mu = 0;
   double c_tn = 3.21;

@@ -113,9 +113,14 @@ Reference2dInputs reference_2d_inputs(const CollisionCase& c) {
 namespace {
 // Outputs of a 2-D solution under the names of collision_run.hpp.
 std::map<std::string, double> outputs_2d(const CollisionCase& c, const Reference2dResult& r) {
-  std::map<std::string, double> o = {{"t_c", r.t_c_s},         {"xi_max", r.xi_max_m}, {"t_xi_max", r.t_xi_max_s},
-                                     {"xi_end", r.xi_end_m},   {"e_n", r.e_n},         {"v_i_final_x", r.v_i_final_x_m_s},
-                                     {"v_i_final_y", r.v_i_final_y_m_s}, {"omega_i_final", r.omega_i_final_rad_s},
+  std::map<std::string, double> o = {{"t_c", r.t_c_s},
+                                     {"xi_max", r.xi_max_m},
+                                     {"t_xi_max", r.t_xi_max_s},
+                                     {"xi_end", r.xi_end_m},
+                                     {"e_n", r.e_n},
+                                     {"v_i_final_x", r.v_i_final_x_m_s},
+                                     {"v_i_final_y", r.v_i_final_y_m_s},
+                                     {"omega_i_final", r.omega_i_final_rad_s},
                                      {"line_of_centres_turn_rad", r.turn_rad}};
   if (c.partner == Partner::disc) {
     o["v_j_final_x"] = r.v_j_final_x_m_s;

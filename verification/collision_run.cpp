@@ -18,13 +18,13 @@ struct Hermite {
   double t0, h, p0, p1, m0, m1;
   double value(double s) const {
     const double s2 = s * s, s3 = s2 * s;
-    return (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * h * m0 + (-2 * s3 + 3 * s2) * p1 +
-           (s3 - s2) * h * m1;
+    return (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * h * m0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * h * m1;
   }
   double rate(double s) const {  // d(xi)/dt
     const double s2 = s * s;
     return ((6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * h * m0 + (-6 * s2 + 6 * s) * p1 +
-            (3 * s2 - 2 * s) * h * m1) / h;
+            (3 * s2 - 2 * s) * h * m1) /
+           h;
   }
 };
 
@@ -33,7 +33,12 @@ double bisect(const std::function<double(double)>& f) {
   double a = 0, b = 1, fa = f(a);
   for (int k = 0; k < 80 && b - a > 1e-16; ++k) {
     const double m = 0.5 * (a + b), fm = f(m);
-    if ((fm > 0) == (fa > 0)) { a = m; fa = fm; } else { b = m; }
+    if ((fm > 0) == (fa > 0)) {
+      a = m;
+      fa = fm;
+    } else {
+      b = m;
+    }
   }
   return 0.5 * (a + b);
 }
@@ -67,9 +72,15 @@ std::vector<Disc> start_discs(const CollisionCase& c, double t_back) {
   const double vx = c.impact_speed_m_s * std::sin(a), vy = -c.impact_speed_m_s * std::cos(a);
   double y_touch = 0;
   switch (c.partner) {
-    case Partner::disc: y_touch = c.radius_i_m + c.radius_j_m; break;
-    case Partner::flat_wall: y_touch = c.radius_i_m; break;
-    case Partner::concave_wall: y_touch = -(c.drum_radius_m - c.radius_i_m); break;
+    case Partner::disc:
+      y_touch = c.radius_i_m + c.radius_j_m;
+      break;
+    case Partner::flat_wall:
+      y_touch = c.radius_i_m;
+      break;
+    case Partner::concave_wall:
+      y_touch = -(c.drum_radius_m - c.radius_i_m);
+      break;
   }
   std::vector<Disc> discs{Disc{-vx * t_back, y_touch - vy * t_back, vx, vy, c.omega0_rad_s, 0}};
   if (c.partner == Partner::disc) discs.push_back(Disc{0, 0, 0, 0, c.omega0_j_rad_s, 1});
@@ -117,8 +128,8 @@ CollisionOutcome simulate_collision(const CollisionCase& c, const CollisionOptio
   const double t0 = -opt.flight_steps * dt;
   PairList pairs;
   pairs.add(0, 1);  // disc 1, or wall 0 (index = number of discs + 0)
-  System sys(ForceKernel(collision_setup(c), c.partner == Partner::disc ? std::vector<std::uint32_t>{0, 1}
-                                                                         : std::vector<std::uint32_t>{0}),
+  System sys(ForceKernel(collision_setup(c),
+                         c.partner == Partner::disc ? std::vector<std::uint32_t>{0, 1} : std::vector<std::uint32_t>{0}),
              start_discs(c, -t0), pairs, t0);
   auto integrator = make_integrator(opt.integrator, opt.integrator_options);
 
@@ -146,8 +157,7 @@ CollisionOutcome simulate_collision(const CollisionCase& c, const CollisionOptio
   std::uint64_t steps = 0;
   try {
     while (true) {
-      if (++steps > max_steps)
-        throw InstabilityError("case " + c.id + ": the contact did not end within 100 t_c");
+      if (++steps > max_steps) throw InstabilityError("case " + c.id + ": the contact did not end within 100 t_c");
       integrator->advance(sys, dt);
       const Sample cur = sample();
       const Hermite hx{prev.t, cur.t - prev.t, prev.xi, cur.xi, prev.xi_dot, cur.xi_dot};
@@ -174,7 +184,8 @@ CollisionOutcome simulate_collision(const CollisionCase& c, const CollisionOptio
       const EnergyLedger& led = sys.ledger();
       const double unaccounted = e.total() + led.damping_J + led.friction_J - led.wall_work_J - e0.total();
       if (unaccounted > 0.1 * e0.total())
-        throw InstabilityError("t = " + std::to_string(sys.time()) + " s: the energy of disc 0 and its partner grew by " +
+        throw InstabilityError("t = " + std::to_string(sys.time()) +
+                               " s: the energy of disc 0 and its partner grew by " +
                                std::to_string(100 * unaccounted / e0.total()) + " % beyond the wall's work");
       if (t_end && cur.xi < 0) break;  // apart: every output is now final
     }

@@ -22,8 +22,8 @@ namespace drumdem::verification {
 
 struct CollisionOptions {
   std::string integrator = "verlet";
-  double steps_per_tc = 200;      // dt = t_c / steps_per_tc, t_c the case's elastic Hertz duration
-  std::optional<double> dt_s;     // overrides steps_per_tc
+  double steps_per_tc = 200;             // dt = t_c / steps_per_tc, t_c the case's elastic Hertz duration
+  std::optional<double> dt_s;            // overrides steps_per_tc
   IntegratorOptions integrator_options;  // tolerances of adaptive integrators
   // Free flight before the touch, in steps (>= 0). The default puts the onset inside a step, as
   // in a drum; 0 starts at the touch.
@@ -33,8 +33,8 @@ struct CollisionOptions {
 struct EnergyBudget {
   double initial_kinetic_J = 0, final_kinetic_J = 0, final_elastic_J = 0;
   double damping_J = 0, friction_J = 0, wall_work_J = 0;
-  double residual_J = 0;          // (final kinetic + elastic + dissipated - wall work) - initial
-  double residual_relative = 0;   // residual / initial kinetic
+  double residual_J = 0;         // (final kinetic + elastic + dissipated - wall work) - initial
+  double residual_relative = 0;  // residual / initial kinetic
 };
 
 // Output names (measured and reference): t_c, xi_max, t_xi_max, xi_end, e_n (normal relative speed
@@ -45,14 +45,14 @@ struct EnergyBudget {
 // (concave wall), and the fixed-normal schema's v_t_final (= v_i_final_x) and omega_final.
 struct CollisionOutcome {
   std::string id;
-  bool tangential = false;                   // oblique or spinning: v_t, omega, v_s, e_t reported
-  bool kernel_law_differs = false;           // the case's tangential law is not the kernel's (issue #13)
-  std::map<std::string, double> measured;    // the simulation
-  std::map<std::string, double> reference;   // the 2-D reference solution (+ closed forms, series)
+  bool tangential = false;                     // oblique or spinning: v_t, omega, v_s, e_t reported
+  bool kernel_law_differs = false;             // the case's tangential law is not the kernel's (issue #13)
+  std::map<std::string, double> measured;      // the simulation
+  std::map<std::string, double> reference;     // the 2-D reference solution (+ closed forms, series)
   std::map<std::string, double> fixed_normal;  // the 1-D (fixed-normal) reference of the same case
-  std::map<std::string, double> published;   // the case file's outputs
+  std::map<std::string, double> published;     // the case file's outputs
   EnergyBudget energy;
-  double reference_energy_residual = 0;      // the 2-D reference's own budget (relative), a self-check
+  double reference_energy_residual = 0;  // the 2-D reference's own budget (relative), a self-check
   std::optional<double> linear_momentum_error, angular_momentum_error;  // relative; disc–disc only
   double dt_s = 0;
   std::uint64_t steps = 0;

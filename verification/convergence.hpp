@@ -5,7 +5,7 @@
 namespace drumdem::verification {
 
 struct OrderFit {
-  double order = 0;       // slope
+  double order = 0;  // slope
   double log_constant = 0;
   double r_squared = 0;
 };

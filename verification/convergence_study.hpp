@@ -13,9 +13,9 @@
 namespace drumdem::verification {
 
 struct LadderPoint {
-  double control = 0;          // steps per t_c (fixed-step) or rel_tol (adaptive)
-  double dt_s = 0;             // step (fixed) or output interval (adaptive)
-  double cpu_s = 0;            // process CPU time of the run
+  double control = 0;  // steps per t_c (fixed-step) or rel_tol (adaptive)
+  double dt_s = 0;     // step (fixed) or output interval (adaptive)
+  double cpu_s = 0;    // process CPU time of the run
   std::uint64_t force_evaluations = 0, steps = 0, rejected_steps = 0;
   std::map<std::string, double> errors;  // e_n (absolute), t_c, xi_max (relative), energy (|residual|/KE0)
 };

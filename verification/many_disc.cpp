@@ -59,7 +59,8 @@ double energy_scale(const KernelSetup& k, const std::vector<Disc>& discs) {
 
 double area_for(std::size_t n, double fraction) {
   const auto c = equal_areas(n);
-  return std::numbers::pi * (static_cast<double>(c[0]) * kSmall * kSmall + static_cast<double>(c[1]) * kBig * kBig) / fraction;
+  return std::numbers::pi * (static_cast<double>(c[0]) * kSmall * kSmall + static_cast<double>(c[1]) * kBig * kBig) /
+         fraction;
 }
 
 }  // namespace
@@ -156,7 +157,8 @@ ManyDiscRun run_many_disc(const ManyDiscScene& scene, const std::string& integra
 double position_error(const ManyDiscRun& a, const ManyDiscRun& ref, double r_min_m) {
   const std::size_t n = ref.final_state.size() / 5;
   double sum = 0;
-  for (std::size_t i = 0; i < 2 * n; ++i) sum += (a.final_state[i] - ref.final_state[i]) * (a.final_state[i] - ref.final_state[i]);
+  for (std::size_t i = 0; i < 2 * n; ++i)
+    sum += (a.final_state[i] - ref.final_state[i]) * (a.final_state[i] - ref.final_state[i]);
   return std::sqrt(sum / static_cast<double>(n)) / r_min_m;
 }
 

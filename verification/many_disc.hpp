@@ -18,8 +18,8 @@ struct ManyDiscScene {
   KernelSetup setup;
   std::vector<Disc> discs;
   double skin_m = 1e-3;
-  double contact_time_s = 0;   // smallest elastic t_c at 1 m/s, the unit of dt in reports
-  double energy_scale_J = 0;   // kinetic + potential above the drum bottom at the start
+  double contact_time_s = 0;  // smallest elastic t_c at 1 m/s, the unit of dt in reports
+  double energy_scale_J = 0;  // kinetic + potential above the drum bottom at the start
 };
 
 // area_fraction: of the drum covered by discs (random sequential addition jams near 0.547).
@@ -27,12 +27,12 @@ ManyDiscScene granular_gas(std::size_t discs, std::uint64_t seed = 7, double are
 ManyDiscScene loaded_pile(std::size_t discs, std::uint64_t seed = 7);
 
 struct ManyDiscRun {
-  std::vector<double> final_state;   // flat [x|y|vx|vy|spin] of the discs at t_end
+  std::vector<double> final_state;  // flat [x|y|vx|vy|spin] of the discs at t_end
   IntegratorStats stats;
   double cpu_s = 0;
   double energy_residual_relative = 0;  // (E + dissipated - wall work - E0) / energy_scale
   double max_overlap_fraction = 0;
-  std::string failure;                  // empty when the run survived; else why it broke
+  std::string failure;  // empty when the run survived; else why it broke
 };
 
 // Runs a scene to t_end. With stop_on_energy_gain, a budget residual above +10 % of the energy

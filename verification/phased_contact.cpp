@@ -82,10 +82,14 @@ void Solver::enter_phase(Variable var, const Point& st, double h_start) {
 
 std::optional<double> Solver::value(int event, const Point& st) const {
   switch (event) {
-    case kToTau: return st.y[1] - kPSwitch;
-    case kMaxOverlap: return st.y[1];
-    case kToU: return st.x - x_switch_;
-    default: return event_value(event, st);
+    case kToTau:
+      return st.y[1] - kPSwitch;
+    case kMaxOverlap:
+      return st.y[1];
+    case kToU:
+      return st.x - x_switch_;
+    default:
+      return event_value(event, st);
   }
 }
 
@@ -158,7 +162,8 @@ Point Solver::run(const Point& start) {
     }
     fresh_ = false;
     if (first) {
-      if (++n_events > kMaxEvents) throw std::runtime_error("reference solver: too many events (stick/slip chattering?)");
+      if (++n_events > kMaxEvents)
+        throw std::runtime_error("reference solver: too many events (stick/slip chattering?)");
       if (apply(*first, single_step(t0, y0, h_taken, first_theta))) return end_;
       continue;
     }

@@ -72,8 +72,8 @@ class Solver {
   double t_ = 0, h_ = 0;
   Vec y_{};
   bool max_found_ = false;
-  bool fresh_ = false;    // a problem event changed a mode at the start of the current step
-  double x_switch_ = 0;   // x at the u -> tau handover, reused for tau -> u
+  bool fresh_ = false;   // a problem event changed a mode at the start of the current step
+  double x_switch_ = 0;  // x at the u -> tau handover, reused for tau -> u
   double tau_max_ = 0, x_max_ = 0;
   Point end_;
 };

@@ -73,8 +73,8 @@ struct Problem {
   bool tangential = false;
   double kappa = 0, mu = 0, q_cap = 0;  // q_cap = mu / kappa: |z| <= q_cap f_n
   double g_i = 0, g_j = 0;
-  double sigma = 0, rho0 = 0;           // sign of the curvature, rho/L at touch
-  double wall = 0;                      // W
+  double sigma = 0, rho0 = 0;  // sign of the curvature, rho/L at touch
+  double wall = 0;             // W
   double rel_tol = 1e-13;
   double curvature(double x) const { return sigma == 0.0 ? 0.0 : sigma / (rho0 - sigma * x); }
 };
@@ -109,10 +109,13 @@ double normal_force_rate(const State& st, const Problem& pb) {
 
 double tangential_force(const State& st, const Problem& pb, const Tangential& tg) {
   switch (tg.mode) {
-    case Mode::stick: return -pb.kappa * st.y[kZ];
+    case Mode::stick:
+      return -pb.kappa * st.y[kZ];
     case Mode::slip:
-    case Mode::capped: return -tg.s_dir * pb.mu * normal_force(st, pb.b);
-    case Mode::free: return 0.0;
+    case Mode::capped:
+      return -tg.s_dir * pb.mu * normal_force(st, pb.b);
+    case Mode::free:
+      return 0.0;
   }
   return 0.0;
 }
@@ -178,13 +181,17 @@ void Solver::active_events(std::vector<int>& evs) const {
 
 std::optional<double> Solver::event_value(int ev, const State& st) const {
   switch (ev) {
-    case force_zero: return st.x + pb_.b * st.y[kP];                                   // f_n / sqrt(x)
-    case reach_cap: return pb_.q_cap * normal_force(st, pb_.b) - std::abs(st.y[kZ]);  // kappa|z| <= mu f_n
+    case force_zero:
+      return st.x + pb_.b * st.y[kP];  // f_n / sqrt(x)
+    case reach_cap:
+      return pb_.q_cap * normal_force(st, pb_.b) - std::abs(st.y[kZ]);  // kappa|z| <= mu f_n
     case leave_slip:  // sliding persists while kappa s_dir s >= mu d f_n/d tau
       if (pb_.b > 0.0 && st.sqrt_x <= 0.0) return std::nullopt;
       return tg_.s_dir * slip(st, pb_) - pb_.q_cap * normal_force_rate(st, pb_);
-    case leave_cap: return std::abs(st.y[kZ]) - pb_.q_cap * normal_force(st, pb_.b);  // untruncated
-    default: return std::nullopt;
+    case leave_cap:
+      return std::abs(st.y[kZ]) - pb_.q_cap * normal_force(st, pb_.b);  // untruncated
+    default:
+      return std::nullopt;
   }
 }
 
@@ -215,7 +222,8 @@ bool Solver::apply_event(int ev, State& st) {
     case leave_cap:
       tg_.mode = Mode::stick;
       return false;
-    default: return false;
+    default:
+      return false;
   }
 }
 
@@ -251,7 +259,8 @@ void validate(const Reference2dInputs& in) {
   non_negative("mu", in.mu);
   non_negative("k_t", in.k_t);
   finite("v_i_x_m_s", in.v_i_x_m_s);
-  if (!(in.v_i_y_m_s < 0.0) || !std::isfinite(in.v_i_y_m_s)) invalid("v_i_y_m_s", "finite and < 0 (approaching)", in.v_i_y_m_s);
+  if (!(in.v_i_y_m_s < 0.0) || !std::isfinite(in.v_i_y_m_s))
+    invalid("v_i_y_m_s", "finite and < 0 (approaching)", in.v_i_y_m_s);
   finite("omega_i_rad_s", in.omega_i_rad_s);
   finite("omega_j_rad_s", in.omega_j_rad_s);
   if (!(in.rel_tol > 0.0 && in.rel_tol <= 1e-3)) invalid("rel_tol", "in (0, 1e-3]", in.rel_tol);
@@ -263,8 +272,8 @@ Reference2dResult solve_reference_collision_2d(const Reference2dInputs& in) {
   validate(in);
   const bool disc = in.partner == Partner::disc;
   const double m_eff = disc ? in.mass_i_kg * in.mass_j_kg / (in.mass_i_kg + in.mass_j_kg) : in.mass_i_kg;
-  const double v = -in.v_i_y_m_s;                              // normal impact speed
-  const double L = std::pow(m_eff * v * v / in.k_n, 0.4);      // docs/model.md; reference_solver.cpp
+  const double v = -in.v_i_y_m_s;                          // normal impact speed
+  const double L = std::pow(m_eff * v * v / in.k_n, 0.4);  // docs/model.md; reference_solver.cpp
   const double T = L / v, E0 = m_eff * v * v;
 
   Problem pb;

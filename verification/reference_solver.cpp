@@ -74,13 +74,13 @@ void require_finite(const char* where, const char* field, double value) {
 enum class Mode { stick, slip, free };
 
 struct Problem {
-  double b = 0;         // dimensionless damping (docs/verification.md "Closed forms")
+  double b = 0;  // dimensionless damping (docs/verification.md "Closed forms")
   EndCriterion end = EndCriterion::overlap;
   bool tangential = false;  // false: F_t == 0 throughout (mu, k_t or v_s0 zero)
-  double kappa = 0;     // M_t k_t T^2
-  double mu_gamma = 0;  // mu M_t m_eff
-  double q = 0;         // cap on |z| per unit f_n: mu k_n L^(1/2)/k_t = mu_gamma/kappa
-  double w0 = 0;        // v_s0 / v
+  double kappa = 0;         // M_t k_t T^2
+  double mu_gamma = 0;      // mu M_t m_eff
+  double q = 0;             // cap on |z| per unit f_n: mu k_n L^(1/2)/k_t = mu_gamma/kappa
+  double w0 = 0;            // v_s0 / v
   double rel_tol = 1e-13;
 };
 
@@ -158,13 +158,15 @@ void Integrator::active_events(std::vector<int>& evs) const {
 // Event functions, written so that the event is a crossing from >= 0 to < 0.
 std::optional<double> Integrator::event_value(int ev, const State& st) const {
   switch (ev) {
-    case force_zero: return st.x + pb_.b * st.y[kP];  // f_n / sqrt(x), docs/verification.md "Closed forms"
-    case stick_to_slip:  // Coulomb cap |k_t zeta| <= mu F_n (docs/model.md "Tangential force")
+    case force_zero:
+      return st.x + pb_.b * st.y[kP];  // f_n / sqrt(x), docs/verification.md "Closed forms"
+    case stick_to_slip:                // Coulomb cap |k_t zeta| <= mu F_n (docs/model.md "Tangential force")
       return pb_.q * normal_force(st, pb_.b) - std::abs(st.y[kZ]);
     case slip_to_stick:  // slip persists while k_t s v_s >= mu dF_n/dt (docs/model.md "Tangential force")
       if (pb_.b > 0.0 && st.sqrt_x <= 0.0) return std::nullopt;  // F_n ~ t^(1/2): rate undefined
       return s_ * st.y[kW] - pb_.q * normal_force_rate(st, pb_.b);
-    default: return std::nullopt;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -184,7 +186,8 @@ bool Integrator::apply_event(int ev, State& st) {
       mode_ = Mode::stick;
       st.y[kZ] = s_ * pb_.q * normal_force(st, pb_.b);  // spring starts from the truncated value
       return false;
-    default: return false;
+    default:
+      return false;
   }
 }
 
@@ -214,8 +217,8 @@ struct Outcome {
 // ---------------------------------------------------------------------------------------------
 
 struct Scales {
-  double L_m;    // (m_eff v^2 / k_n)^(2/5)
-  double T_s;    // L / v
+  double L_m;  // (m_eff v^2 / k_n)^(2/5)
+  double T_s;  // L / v
 };
 
 Scales scales(double m_eff_kg, double k_n, double v_n0_m_s) {
@@ -294,8 +297,8 @@ ReferenceResult solve_reference_collision(const ReferenceInputs& in) {
   const Scales sc = scales(in.m_eff_kg, in.k_n, in.v_n0_m_s);
   const double v = in.v_n0_m_s;
 
-  Problem pb = dimensionless_normal_problem(
-      dimensionless_damping(in.m_eff_kg, in.k_n, in.eta_n, v), in.end, in.rel_tol);
+  Problem pb =
+      dimensionless_normal_problem(dimensionless_damping(in.m_eff_kg, in.k_n, in.eta_n, v), in.end, in.rel_tol);
   pb.tangential = in.mu > 0.0 && in.k_t > 0.0 && in.v_s0_m_s != 0.0;
   pb.w0 = in.v_s0_m_s / v;
   if (pb.tangential) {
@@ -315,16 +318,14 @@ ReferenceResult solve_reference_collision(const ReferenceInputs& in) {
   r.xi_end_m = sc.L_m * o.x_end;
   r.v_s_final_m_s = v * o.w_end;
   // dv_s/dt = M_t F_t  =>  P_t = Delta v_s / M_t (exact for the model; no separate quadrature needed).
-  r.tangential_impulse_Ns =
-      pb.tangential ? (r.v_s_final_m_s - in.v_s0_m_s) / in.tangential_inverse_mass_per_kg : 0.0;
+  r.tangential_impulse_Ns = pb.tangential ? (r.v_s_final_m_s - in.v_s0_m_s) / in.tangential_inverse_mass_per_kg : 0.0;
   // t_c = C (m_eff/k_n)^(2/5) v^(-1/5), C = (4/5)^(3/5) B(2/5,1/2)  (docs/verification.md "Closed forms")
-  r.elastic_duration_s =
-      hertz_duration_constant() * std::pow(in.m_eff_kg / in.k_n, 0.4) * std::pow(v, -0.2);
+  r.elastic_duration_s = hertz_duration_constant() * std::pow(in.m_eff_kg / in.k_n, 0.4) * std::pow(v, -0.2);
   return r;
 }
 
-double solve_dissipation_for_restitution(double m_eff_kg, double k_n, double v_n0_m_s,
-                                         double target_e, EndCriterion end) {
+double solve_dissipation_for_restitution(double m_eff_kg, double k_n, double v_n0_m_s, double target_e,
+                                         EndCriterion end) {
   constexpr const char* where = "solve_dissipation_for_restitution";
   require_positive(where, "m_eff_kg", m_eff_kg);
   require_positive(where, "k_n", k_n);
@@ -350,8 +351,7 @@ double solve_dissipation_for_restitution(double m_eff_kg, double k_n, double v_n
   constexpr double kMaxB = 20.0;
   double b_hi = std::min(kMaxB, 1.5 * (1.0 - target_e) / restitution_c1());
   while (residual(b_hi, &cl) > 0.0) {
-    if (b_hi >= kMaxB)
-      throw_invalid(where, "target_e", "reachable with dimensionless damping b <= 20", target_e);
+    if (b_hi >= kMaxB) throw_invalid(where, "target_e", "reachable with dimensionless damping b <= 20", target_e);
     b_hi = std::min(kMaxB, 2.0 * b_hi);
   }
 
@@ -364,8 +364,8 @@ double solve_dissipation_for_restitution(double m_eff_kg, double k_n, double v_n
     if (gsl_root_fsolver_iterate(solver.get()) != GSL_SUCCESS)
       throw std::runtime_error(std::string(where) + ": Brent iteration failed");
     b = gsl_root_fsolver_root(solver.get());
-    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(solver.get()),
-                               gsl_root_fsolver_x_upper(solver.get()), 1e-300, 1e-15) == GSL_SUCCESS)
+    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(solver.get()), gsl_root_fsolver_x_upper(solver.get()), 1e-300,
+                               1e-15) == GSL_SUCCESS)
       break;
   }
   return b * A_per_b;

@@ -86,7 +86,8 @@ BenchResult run_bench(const Scene& scene, const BenchOptions& o) {
       const EnergyLedger& l1 = sys.ledger();
       const double scale = e0.kinetic_J + std::abs(e0.gravitational_J) + 1e-300;
       r.energy_residual = (e1.total() - e0.total() + (l1.damping_J - l0.damping_J) + (l1.friction_J - l0.friction_J) -
-                           (l1.wall_work_J - l0.wall_work_J)) / scale;
+                           (l1.wall_work_J - l0.wall_work_J)) /
+                          scale;
       r.bytes_per_disc = (heap_in_use() - heap0) / static_cast<double>(r.discs);
     }
     // The parts, timed alone on the final state (the state is thrown away after this repeat):
@@ -106,7 +107,8 @@ BenchResult run_bench(const Scene& scene, const BenchOptions& o) {
     for (int k = 0; k < 20; ++k) observe(sys, 0.0);
     // observers run once per sample; with one sample per rotation their share per step is this / steps per rotation
     const double steps_per_rotation = 2 * std::numbers::pi / std::max(1e-12, std::abs(drum_omega_rad_s(scene))) / dt;
-    observer.push_back(1e9 * seconds_since(t1) / (20 * static_cast<double>(sys.state().layout().discs)) / steps_per_rotation);
+    observer.push_back(1e9 * seconds_since(t1) / (20 * static_cast<double>(sys.state().layout().discs)) /
+                       steps_per_rotation);
   }
   r.particle_steps_per_s = median(rates);
   r.ns_per_particle_step = 1e9 / r.particle_steps_per_s;

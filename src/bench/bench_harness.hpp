@@ -24,14 +24,14 @@ struct BenchResult {
   int threads = 1;
   std::uint64_t steps = 0;
   double particle_steps_per_s = 0, ns_per_particle_step = 0;  // median over repeats
-  double bytes_per_disc = 0;     // state, rates, pair list, history, neighbour and scratch arrays
-  double energy_residual = 0;    // budget residual of the timed run / energy scale
+  double bytes_per_disc = 0;   // state, rates, pair list, history, neighbour and scratch arrays
+  double energy_residual = 0;  // budget residual of the timed run / energy scale
   // ns per particle-step of each part (medians): the pure force evaluation; the commit rules
   // (the fused evaluate-and-commit pass minus the force evaluation); integration (the rest of the
   // step); neighbour maintenance; observers (one sample a rotation, as a share of each step)
   double force_ns = 0, commit_ns = 0, integrate_ns = 0, neighbour_ns = 0, observer_ns = 0;
   std::string scene_name, integrator, cache_file;
-  bool cache_hit = false;       // prepared == cached
+  bool cache_hit = false;  // prepared == cached
   Preparation prepared = Preparation::fresh;
 };
 

@@ -44,9 +44,12 @@ std::optional<Checkpoint> checkpoint_of_scene(const std::string& path, const std
 
 const char* to_string(Preparation p) {
   switch (p) {
-    case Preparation::cached: return "cached";
-    case Preparation::resumed: return "resumed";
-    case Preparation::fresh: return "new";
+    case Preparation::cached:
+      return "cached";
+    case Preparation::resumed:
+      return "resumed";
+    case Preparation::fresh:
+      return "new";
   }
   return "?";
 }
@@ -95,8 +98,8 @@ PreparedState prepared_state(const drum::Scene& scene, const std::string& cache_
       ro.resume_dir = ro.out_dir;
       out.how = Preparation::resumed;
       if (!quiet)
-        std::cerr << "drumdem bench: resuming the interrupted preparation in " << dir.string() << " at t = "
-                  << last->system.t_s << " s\n";
+        std::cerr << "drumdem bench: resuming the interrupted preparation in " << dir.string()
+                  << " at t = " << last->system.t_s << " s\n";
     } else if (!quiet) {
       std::cerr << "drumdem bench: preparing established flow (cached in " << dir.string() << ")\n";
     }
@@ -105,8 +108,9 @@ PreparedState prepared_state(const drum::Scene& scene, const std::string& cache_
       drum::run_drum(prep, ro);
     } catch (const drum::RunInterrupted& e) {  // "interrupted by SIGTERM at t = ... steps; checkpoint ..."
       const std::string what = e.what();
-      throw drum::RunInterrupted(e.signal_number(), what.substr(0, what.find(';')) + "; the preparation's checkpoint is in " +
-                                                        dir.string() + ": the next drumdem bench of this scene resumes it");
+      throw drum::RunInterrupted(e.signal_number(), what.substr(0, what.find(';')) +
+                                                        "; the preparation's checkpoint is in " + dir.string() +
+                                                        ": the next drumdem bench of this scene resumes it");
     }
     last = drum::read_checkpoint(work);
     if (!finished(*last, key))

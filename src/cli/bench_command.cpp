@@ -26,8 +26,10 @@ void add_bench(CLI::App& app) {
   sub->add_option("--set", a->overrides, "override a scene key (repeatable)");
   sub->add_option("--threads", a->options.threads, "OpenMP threads (default: OMP_NUM_THREADS, else every core)")
       ->check(CLI::Range(1, 1024));
-  sub->add_option("--steps", a->options.steps, "timed steps per repeat (default 20000)")->check(CLI::Range(1, 1000000000));
-  sub->add_option("--repeats", a->options.repeats, "repeats; the median is reported (default 3)")->check(CLI::Range(1, 1000));
+  sub->add_option("--steps", a->options.steps, "timed steps per repeat (default 20000)")
+      ->check(CLI::Range(1, 1000000000));
+  sub->add_option("--repeats", a->options.repeats, "repeats; the median is reported (default 3)")
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--cache", a->options.cache_dir, "folder of prepared states (default ~/.cache/drumdem)");
   sub->add_flag("--json", a->json, "print one JSON object instead of the table");
   sub->add_option("--integrator", a->integrator, "time integrator (same as --set integrator=NAME)");
@@ -67,8 +69,10 @@ void add_bench(CLI::App& app) {
     std::printf("  %.4g particle-steps/s  (%.2f ns per particle-step, median of %d x %llu steps)\n",
                 r.particle_steps_per_s, r.ns_per_particle_step, a->options.repeats,
                 static_cast<unsigned long long>(r.steps));
-    std::printf("  breakdown [ns/particle-step]: force %.2f, commit %.2f, integrate %.2f, neighbours %.2f, "
-                "observers %.3f\n", r.force_ns, r.commit_ns, r.integrate_ns, r.neighbour_ns, r.observer_ns);
+    std::printf(
+        "  breakdown [ns/particle-step]: force %.2f, commit %.2f, integrate %.2f, neighbours %.2f, "
+        "observers %.3f\n",
+        r.force_ns, r.commit_ns, r.integrate_ns, r.neighbour_ns, r.observer_ns);
     std::printf("  memory %.0f bytes per disc; energy residual of the timed run %.2e; prepared state %s (%s)\n",
                 r.bytes_per_disc, r.energy_residual, r.cache_file.c_str(), bench::to_string(r.prepared));
   });

@@ -36,11 +36,14 @@ void run_convergence(const std::vector<verification::CollisionCase>& cases, cons
                 "energy", "f-evals", "cpu [s]");
     nlohmann::json points = nlohmann::json::array();
     for (const LadderPoint& p : r.points) {
-      std::printf("   %-12.4g %-11.4g %10.2e %10.2e %10.2e %10.2e %10llu %8.2e\n", p.control, p.dt_s, p.errors.at("e_n"),
-                  p.errors.at("t_c"), p.errors.at("xi_max"), p.errors.at("energy"),
+      std::printf("   %-12.4g %-11.4g %10.2e %10.2e %10.2e %10.2e %10llu %8.2e\n", p.control, p.dt_s,
+                  p.errors.at("e_n"), p.errors.at("t_c"), p.errors.at("xi_max"), p.errors.at("energy"),
                   static_cast<unsigned long long>(p.force_evaluations), p.cpu_s);
-      points.push_back({{"control", p.control}, {"dt_s", p.dt_s}, {"cpu_s", p.cpu_s},
-                        {"force_evaluations", p.force_evaluations}, {"errors", p.errors}});
+      points.push_back({{"control", p.control},
+                        {"dt_s", p.dt_s},
+                        {"cpu_s", p.cpu_s},
+                        {"force_evaluations", p.force_evaluations},
+                        {"errors", p.errors}});
     }
     nlohmann::json orders;
     std::printf("   measured order (least-squares slope vs %s):", r.adaptive ? "rel_tol" : "dt");
@@ -80,7 +83,8 @@ void add_collide(CLI::App& app) {
       std::stringstream text;
       text << in.rdbuf();
       output::write_text_atomically(args->write_reference, with_reference_outputs(text.str(), args->cases_path));
-      std::printf("wrote %zu cases with the 2-D reference's outputs to %s\n", all.size(), args->write_reference.c_str());
+      std::printf("wrote %zu cases with the 2-D reference's outputs to %s\n", all.size(),
+                  args->write_reference.c_str());
       return;
     }
     std::vector<CollisionCase> chosen;
@@ -112,8 +116,8 @@ void add_integrators(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("integrators", "list the time integrators with their order and kind");
   sub->callback([] {
     for (const IntegratorInfo& i : available_integrators())
-      std::cout << i.name << "\t order " << i.nominal_order << "\t" << (i.adaptive ? "adaptive" : "fixed-step")
-                << "\t" << i.description << "\n";
+      std::cout << i.name << "\t order " << i.nominal_order << "\t" << (i.adaptive ? "adaptive" : "fixed-step") << "\t"
+                << i.description << "\n";
   });
 }
 

@@ -26,7 +26,8 @@ void add_run(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("run", "run a drum scene (no scene: the built-in S-type scene)");
   sub->add_option("scene", args->scene_path, "scene file (TOML); see docs/scenes.md");
   sub->add_option("--set", args->overrides, "override a scene key, e.g. --set output.rotations=10 (repeatable)");
-  CLI::Option* out = sub->add_option("--out", args->options.out_dir, "output folder (default drumdem-out; with --resume, DIR)");
+  CLI::Option* out =
+      sub->add_option("--out", args->options.out_dir, "output folder (default drumdem-out; with --resume, DIR)");
   sub->add_option("--resume", args->options.resume_dir,
                   "continue the run whose checkpoint.bin is in DIR (the scene comes from the checkpoint; a scene "
                   "file or --set given as well must agree with it); see docs/checkpoint.md");

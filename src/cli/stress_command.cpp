@@ -81,17 +81,25 @@ void run_stress(const StressArgs& a) {
     for (double r : kLadder) {
       std::cerr << "stress: " << name << " head-on dt = " << r << " t_c\n";
       const std::string f = collision_failure(head_on, name, r);
-      if (!f.empty()) { fail_collision = "dt = " + std::to_string(r) + " t_c: " + f; break; }
+      if (!f.empty()) {
+        fail_collision = "dt = " + std::to_string(r) + " t_c: " + f;
+        break;
+      }
       stable_collision = r;
     }
     for (double r : kLadder) {
       std::cerr << "stress: " << name << " pile dt = " << r << " t_c\n";
       const ManyDiscRun run = run_many_disc(pile, name, {}, r * pile.contact_time_s, a.pile_time_s);
-      if (!run.failure.empty()) { fail_pile = "dt = " + std::to_string(r) + " t_c: " + run.failure; break; }
+      if (!run.failure.empty()) {
+        fail_pile = "dt = " + std::to_string(r) + " t_c: " + run.failure;
+        break;
+      }
       stable_pile = r;
     }
-    json["largest_stable_dt_over_tc"][name] = {{"head_on_P1", stable_collision}, {"loaded_pile", stable_pile},
-                                               {"head_on_failure", fail_collision}, {"pile_failure", fail_pile}};
+    json["largest_stable_dt_over_tc"][name] = {{"head_on_P1", stable_collision},
+                                               {"loaded_pile", stable_pile},
+                                               {"head_on_failure", fail_collision},
+                                               {"pile_failure", fail_pile}};
     md << "| " << name << " | " << stable_collision << " | " << fail_collision.substr(0, 90) << " | " << stable_pile
        << " | " << fail_pile.substr(0, 90) << " |\n";
   }
@@ -103,7 +111,8 @@ void run_stress(const StressArgs& a) {
       variant(head_on, "E1e6", [](CollisionCase& c) { c.youngs_i_pa = c.youngs_j_pa = 1e6; }),
       variant(head_on, "E1e10", [](CollisionCase& c) { c.youngs_i_pa = c.youngs_j_pa = 1e10; }),
       variant(find("P8"), "P8v10", [](CollisionCase& c) { c.impact_speed_m_s = 10; })};
-  md << "\n| case | integrator | e_n error | t_c rel. error | xi_max / r_i | result |\n| --- | --- | --- | --- | --- | --- |\n";
+  md << "\n| case | integrator | e_n error | t_c rel. error | xi_max / r_i | result |\n| --- | --- | --- | --- | --- | "
+        "--- |\n";
   for (const CollisionCase& c : extremes)
     for (const std::string& name : names) {
       CollisionOptions opt;

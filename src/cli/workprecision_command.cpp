@@ -70,9 +70,16 @@ void run_workprecision(const WorkPrecisionArgs& a) {
             << p.force_evaluations << ',' << p.steps << ',' << p.rejected_steps << ',' << p.errors.at("e_n") << ','
             << p.errors.at("t_c") << ',' << p.errors.at("xi_max") << ',' << p.errors.at("energy") << ",\n";
         if (id == a.ids.front()) plot_en << name << ',' << std::max(p.cpu_s, 1e-6) << ',' << p.errors.at("e_n") << '\n';
-        json.push_back({{"scene", id}, {"integrator", name}, {"adaptive", r.adaptive}, {"control", p.control},
-                        {"dt_s", p.dt_s}, {"cpu_s", p.cpu_s}, {"force_evaluations", p.force_evaluations},
-                        {"steps", p.steps}, {"rejected_steps", p.rejected_steps}, {"errors", p.errors}});
+        json.push_back({{"scene", id},
+                        {"integrator", name},
+                        {"adaptive", r.adaptive},
+                        {"control", p.control},
+                        {"dt_s", p.dt_s},
+                        {"cpu_s", p.cpu_s},
+                        {"force_evaluations", p.force_evaluations},
+                        {"steps", p.steps},
+                        {"rejected_steps", p.rejected_steps},
+                        {"errors", p.errors}});
       }
     }
   }
@@ -81,8 +88,10 @@ void run_workprecision(const WorkPrecisionArgs& a) {
   std::cerr << "workprecision: " << gas.name << ", reference run\n";
   const ManyDiscRun ref = run_many_disc(gas, "verlet", {}, gas.contact_time_s / 1600, a.many_disc_time_s);
   if (!ref.failure.empty()) throw InstabilityError("reference run of the gas failed: " + ref.failure);
-  const std::vector<double> fixed = a.quick ? std::vector<double>{25, 50, 100} : std::vector<double>{12.5, 25, 50, 100, 200};
-  const std::vector<double> tols = a.quick ? std::vector<double>{1e-3, 1e-5} : std::vector<double>{1e-3, 1e-4, 1e-5, 1e-6};
+  const std::vector<double> fixed =
+      a.quick ? std::vector<double>{25, 50, 100} : std::vector<double>{12.5, 25, 50, 100, 200};
+  const std::vector<double> tols =
+      a.quick ? std::vector<double>{1e-3, 1e-5} : std::vector<double>{1e-3, 1e-4, 1e-5, 1e-6};
   for (const std::string& name : names) {
     const bool adaptive = make_integrator(name)->info().adaptive;
     for (double control : adaptive ? tols : fixed) {
@@ -99,9 +108,15 @@ void run_workprecision(const WorkPrecisionArgs& a) {
           << r.stats.force_evaluations << ',' << r.stats.steps << ',' << r.stats.rejected_steps << ",,,,"
           << std::abs(r.energy_residual_relative) << ',' << err << '\n';
       if (r.failure.empty()) plot_many << name << ',' << std::max(r.cpu_s, 1e-6) << ',' << err << '\n';
-      json.push_back({{"scene", "gas" + std::to_string(a.discs)}, {"integrator", name}, {"adaptive", adaptive},
-                      {"control", control}, {"dt_s", dt}, {"cpu_s", r.cpu_s}, {"force_evaluations", r.stats.force_evaluations},
-                      {"steps", r.stats.steps}, {"rejected_steps", r.stats.rejected_steps},
+      json.push_back({{"scene", "gas" + std::to_string(a.discs)},
+                      {"integrator", name},
+                      {"adaptive", adaptive},
+                      {"control", control},
+                      {"dt_s", dt},
+                      {"cpu_s", r.cpu_s},
+                      {"force_evaluations", r.stats.force_evaluations},
+                      {"steps", r.stats.steps},
+                      {"rejected_steps", r.stats.rejected_steps},
                       {"errors", {{"position", err}, {"energy", std::abs(r.energy_residual_relative)}}},
                       {"failure", r.failure}});
     }

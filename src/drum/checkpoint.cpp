@@ -44,7 +44,7 @@ std::string hex(std::uint64_t v) {
 class Writer {
  public:
   template <class T>
-    requires std::is_arithmetic_v<T>
+  requires std::is_arithmetic_v<T>
   void put(T v) {
     char b[sizeof(T)];
     std::memcpy(b, &v, sizeof(T));
@@ -84,8 +84,7 @@ class Reader {
     throw InputError("checkpoint " + origin_ + ": " + where_ + what + "; " + kAllowed);
   }
   template <class T>
-    requires std::is_arithmetic_v<T>
-  T get() {
+  requires std::is_arithmetic_v<T> T get() {
     need(sizeof(T));
     T v;
     std::memcpy(&v, p_, sizeof(T));
@@ -106,7 +105,8 @@ class Reader {
   template <class T>
   std::vector<T> get_vector() {
     const std::size_t n = get_size();
-    if (n > remaining() / sizeof(T)) fail("an array of " + std::to_string(n) + " values runs past the end of its section");
+    if (n > remaining() / sizeof(T))
+      fail("an array of " + std::to_string(n) + " values runs past the end of its section");
     std::vector<T> v(n);
     if (n) std::memcpy(v.data(), p_, n * sizeof(T));
     p_ += n * sizeof(T);
@@ -126,7 +126,8 @@ class Reader {
 
  private:
   void need(std::size_t n) const {
-    if (remaining() < n) fail("ends early (" + std::to_string(n) + " bytes needed, " + std::to_string(remaining()) + " left)");
+    if (remaining() < n)
+      fail("ends early (" + std::to_string(n) + " bytes needed, " + std::to_string(remaining()) + " left)");
   }
   const char* p_;
   const char* end_;
@@ -205,7 +206,8 @@ Writer run_section(const RunCounters& c) {
 RunCounters get_run(Reader& r) {
   RunCounters c;
   const auto phase = r.get<std::uint32_t>();
-  if (phase > static_cast<std::uint32_t>(RunPhase::finished)) r.fail("run phase " + std::to_string(phase) + " is unknown");
+  if (phase > static_cast<std::uint32_t>(RunPhase::finished))
+    r.fail("run phase " + std::to_string(phase) + " is unknown");
   c.phase = static_cast<RunPhase>(phase);
   c.steps = r.get<std::uint64_t>();
   c.settle_chunk_steps = r.get<std::uint64_t>();
@@ -260,7 +262,7 @@ Writer system_section(const SystemSnapshot& s) {
     w.put(d.spin_up_start_s);
     w.put(d.spin_up_duration_s);
   }
-  w.put_vector(s.species);  // format 2: the disc order after space-filling-curve reorderings
+  w.put_vector(s.species);    // format 2: the disc order after space-filling-curve reorderings
   w.put(s.carry.from_epoch);  // format 3: the last rebuild's pair map
   w.put(s.carry.to_epoch);
   std::vector<std::uint64_t> old_of_new(s.carry.old_of_new.begin(), s.carry.old_of_new.end());
@@ -271,11 +273,13 @@ Writer system_section(const SystemSnapshot& s) {
 SystemSnapshot get_system(Reader& r, std::uint32_t version) {
   SystemSnapshot s;
   const auto discs = r.get<std::uint64_t>(), pairs = r.get<std::uint64_t>();
-  if (discs > r.remaining() || pairs > r.remaining()) r.fail("a layout of " + std::to_string(discs) + " discs and " + std::to_string(pairs) + " pairs cannot fit");
+  if (discs > r.remaining() || pairs > r.remaining())
+    r.fail("a layout of " + std::to_string(discs) + " discs and " + std::to_string(pairs) + " pairs cannot fit");
   const Layout layout{static_cast<std::size_t>(discs), static_cast<std::size_t>(pairs)};
   std::vector<double> buffer = r.get_vector<double>();
   if (buffer.size() != layout.size())
-    r.fail("state buffer of " + std::to_string(buffer.size()) + " values for a layout of " + std::to_string(layout.size()));
+    r.fail("state buffer of " + std::to_string(buffer.size()) + " values for a layout of " +
+           std::to_string(layout.size()));
   s.state = State(layout);
   s.state.buffer() = std::move(buffer);
   s.pairs.i = r.get_vector<std::uint32_t>();
@@ -316,7 +320,8 @@ SystemSnapshot get_system(Reader& r, std::uint32_t version) {
   s.carry.to_epoch = r.get<std::uint64_t>();
   const std::vector<std::uint64_t> old_of_new = r.get_vector<std::uint64_t>();
   if (!old_of_new.empty() && old_of_new.size() != layout.pairs)
-    r.fail("pair map of " + std::to_string(old_of_new.size()) + " entries for " + std::to_string(layout.pairs) + " pairs");
+    r.fail("pair map of " + std::to_string(old_of_new.size()) + " entries for " + std::to_string(layout.pairs) +
+           " pairs");
   for (const std::uint64_t q : old_of_new)
     if (q != PairCarry::kNewPair && q > std::numeric_limits<std::uint32_t>::max())
       r.fail("pair map entry " + std::to_string(q) + " beyond any pair list");
@@ -407,13 +412,14 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
     whole.fail("format version " + std::to_string(version) + ", this drumdem reads versions " +
                std::to_string(checkpoint_oldest_readable_version) + " to " + std::to_string(checkpoint_format_version));
   const auto bom = whole.get<std::uint32_t>();
-  if (bom != kByteOrderMark) whole.fail("byte-order mark " + hex(bom) + " (written on a machine of another byte order?)");
+  if (bom != kByteOrderMark)
+    whole.fail("byte-order mark " + hex(bom) + " (written on a machine of another byte order?)");
   const auto total = whole.get<std::uint64_t>();
   if (total != bytes.size())
-    whole.fail(total > bytes.size() ? "truncated: " + std::to_string(bytes.size()) + " bytes of the " + std::to_string(total) +
-                                          " its header records"
-                                    : std::to_string(bytes.size() - total) + " bytes beyond the " + std::to_string(total) +
-                                          " its header records");
+    whole.fail(total > bytes.size() ? "truncated: " + std::to_string(bytes.size()) + " bytes of the " +
+                                          std::to_string(total) + " its header records"
+                                    : std::to_string(bytes.size() - total) + " bytes beyond the " +
+                                          std::to_string(total) + " its header records");
   std::uint64_t stored = 0;
   std::memcpy(&stored, bytes.data() + bytes.size() - kChecksumSize, sizeof stored);
   const std::uint64_t computed = fnv1a64(bytes.data(), bytes.size() - kChecksumSize);

@@ -50,11 +50,11 @@ struct RunCounters {
   double rotations = 0;                  // drum turns since t0 at the checkpoint
   double rotations_target = 0;           // output.rotations
   double next_sample_rotations = 0, next_fine_sample_s = 0, next_checkpoint_rotations = 0;
-  std::uint64_t next_snapshot = 0;       // index into the sorted output.snapshot_rotations
+  std::uint64_t next_snapshot = 0;  // index into the sorted output.snapshot_rotations
   double settle_speed_m_s = 0, settled_fill_height_m = 0, chi_baseline = 0;
-  std::uint64_t csv_bytes = 0;           // length of timeseries.csv with the rows up to this moment
-  std::vector<PvdEntry> pvd;             // the VTK collection so far
-  std::vector<Observables> samples;      // every sample written so far (for summary.json)
+  std::uint64_t csv_bytes = 0;       // length of timeseries.csv with the rows up to this moment
+  std::vector<PvdEntry> pvd;         // the VTK collection so far
+  std::vector<Observables> samples;  // every sample written so far (for summary.json)
 };
 
 struct Checkpoint {

@@ -93,8 +93,8 @@ double DrumRun::energy_in_play_J() const {
   const DiscProperties& d = sys.kernel().discs();
   double e = 0;
   for (std::size_t i = 0; i < d.size(); ++i)
-    e += d.mass_kg[i] * (0.5 * (v.vx()[i] * v.vx()[i] + v.vy()[i] * v.vy()[i]) +
-                         scene.gravity_m_s2 * (v.y()[i] + radius_m));
+    e += d.mass_kg[i] *
+         (0.5 * (v.vx()[i] * v.vx()[i] + v.vy()[i] * v.vy()[i]) + scene.gravity_m_s2 * (v.y()[i] + radius_m));
   return e + std::abs(sys.ledger().wall_work_J);
 }
 
@@ -108,8 +108,8 @@ void DrumRun::step() {
                              " s: the energy budget grew by more than 10 % of the energy in play");
   } catch (const InstabilityError& e) {
     std::ostringstream os;
-    os << e.what() << " (dt = " << dt_s << " s is " << dt_s / smallest_tc_s << " x the smallest contact time t_c = "
-       << smallest_tc_s << " s; try a smaller time_step.fraction_of_tc)";
+    os << e.what() << " (dt = " << dt_s << " s is " << dt_s / smallest_tc_s
+       << " x the smallest contact time t_c = " << smallest_tc_s << " s; try a smaller time_step.fraction_of_tc)";
     throw InstabilityError(os.str());
   }
 }
@@ -132,8 +132,7 @@ RunInterrupted DrumRun::interrupted(RunPhase phase) {
   save_checkpoint(phase);
   std::ostringstream os;
   os << "interrupted by " << signal_name(sig) << " at t = " << sys.time() << " s after " << rc.steps
-     << " steps; checkpoint " << checkpoint_path << " written; continue with: drumdem run --resume "
-     << options.out_dir;
+     << " steps; checkpoint " << checkpoint_path << " written; continue with: drumdem run --resume " << options.out_dir;
   return RunInterrupted(sig, os.str());
 }
 

@@ -16,8 +16,8 @@ namespace {
 double rotations_since(double t, double t0, double ramp_s, double omega_abs) {
   if (t <= t0) return 0;
   const double u = t - t0;
-  const double angle = ramp_s > 0 && u < ramp_s ? omega_abs * u * u / (2 * ramp_s)
-                                                 : omega_abs * (u - 0.5 * std::max(ramp_s, 0.0));
+  const double angle =
+      ramp_s > 0 && u < ramp_s ? omega_abs * u * u / (2 * ramp_s) : omega_abs * (u - 0.5 * std::max(ramp_s, 0.0));
   return angle / (2 * std::numbers::pi);
 }
 

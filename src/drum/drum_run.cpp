@@ -56,18 +56,20 @@ void announce(const DrumRun& run) {
   output::write_text_atomically((fs::path(run.options.out_dir) / "scene.toml").string(), run.resolved_scene);
   const RunLog& log = run.log;
   log << "drumdem run: scene \"" << scene.name << "\", " << run.sys.state().layout().discs << " discs (";
-  for (std::size_t k = 0; k < run.counts.size(); ++k) log << (k ? ", " : "") << run.counts[k] << " " << scene.species[k].name;
+  for (std::size_t k = 0; k < run.counts.size(); ++k)
+    log << (k ? ", " : "") << run.counts[k] << " " << scene.species[k].name;
   log << "), dt = " << run.dt_s << " s, integrator " << scene.integrator << ", " << omp_get_max_threads()
       << " thread(s), output " << run.options.out_dir << "\n"
-      << "---- resolved scene ----\n" << run.resolved_scene << "------------------------\n";
+      << "---- resolved scene ----\n"
+      << run.resolved_scene << "------------------------\n";
 }
 
 void report_resume(const DrumRun& run, const std::string& path) {
   const RunLog& log = run.log;
   const RunCounters& rc = run.rc;
   log << "drumdem run: resuming from " << path << " at t = " << run.sys.time() << " s ("
-      << (rc.phase == RunPhase::settling ? "settling" : "rotation " + std::to_string(rc.rotations)) << ", "
-      << rc.steps << " steps)\n";
+      << (rc.phase == RunPhase::settling ? "settling" : "rotation " + std::to_string(rc.rotations)) << ", " << rc.steps
+      << " steps)\n";
   if (!run.resumed_exactly)
     std::cerr << "drumdem run: note: integrator " << run.scene.integrator
               << " cannot restore its internal state exactly; it restarts from the checkpointed state, so this "

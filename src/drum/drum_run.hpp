@@ -38,8 +38,7 @@ struct RunOptions {
 // A run stopped by SIGINT, SIGTERM or SIGHUP after writing its checkpoint.
 class RunInterrupted : public std::runtime_error {
  public:
-  RunInterrupted(int signal_number, const std::string& message)
-      : std::runtime_error(message), signal_(signal_number) {}
+  RunInterrupted(int signal_number, const std::string& message) : std::runtime_error(message), signal_(signal_number) {}
   int signal_number() const { return signal_; }
   int exit_status() const { return 128 + signal_; }  // the shell's convention: 130 SIGINT, 143 SIGTERM, 129 SIGHUP
 
@@ -52,8 +51,8 @@ struct RunResult {
   double dt_s = 0, settled_fill_height_m = 0, chi_baseline = 0;
   std::uint64_t steps = 0;
   double wall_seconds = 0;
-  bool finished = false;       // reached the requested rotations
-  bool resumed_exactly = true; // a resumed run whose integrator restored its state exactly
+  bool finished = false;        // reached the requested rotations
+  bool resumed_exactly = true;  // a resumed run whose integrator restored its state exactly
 };
 
 RunResult run_drum(const Scene& scene, const RunOptions& options);

@@ -98,7 +98,8 @@ void SampleRecorder::reopen(const std::string& checkpoint_path) {
       std::error_code ec;
       fs::copy_file(from, fs::path(opt.out_dir) / "vtk" / e.file, fs::copy_options::overwrite_existing, ec);
       if (ec)
-        throw InputError("--resume " + opt.resume_dir + ": cannot copy VTK frame " + from.string() + ": " + ec.message());
+        throw InputError("--resume " + opt.resume_dir + ": cannot copy VTK frame " + from.string() + ": " +
+                         ec.message());
     }
   }
   open_pvd();
@@ -144,7 +145,8 @@ void SampleRecorder::snapshots_up_to(double rotations) {
 void SampleRecorder::finish(double rotations) {
   output::write_snapshot_png((fs::path(run_.options.out_dir) / "final.png").string(), frame_of(run_, rotations));
   csv_.close();
-  if (!csv_) throw OutputError("cannot write " + csv_path_ + " (closing it failed); the last checkpoint and its rows stay");
+  if (!csv_)
+    throw OutputError("cannot write " + csv_path_ + " (closing it failed); the last checkpoint and its rows stay");
 }
 
 }  // namespace drumdem::drum

@@ -36,11 +36,13 @@ double solve_a(const Scene& s, std::size_t material) {
   const SpeciesSpec* smallest = nullptr;
   for (const SpeciesSpec& sp : s.species)
     if (sp.material == m.name && (!smallest || sp.radius_m < smallest->radius_m)) smallest = &sp;
-  if (!smallest) smallest = &*std::min_element(s.species.begin(), s.species.end(),
-                                               [](const auto& a, const auto& b) { return a.radius_m < b.radius_m; });
+  if (!smallest)
+    smallest = &*std::min_element(s.species.begin(), s.species.end(),
+                                  [](const auto& a, const auto& b) { return a.radius_m < b.radius_m; });
   const double y = contact::plane_modulus(m.youngs_modulus_pa, m.poisson_ratio);
   const double k_n = contact::hertz_stiffness(y, y, contact::effective_radius(smallest->radius_m, smallest->radius_m));
-  const double mass = smallest->density_kg_m3 * std::numbers::pi * smallest->radius_m * smallest->radius_m * s.drum.thickness_m;
+  const double mass =
+      smallest->density_kg_m3 * std::numbers::pi * smallest->radius_m * smallest->radius_m * s.drum.thickness_m;
   try {
     return calibration::dissipation_for_restitution_s(0.5 * mass, k_n, m.restitution_speed_m_s, *m.restitution,
                                                       s.contact.end);
@@ -56,8 +58,8 @@ KernelSetup kernel_setup(const Scene& s) {
   k.thickness_m = s.drum.thickness_m;
   for (std::size_t i = 0; i < s.materials.size(); ++i) {
     const MaterialSpec& m = s.materials[i];
-    k.materials.push_back(Material{m.name, m.youngs_modulus_pa, m.poisson_ratio,
-                                   m.dissipation_a_s ? *m.dissipation_a_s : solve_a(s, i)});
+    k.materials.push_back(
+        Material{m.name, m.youngs_modulus_pa, m.poisson_ratio, m.dissipation_a_s ? *m.dissipation_a_s : solve_a(s, i)});
   }
   for (std::size_t i = 0; i < s.species.size(); ++i) {
     const SpeciesSpec& sp = s.species[i];
@@ -81,7 +83,8 @@ double fill_area_m2(const Scene& s) {
 
 double fill_disc_count(const Scene& s, std::size_t species) {
   const SpeciesSpec& sp = s.species[species];
-  return sp.volume_fraction * (s.fill.packing_fraction * fill_area_m2(s)) / (std::numbers::pi * sp.radius_m * sp.radius_m);
+  return sp.volume_fraction * (s.fill.packing_fraction * fill_area_m2(s)) /
+         (std::numbers::pi * sp.radius_m * sp.radius_m);
 }
 
 std::vector<std::size_t> disc_counts(const Scene& s) {
@@ -112,8 +115,10 @@ double smallest_contact_time_s(const Scene& s, const KernelSetup& k) {
   const double v = s.time_step.tc_impact_speed_m_s;
   for (std::size_t a = 0; a < k.species.size(); ++a) {
     for (std::size_t b = 0; b < k.species.size(); ++b)
-      tc = std::min(tc, contact::hertz_duration(contact::kHertzDurationConstant, t.disc(a, b).m_eff_kg, t.disc(a, b).k_n, v));
-    tc = std::min(tc, contact::hertz_duration(contact::kHertzDurationConstant, t.wall(a, 0).m_eff_kg, t.wall(a, 0).k_n, v));
+      tc = std::min(
+          tc, contact::hertz_duration(contact::kHertzDurationConstant, t.disc(a, b).m_eff_kg, t.disc(a, b).k_n, v));
+    tc = std::min(tc,
+                  contact::hertz_duration(contact::kHertzDurationConstant, t.wall(a, 0).m_eff_kg, t.wall(a, 0).k_n, v));
   }
   return tc;
 }

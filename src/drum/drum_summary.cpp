@@ -68,8 +68,7 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
   summary["simulated_time_s"] = run.sys.time();
   summary["steps"] = rc.steps;
   summary["wall_seconds"] = wall_seconds;
-  summary["particle_steps_per_s"] =
-      loop.seconds > 0 ? static_cast<double>(loop.steps * discs) / loop.seconds : 0;
+  summary["particle_steps_per_s"] = loop.seconds > 0 ? static_cast<double>(loop.steps * discs) / loop.seconds : 0;
   summary["settled_fill_height_m"] = rc.settled_fill_height_m;
   summary["settled_fill_height_over_D"] = rc.settled_fill_height_m / scene.drum.diameter_m;
   summary["chi_baseline_mixed_fill"] = rc.chi_baseline;

@@ -23,7 +23,7 @@ struct Observables {
   std::vector<SpeciesObservables> species;
   double chi = 0;
   double max_overlap_fraction = 0;
-  double wall_torque_N_m = 0;   // about the drum axis, counter-clockwise positive, on the wall
+  double wall_torque_N_m = 0;  // about the drum axis, counter-clockwise positive, on the wall
   std::size_t free_flight = 0, contacts = 0;
 };
 

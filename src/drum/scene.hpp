@@ -28,39 +28,39 @@ struct SpeciesSpec {
   double radius_m = 1.0e-3;
   double density_kg_m3 = 1000.0;
   std::string material = "disc";
-  std::string colour = "#1f77b4";   // snapshots: "#rrggbb"
-  double volume_fraction = 0.5;     // share of the disc area of the fill (sums to 1 over species)
+  std::string colour = "#1f77b4";  // snapshots: "#rrggbb"
+  double volume_fraction = 0.5;    // share of the disc area of the fill (sums to 1 over species)
 };
 
 struct DrumSpec {
   double diameter_m = 0.2;
-  double thickness_m = 1.0e-3;      // disc thickness delta (quasi-2D)
+  double thickness_m = 1.0e-3;  // disc thickness delta (quasi-2D)
   double rotation_rpm = 150.0;
-  bool clockwise = true;            // the study turns the drum clockwise
-  double spin_up_s = 0.5;           // linear ramp of the wall speed from rest
+  bool clockwise = true;   // the study turns the drum clockwise
+  double spin_up_s = 0.5;  // linear ramp of the wall speed from rest
   std::string wall_material = "disc";
 };
 
 struct FillSpec {
-  double height_fraction = 0.6;     // fill height at rest / D
-  double packing_fraction = 0.80;   // 2D area fraction used to count discs (3,620 for S-type)
+  double height_fraction = 0.6;    // fill height at rest / D
+  double packing_fraction = 0.80;  // 2D area fraction used to count discs (3,620 for S-type)
   std::uint64_t seed = 1;
-  double settle_max_s = 1.5;        // longest settling time before the drum starts
-  double settle_speed_m_s = 5e-3;   // settled when the rms disc speed falls below this
+  double settle_max_s = 1.5;       // longest settling time before the drum starts
+  double settle_speed_m_s = 5e-3;  // settled when the rms disc speed falls below this
 };
 
 struct TimeStepSpec {
-  std::optional<double> dt_s;       // explicit step, or:
-  double fraction_of_tc = 0.02;     // dt = fraction * smallest t_c at impact speed below (t_c/50)
+  std::optional<double> dt_s;    // explicit step, or:
+  double fraction_of_tc = 0.02;  // dt = fraction * smallest t_c at impact speed below (t_c/50)
   double tc_impact_speed_m_s = 1.0;
 };
 
 struct OutputSpec {
-  double rotations = 3;             // after spin-up starts; the study ran 500
+  double rotations = 3;  // after spin-up starts; the study ran 500
   double sample_every_rotations = 1.0;
-  double fine_sample_s = 0.0;       // 0: off; else also sample every this many seconds
+  double fine_sample_s = 0.0;                   // 0: off; else also sample every this many seconds
   std::vector<double> snapshot_rotations = {};  // extra PNG snapshots (the end always has one)
-  bool vtk = false;                 // VTK .vtu frames at samples, with a .pvd index
+  bool vtk = false;                             // VTK .vtu frames at samples, with a .pvd index
   double checkpoint_every_rotations = 1.0;
   double summary_last_rotations = 1.0;  // summary.json averages over the last this many rotations
 };
@@ -68,13 +68,12 @@ struct OutputSpec {
 struct Scene {
   std::string name = "S-type";
   DrumSpec drum;
-  double gravity_m_s2 = 9.8;        // in the drum plane, along -y
+  double gravity_m_s2 = 9.8;  // in the drum plane, along -y
   std::vector<MaterialSpec> materials = {MaterialSpec{}};
   // chi = 2 (h_b - h_s)/(h_b + h_s) with species[0] as b and species[1] as s.
-  std::vector<SpeciesSpec> species = {
-      SpeciesSpec{"big", 1.5e-3, 1000.0, "disc", "#d62728", 0.5},
-      SpeciesSpec{"small", 1.0e-3, 1000.0, "disc", "#1f77b4", 0.5}};
-  ContactSettings contact;          // mu 0.5, C_tn 3.21, overlap criterion, v_ref 0.1 m/s
+  std::vector<SpeciesSpec> species = {SpeciesSpec{"big", 1.5e-3, 1000.0, "disc", "#d62728", 0.5},
+                                      SpeciesSpec{"small", 1.0e-3, 1000.0, "disc", "#1f77b4", 0.5}};
+  ContactSettings contact;  // mu 0.5, C_tn 3.21, overlap criterion, v_ref 0.1 m/s
   FillSpec fill;
   TimeStepSpec time_step;
   std::string integrator = "verlet";

@@ -95,15 +95,18 @@ toml::node& child(toml::node& node, const PathStep& step, const PathStep& next, 
     if (!a) reject(path, describe(node), "is not an array; cannot take entry [" + std::to_string(*step.index) + "]");
     if (*step.index == a->size()) a->push_back(toml::table{});
     if (*step.index > a->size())
-      reject(here, "(absent)", "no such entry; " + path + " has " + std::to_string(a->size()) +
-                                   " entries (an index equal to that count appends one)");
+      reject(here, "(absent)",
+             "no such entry; " + path + " has " + std::to_string(a->size()) +
+                 " entries (an index equal to that count appends one)");
     return *a->get(*step.index);
   }
   toml::table* t = node.as_table();
   if (!t) reject(path, describe(node), "is not a table; cannot set " + here + " under it");
   if (!t->contains(step.key)) {
-    if (next.index) t->insert(step.key, toml::array{});
-    else t->insert(step.key, toml::table{});
+    if (next.index)
+      t->insert(step.key, toml::array{});
+    else
+      t->insert(step.key, toml::table{});
   }
   return *t->get(step.key);
 }
@@ -123,8 +126,10 @@ void assign(toml::node& parent, const PathStep& last, toml::node&& value, const 
     if (*last.index > a->size())
       reject(here, "(absent)", "no such entry; " + path + " has " + std::to_string(a->size()) + " entries");
     value.visit([&](auto&& v) {
-      if (*last.index == a->size()) a->push_back(std::move(v));
-      else a->replace(a->cbegin() + static_cast<std::ptrdiff_t>(*last.index), std::move(v));
+      if (*last.index == a->size())
+        a->push_back(std::move(v));
+      else
+        a->replace(a->cbegin() + static_cast<std::ptrdiff_t>(*last.index), std::move(v));
     });
     return;
   }

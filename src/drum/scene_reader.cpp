@@ -267,8 +267,6 @@ std::string read_file(const std::string& path) {
 
 }  // namespace
 
-Scene scene_from_file(const std::string& path) {
-  return scene_from_table(parse_scene_table(read_file(path), path));
-}
+Scene scene_from_file(const std::string& path) { return scene_from_table(parse_scene_table(read_file(path), path)); }
 
 }  // namespace drumdem::drum

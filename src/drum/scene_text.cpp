@@ -16,7 +16,7 @@ std::string number_text(double v) {
   char buf[64];
   const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;  // shortest exact form
   std::string s(buf, end);
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";      // stays a TOML float
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";  // stays a TOML float
   return s;
 }
 

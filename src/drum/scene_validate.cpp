@@ -28,8 +28,7 @@ void finite_non_negative(const std::string& key, double v, const std::string& un
   if (!(v >= 0) || !std::isfinite(v)) reject(key, v, "must be a finite number >= 0 [" + unit + "]");
 }
 void open_interval(const std::string& key, double v, double lo, double hi) {
-  if (!(v > lo && v < hi))
-    reject(key, v, "must lie in (" + number_text(lo) + ", " + number_text(hi) + ")");
+  if (!(v > lo && v < hi)) reject(key, v, "must lie in (" + number_text(lo) + ", " + number_text(hi) + ")");
 }
 
 std::vector<std::string> material_names(const Scene& s) {

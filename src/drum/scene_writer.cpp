@@ -15,7 +15,6 @@ using namespace scene_text;
 
 namespace {
 
-
 std::string toml_value(double v) { return number_text(v); }
 std::string toml_value(bool v) { return v ? "true" : "false"; }
 std::string toml_value(const std::string& v) { return quoted(v); }

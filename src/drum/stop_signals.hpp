@@ -20,7 +20,8 @@ class StopSignals {
   static int pending();
 
  private:
-  struct sigaction old_int_ {}, old_term_ {}, old_hup_ {};
+  struct sigaction old_int_ {
+  }, old_term_{}, old_hup_{};
 };
 
 // "SIGINT", "SIGTERM", "SIGHUP", else "signal N".

@@ -13,12 +13,17 @@ std::string code_point_at(std::string_view s, std::size_t p) {
   const int extra = c0 >= 0xF0 ? 3 : c0 >= 0xE0 ? 2 : c0 >= 0xC0 ? 1 : -1;
   unsigned cp = extra == 3 ? c0 & 0x07u : extra == 2 ? c0 & 0x0Fu : c0 & 0x1Fu;
   for (int k = 1; k <= extra; ++k) {
-    if ((b(static_cast<std::size_t>(k)) & 0xC0u) != 0x80u) { cp = 0; break; }
+    if ((b(static_cast<std::size_t>(k)) & 0xC0u) != 0x80u) {
+      cp = 0;
+      break;
+    }
     cp = (cp << 6) | (b(static_cast<std::size_t>(k)) & 0x3Fu);
   }
   char buf[32];
-  if (extra < 0 || cp == 0) std::snprintf(buf, sizeof buf, "byte 0x%02X", c0);
-  else std::snprintf(buf, sizeof buf, "U+%04X", cp);
+  if (extra < 0 || cp == 0)
+    std::snprintf(buf, sizeof buf, "byte 0x%02X", c0);
+  else
+    std::snprintf(buf, sizeof buf, "U+%04X", cp);
   return buf;
 }
 

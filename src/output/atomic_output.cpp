@@ -83,7 +83,9 @@ bool process_is_running(pid_t pid) { return ::kill(pid, 0) == 0 || errno != ESRC
 }  // namespace
 
 AtomicTarget::AtomicTarget(std::string final_path)
-    : final_(std::move(final_path)), tmp_(final_ + ".tmp." + std::to_string(::getpid())), slot_(register_temporary(tmp_)) {}
+    : final_(std::move(final_path)),
+      tmp_(final_ + ".tmp." + std::to_string(::getpid())),
+      slot_(register_temporary(tmp_)) {}
 
 AtomicTarget::~AtomicTarget() {
   if (!committed_) std::remove(tmp_.c_str());

@@ -15,12 +15,12 @@ struct SpeciesStyle {
 
 struct Frame {
   double t_s = 0;
-  double rotations = 0;                 // drum turns since spin-up began
+  double rotations = 0;  // drum turns since spin-up began
   double drum_cx_m = 0, drum_cy_m = 0, drum_radius_m = 0.1;
-  double drum_angle_rad = 0;            // wall angle since start (for a marker on the wall)
+  double drum_angle_rad = 0;  // wall angle since start (for a marker on the wall)
   std::span<const double> x_m, y_m, vx_m_s, vy_m_s, spin_rad_s, radius_m;
   std::span<const std::uint32_t> species;
-  std::vector<SpeciesStyle> styles;     // indexed by species
+  std::vector<SpeciesStyle> styles;  // indexed by species
 };
 
 }  // namespace drumdem::output

@@ -43,7 +43,8 @@ struct Finished {
 // into a temporary after the next run has swept the stale ones away.
 Finished run_child(std::vector<std::string> argv) {
   int out[2];
-  if (::pipe2(out, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot make a pipe: ") + std::strerror(errno));
+  if (::pipe2(out, O_CLOEXEC) != 0)
+    throw std::runtime_error(std::string("cannot make a pipe: ") + std::strerror(errno));
   std::vector<char*> args;
   for (std::string& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
@@ -67,8 +68,10 @@ Finished run_child(std::vector<std::string> argv) {
   char buf[4096];
   for (;;) {
     const ssize_t n = ::read(out[0], buf, sizeof buf);
-    if (n > 0) output.append(buf, static_cast<std::size_t>(n));
-    else if (n == 0 || errno != EINTR) break;
+    if (n > 0)
+      output.append(buf, static_cast<std::size_t>(n));
+    else if (n == 0 || errno != EINTR)
+      break;
   }
   ::close(out[0]);
   int status = 0;
@@ -92,13 +95,13 @@ std::string gnuplot_output_lines(const std::string& final_png_path) {
 void run_gnuplot_to(const std::string& script_path, const std::string& final_png_path) {
   const std::string gnuplot = on_path("gnuplot");
   if (gnuplot.empty())
-    throw std::runtime_error("gnuplot is not installed (no 'gnuplot' on PATH; Debian package gnuplot-nox), needed for " +
-                             final_png_path);
+    throw std::runtime_error(
+        "gnuplot is not installed (no 'gnuplot' on PATH; Debian package gnuplot-nox), needed for " + final_png_path);
   AtomicTarget target(final_png_path);
   const Finished run = run_child({gnuplot, "-e", "out = " + gnuplot_quoted(target.temporary_path()), script_path});
   if (run.exit_status != 0)
-    throw std::runtime_error("gnuplot failed (exit status " + std::to_string(run.exit_status) + ") on " +
-                             script_path + ":\n" + run.output);
+    throw std::runtime_error("gnuplot failed (exit status " + std::to_string(run.exit_status) + ") on " + script_path +
+                             ":\n" + run.output);
   std::error_code ec;
   if (fs::file_size(target.temporary_path(), ec) == 0 || ec)
     throw std::runtime_error("gnuplot wrote no image for " + final_png_path + " (script " + script_path + "):\n" +

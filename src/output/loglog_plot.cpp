@@ -42,8 +42,8 @@ std::vector<Series> read_series(const std::string& path) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const auto f = split_csv_line(line);
     if (f.size() < header.size())
-      throw std::runtime_error("CSV " + path + " line " + std::to_string(line_no) + " has " +
-                               std::to_string(f.size()) + " fields, the header " + std::to_string(header.size()));
+      throw std::runtime_error("CSV " + path + " line " + std::to_string(line_no) + " has " + std::to_string(f.size()) +
+                               " fields, the header " + std::to_string(header.size()));
     Series* s = nullptr;
     for (auto& e : series)
       if (e.name == f[is]) s = &e;
@@ -70,8 +70,8 @@ std::string script(const std::string& data, const std::string& png, const std::v
                    const std::string& title, const std::string& x_label, const std::string& y_label) {
   std::ostringstream s;
   s << pngcairo_terminal(900, 700) << gnuplot_output_lines(png) << "set title " << gnuplot_quoted(title)
-    << " noenhanced\nset xlabel " << gnuplot_quoted(x_label) << " noenhanced\nset ylabel "
-    << gnuplot_quoted(y_label) << " noenhanced\n"
+    << " noenhanced\nset xlabel " << gnuplot_quoted(x_label) << " noenhanced\nset ylabel " << gnuplot_quoted(y_label)
+    << " noenhanced\n"
     << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\n"
     << "set grid xtics ytics lc rgb '#bbbbbb'\nset key below horizontal\n"
     << "plot ";

@@ -93,8 +93,8 @@ void Progress::finish() {
 void Progress::draw_terminal_line() {
   char buf[256];
   std::snprintf(buf, sizeof buf, "\r%s %5.1f/%g %s  t = %.3f s  %.3g steps/s  ETA %s\x1b[K",
-                bar(total_ > 0 ? done_ / total_ : 0).c_str(), done_, total_, unit_.c_str(), sim_time_s_,
-                steps_per_s_, format_duration_s(eta_s()).c_str());
+                bar(total_ > 0 ? done_ / total_ : 0).c_str(), done_, total_, unit_.c_str(), sim_time_s_, steps_per_s_,
+                format_duration_s(eta_s()).c_str());
   write_stderr(buf);
   drawn_ = true;
 }
@@ -102,9 +102,8 @@ void Progress::draw_terminal_line() {
 void Progress::print_unit_line(long lines) {
   char buf[256];
   std::snprintf(buf, sizeof buf, "%g/%g %s  t = %.3f s  %.3g steps/s  elapsed %s  ETA %s\n",
-                static_cast<double>(lines) * line_every_, total_,
-                unit_.c_str(), sim_time_s_, steps_per_s_, format_duration_s(elapsed_s()).c_str(),
-                format_duration_s(eta_s()).c_str());
+                static_cast<double>(lines) * line_every_, total_, unit_.c_str(), sim_time_s_, steps_per_s_,
+                format_duration_s(elapsed_s()).c_str(), format_duration_s(eta_s()).c_str());
   write_stderr(buf);
   lines_printed_ = lines;
 }

@@ -79,7 +79,7 @@ void draw_angle_marker(cairo_t* cr, const SnapshotLayout& L, double radius_m, do
   const double w = wall_width_px(L);
   const double tip = radius_m * L.scale_px_per_m + w, length = 2.6 * w, half_base = 1.2 * w;
   const double ux = std::cos(angle_rad), uy = -std::sin(angle_rad);  // radial, image y down
-  const double px = -uy, py = ux;                                     // tangential
+  const double px = -uy, py = ux;                                    // tangential
   const double bx = L.centre_x_px + (tip + length) * ux, by = L.centre_y_px + (tip + length) * uy;
   cairo_move_to(cr, L.centre_x_px + tip * ux, L.centre_y_px + tip * uy);
   cairo_line_to(cr, bx + half_base * px, by + half_base * py);
@@ -103,8 +103,7 @@ void draw_caption(cairo_t* cr, const SnapshotLayout& L, const Frame& f, const st
   cairo_set_font_size(cr, L.font_px);
 
   char text[160];
-  std::snprintf(text, sizeof text, "t = %.4f s    rotations = %.3f    discs = %zu", f.t_s, f.rotations,
-                f.x_m.size());
+  std::snprintf(text, sizeof text, "t = %.4f s    rotations = %.3f    discs = %zu", f.t_s, f.rotations, f.x_m.size());
   set_colour(cr, kText);
   cairo_move_to(cr, x0, y);
   cairo_show_text(cr, text);
@@ -171,8 +170,7 @@ void write_snapshot_png(const std::string& path, const Frame& f, int width_px) {
 
   AtomicTarget target(path);
   const cairo_status_t st = cairo_surface_write_to_png(surface.get(), target.temporary_path().c_str());
-  if (st != CAIRO_STATUS_SUCCESS)
-    fail_output(path, std::string("cairo: ") + cairo_status_to_string(st));  // exit 4
+  if (st != CAIRO_STATUS_SUCCESS) fail_output(path, std::string("cairo: ") + cairo_status_to_string(st));  // exit 4
   target.commit();
 }
 

@@ -12,7 +12,7 @@ namespace drumdem::output {
 // Where the snapshot puts things, so callers (and tests) can map metres to pixels.
 struct SnapshotLayout {
   int width_px = 0, height_px = 0;
-  double scale_px_per_m = 0;              // the same in x and y: discs stay round
+  double scale_px_per_m = 0;                // the same in x and y: discs stay round
   double centre_x_px = 0, centre_y_px = 0;  // the drum centre in the image
   double drum_cx_m = 0, drum_cy_m = 0;
   double font_px = 0;

@@ -81,8 +81,7 @@ std::string script(const std::string& csv, const std::string& png, const std::ve
                    const Columns& c) {
   std::ostringstream s;
   s << "# drumdem time series: h_p, omega_p, chi from " << csv << "\n"
-    << pngcairo_terminal(900, 1050) << gnuplot_output_lines(png)
-    << "set datafile separator ','\n"
+    << pngcairo_terminal(900, 1050) << gnuplot_output_lines(png) << "set datafile separator ','\n"
     << "set grid\nset key outside top center horizontal\nset lmargin 12\nset rmargin 12\n"
     << "set multiplot layout 3,1\nset format x ''\nunset xlabel\n";
 
@@ -91,8 +90,7 @@ std::string script(const std::string& csv, const std::string& png, const std::ve
     h.push_back(curve(csv, column_expr(c.x, c.h[p], "*1000"), series_colour(p), 1, species[p]));
   s << "set ylabel 'h_p [mm] (distance from wall)'\n" << plot_command(h);
   s << omega_panel(csv, species, c);
-  s << "set ylabel 'χ = 2(h_b − h_s)/(h_b + h_s)'\nset format x '%g'\nset xlabel "
-    << gnuplot_quoted(c.x_label) << "\n"
+  s << "set ylabel 'χ = 2(h_b − h_s)/(h_b + h_s)'\nset format x '%g'\nset xlabel " << gnuplot_quoted(c.x_label) << "\n"
     << plot_command({curve(csv, column_expr(c.x, c.chi), "#000000", 1, "χ  (> 0: big inside)"),
                      "0 with lines lc rgb '#999999' dt 3 notitle"});
   s << "unset multiplot\n";

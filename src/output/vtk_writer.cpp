@@ -24,11 +24,20 @@ std::string xml_escaped(const std::string& s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -36,8 +45,7 @@ std::string xml_escaped(const std::string& s) {
 
 // <DataArray ...>values</DataArray>, one tuple per line.
 template <class Tuple>
-void data_array(std::ostream& os, const char* type, const char* name, int components, std::size_t n,
-                Tuple&& tuple) {
+void data_array(std::ostream& os, const char* type, const char* name, int components, std::size_t n, Tuple&& tuple) {
   os << "        <DataArray type=\"" << type << "\"";
   if (name) os << " Name=\"" << name << "\"";
   os << " NumberOfComponents=\"" << components << "\" format=\"ascii\">\n";
@@ -47,8 +55,8 @@ void data_array(std::ostream& os, const char* type, const char* name, int compon
 
 void field_data(std::ostream& os, const Frame& f) {
   const auto scalar = [&](const char* name, double v) {
-    os << "      <DataArray type=\"Float64\" Name=\"" << name << "\" NumberOfTuples=\"1\" format=\"ascii\">"
-       << num(v) << "</DataArray>\n";
+    os << "      <DataArray type=\"Float64\" Name=\"" << name << "\" NumberOfTuples=\"1\" format=\"ascii\">" << num(v)
+       << "</DataArray>\n";
   };
   os << "    <FieldData>\n";
   scalar("TimeValue", f.t_s);

@@ -19,8 +19,9 @@ namespace drumdem::sweep {
 bool mpi_available() { return false; }
 
 MpiOutcome run_mpi(const SweepContext&, int) {
-  throw InputError("--mpi: this drumdem was built without MPI; allowed: a build configured with MPI found "
-                   "(Debian: libopenmpi-dev, openmpi-bin), or the local pool (--workers N) or --point K");
+  throw InputError(
+      "--mpi: this drumdem was built without MPI; allowed: a build configured with MPI found "
+      "(Debian: libopenmpi-dev, openmpi-bin), or the local pool (--workers N) or --point K");
 }
 
 #else

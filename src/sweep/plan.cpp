@@ -78,7 +78,8 @@ AxisValue axis_value(const toml::node& n) {
 
 // The leaves of a table as dotted keys: [set] drum.rotation_rpm = 100 (a nested table in TOML)
 // and [set] "drum.rotation_rpm" = 100 (one quoted key) mean the same.
-void flatten(const toml::table& t, const std::string& prefix, std::vector<std::pair<std::string, const toml::node*>>& out) {
+void flatten(const toml::table& t, const std::string& prefix,
+             std::vector<std::pair<std::string, const toml::node*>>& out) {
   for (const auto& [k, node] : t) {
     const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     if (const auto* sub = node.as_table())
@@ -92,7 +93,10 @@ std::string quoted_key(const std::string& table, const std::string& key) { retur
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("plan " + path + ": cannot be read (no such file, or no permission); allowed: a sweep plan file (TOML, docs/sweep.md)");
+  if (!in)
+    throw InputError(
+        "plan " + path +
+        ": cannot be read (no such file, or no permission); allowed: a sweep plan file (TOML, docs/sweep.md)");
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();
@@ -104,7 +108,10 @@ std::string base_file(const toml::node& n, const std::string& key, const std::st
     reject(key, toml_text(n), "must be a scene file name in quotes, relative to the plan" + location(n, path));
   const fs::path base = fs::absolute(fs::path(path).parent_path() / n.as_string()->get()).lexically_normal();
   if (!fs::is_regular_file(base))
-    reject(key, toml_text(n), "no such file (" + base.string() + "); allowed: a scene file relative to the plan, or no base for the built-in S-type scene" + location(n, path));
+    reject(key, toml_text(n),
+           "no such file (" + base.string() +
+               "); allowed: a scene file relative to the plan, or no base for the built-in S-type scene" +
+               location(n, path));
   return base.string();
 }
 
@@ -113,7 +120,8 @@ std::vector<std::string> read_order(const toml::node& n, const std::string& path
   if (!a) reject("order", toml_text(n), "must be an array of the [axes] keys as strings" + location(n, path));
   std::vector<std::string> order;
   for (const toml::node& e : *a) {
-    if (!e.is_string()) reject("order", toml_text(n), "every entry must be an [axes] key in quotes" + location(n, path));
+    if (!e.is_string())
+      reject("order", toml_text(n), "every entry must be an [axes] key in quotes" + location(n, path));
     order.push_back(e.as_string()->get());
   }
   return order;
@@ -140,7 +148,8 @@ void read_axes(const toml::table& t, const std::string& path, Plan& plan) {
         v.label = fs::path(v.set_text).stem().string();
       }
       if (!seen.insert(v.set_text).second)
-        reject(name + "[" + std::to_string(i) + "]", v.set_text, "repeated value; allowed: each value once" + location(*node, path));
+        reject(name + "[" + std::to_string(i) + "]", v.set_text,
+               "repeated value; allowed: each value once" + location(*node, path));
       axis.values.push_back(std::move(v));
     }
     plan.axes.push_back(std::move(axis));
@@ -160,13 +169,15 @@ void order_axes(Plan& plan, const std::optional<std::vector<std::string>>& order
   for (const std::string& k : *order) {
     auto it = by_key.find(k);
     if (it == by_key.end())
-      reject("order", "\"" + k + "\"", (std::count(order->begin(), order->end(), k) > 1 ? "listed twice" : "not an [axes] key") +
-                                           std::string("; allowed: each [axes] key once: ") + all + " (" + path + ")");
+      reject("order", "\"" + k + "\"",
+             (std::count(order->begin(), order->end(), k) > 1 ? "listed twice" : "not an [axes] key") +
+                 std::string("; allowed: each [axes] key once: ") + all + " (" + path + ")");
     sorted.push_back(std::move(it->second));
     by_key.erase(it);
   }
   if (!by_key.empty())
-    reject("order", "(missing \"" + by_key.begin()->first + "\")", "must list every [axes] key once: " + all + " (" + path + ")");
+    reject("order", "(missing \"" + by_key.begin()->first + "\")",
+           "must list every [axes] key once: " + all + " (" + path + ")");
   plan.axes = std::move(sorted);
 }
 
@@ -211,8 +222,9 @@ Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
     } else if (key == "order") {
       order = read_order(node, path);
     } else {
-      reject(key, toml_text(node), "unknown key; allowed at the top of a plan: name, base, order, [set], [axes], [report]" +
-                                       location(node, path));
+      reject(key, toml_text(node),
+             "unknown key; allowed at the top of a plan: name, base, order, [set], [axes], [report]" +
+                 location(node, path));
     }
   }
   if (const toml::table* set = t["set"].as_table()) {
@@ -220,8 +232,11 @@ Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
     flatten(*set, "", leaves);
     for (const auto& [key, node] : leaves) {
       const auto* a = node->as_array();
-      const bool ok = is_scalar(*node) || (a && std::all_of(a->begin(), a->end(), [](const toml::node& e) { return is_scalar(e); }));
-      if (!ok) reject(quoted_key("set", key), toml_text(*node), "allowed: a scalar or an array of scalars" + location(*node, path));
+      const bool ok = is_scalar(*node) ||
+                      (a && std::all_of(a->begin(), a->end(), [](const toml::node& e) { return is_scalar(e); }));
+      if (!ok)
+        reject(quoted_key("set", key), toml_text(*node),
+               "allowed: a scalar or an array of scalars" + location(*node, path));
       plan.fixed.push_back(key + "=" + toml_text(*node));
     }
   }
@@ -229,10 +244,12 @@ Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
   for (const Axis& a : plan.axes)
     for (const std::string& f : plan.fixed)
       if (f.compare(0, a.key.size() + 1, a.key + "=") == 0)
-        reject(quoted_key("axes", a.key), "(also in [set])", "a key is either fixed in [set] or swept in [axes], not both (" + path + ")");
+        reject(quoted_key("axes", a.key), "(also in [set])",
+               "a key is either fixed in [set] or swept in [axes], not both (" + path + ")");
   for (const Axis& a : plan.axes)
     if (a.key == "base" && !plan.base_scene.empty())
-      reject("axes.\"base\"", "[...]", "the plan gives a base already; allowed: a top-level base or a base axis, not both (" + path + ")");
+      reject("axes.\"base\"", "[...]",
+             "the plan gives a base already; allowed: a top-level base or a base axis, not both (" + path + ")");
   if (order && t["axes"].as_table() == nullptr && !order->empty())
     reject("order", "[...]", "the plan has no [axes] to order (" + path + ")");
   order_axes(plan, order, path);
@@ -240,7 +257,8 @@ Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
   double n = 1;
   for (const Axis& a : plan.axes) n *= static_cast<double>(a.values.size());
   if (n > static_cast<double>(kMaxPoints))
-    reject("axes", shortest_number(n) + " points", "allowed: at most " + std::to_string(kMaxPoints) + " (" + path + ")");
+    reject("axes", shortest_number(n) + " points",
+           "allowed: at most " + std::to_string(kMaxPoints) + " (" + path + ")");
   return plan;
 }
 
@@ -299,7 +317,8 @@ std::string point_folder_name(const Plan& plan, std::size_t k) {
   std::string safe;
   for (const char c : slug) {
     if (c == '[' || c == ']') continue;
-    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '+' || c == '=' || c == '-';
+    const bool ok =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '+' || c == '=' || c == '-';
     safe += ok ? c : '_';
   }
   if (safe.size() > 100) safe.resize(100);  // the index alone keeps folders apart

@@ -13,9 +13,9 @@ namespace drumdem::sweep {
 
 // One value of an axis: how `--set` is given it and how a person reads it.
 struct AxisValue {
-  std::string set_text;           // TOML text after "key=" (500.0, 3, true, "gear5"); the absolute path on a base axis
-  std::string label;              // shortest readable form (500, 3, true, gear5; a base file's stem), for folders and tables
-  std::optional<double> number;   // the value if it is a number (integer or float), for plots
+  std::string set_text;  // TOML text after "key=" (500.0, 3, true, "gear5"); the absolute path on a base axis
+  std::string label;     // shortest readable form (500, 3, true, gear5; a base file's stem), for folders and tables
+  std::optional<double> number;  // the value if it is a number (integer or float), for plots
   bool is_integer = false;
 };
 
@@ -25,12 +25,12 @@ struct Axis {
 };
 
 struct Plan {
-  std::string path;                   // the plan file as given
-  std::string name;                   // `name`, else the file's stem
-  std::string base_scene;             // the base scene file (absolute), or "" for the built-in S-type
-                                      // (or for a base axis)
-  std::vector<std::string> fixed;     // the [set] overrides, "key=value", by key
-  std::vector<Axis> axes;             // in point order: axes[0] varies slowest, the last fastest
+  std::string path;                     // the plan file as given
+  std::string name;                     // `name`, else the file's stem
+  std::string base_scene;               // the base scene file (absolute), or "" for the built-in S-type
+                                        // (or for a base axis)
+  std::vector<std::string> fixed;       // the [set] overrides, "key=value", by key
+  std::vector<Axis> axes;               // in point order: axes[0] varies slowest, the last fastest
   std::string report_x, report_curves;  // [report] x / curves: "" = the default rule (report.hpp)
 };
 

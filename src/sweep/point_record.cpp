@@ -15,12 +15,8 @@ namespace {
 constexpr const char* kRecordName = "sweep-point.json";
 
 nlohmann::json attempt_json(const Attempt& a) {
-  return {{"action", a.action},
-          {"pid", a.pid},
-          {"status", a.status},
-          {"exit_code", a.exit_code},
-          {"signal", a.signal},
-          {"wall_seconds", a.wall_seconds}};
+  return {{"action", a.action},       {"pid", a.pid},       {"status", a.status},
+          {"exit_code", a.exit_code}, {"signal", a.signal}, {"wall_seconds", a.wall_seconds}};
 }
 }  // namespace
 
@@ -43,19 +39,25 @@ nlohmann::json value_json(const AxisValue& v) {
 nlohmann::json point_values_json(const Plan& plan, std::size_t k) {
   nlohmann::json values = nlohmann::json::object();
   const std::vector<std::size_t> choice = point_choice(plan, k);
-  for (std::size_t a = 0; a < plan.axes.size(); ++a) values[plan.axes[a].key] = value_json(plan.axes[a].values[choice[a]]);
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    values[plan.axes[a].key] = value_json(plan.axes[a].values[choice[a]]);
   return values;
 }
 
 std::string status_of(int exit_code, int signal, bool summary_written) {
   if (signal != 0) return "killed";
   switch (exit_code) {
-    case 0: return summary_written ? "finished" : "failed";
-    case 2: return "bad-input";
-    case 3: return "unstable";
+    case 0:
+      return summary_written ? "finished" : "failed";
+    case 2:
+      return "bad-input";
+    case 3:
+      return "unstable";
     case 130:
-    case 143: return "interrupted";
-    default: return "failed";
+    case 143:
+      return "interrupted";
+    default:
+      return "failed";
   }
 }
 
@@ -80,7 +82,8 @@ void write_point_record(const Plan& plan, std::size_t k, const std::string& fold
   const nlohmann::json old = read_point_record(folder);
   if (old.is_object() && old.contains("attempts") && old["attempts"].is_array()) earlier = old["attempts"];
   // The attempt being rewritten (its "running" entry) is replaced, not repeated.
-  if (!earlier.empty() && earlier.back().value("pid", 0L) == attempt.pid && earlier.back().value("status", "") == "running")
+  if (!earlier.empty() && earlier.back().value("pid", 0L) == attempt.pid &&
+      earlier.back().value("status", "") == "running")
     earlier.erase(earlier.size() - 1);
   earlier.push_back(attempt_json(attempt));
   nlohmann::json j;

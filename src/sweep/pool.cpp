@@ -53,8 +53,8 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
       stopping = true;
       forwarded = sig;
       for (const Running& r : running) kill(static_cast<pid_t>(r.attempt.pid), sig);
-      std::cerr << ctx.log_prefix << ": " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << ": passed on to " << running.size()
-                << " running point(s), which write their checkpoints; no new point starts\n";
+      std::cerr << ctx.log_prefix << ": " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << ": passed on to "
+                << running.size() << " running point(s), which write their checkpoints; no new point starts\n";
       result.interrupted_by = sig;
     }
     while (!stopping && !exhausted && static_cast<int>(running.size()) < slots) {
@@ -74,7 +74,8 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
       if (const long busy = running_child(folder)) {
         std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << ": still being run by pid " << busy
                   << " (an earlier sweep's child): not started\n";
-        result.failures.push_back("point " + std::to_string(*k) + " (" + folder + "): still running as pid " + std::to_string(busy));
+        result.failures.push_back("point " + std::to_string(*k) + " (" + folder + "): still running as pid " +
+                                  std::to_string(busy));
         continue;
       }
       fs::create_directories(folder);
@@ -84,8 +85,8 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
       r.attempt.pid = spawn_child(ctx.executable, run_arguments(ctx, *k, folder, state == FolderState::resumable),
                                   (fs::path(folder) / "run.log").string());
       write_point_record(plan, *k, folder, r.attempt);
-      std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << " (" << point_description(plan, *k) << "): "
-                << (state == FolderState::resumable ? "resumed from its checkpoint" : "started") << ", pid "
+      std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << " (" << point_description(plan, *k)
+                << "): " << (state == FolderState::resumable ? "resumed from its checkpoint" : "started") << ", pid "
                 << r.attempt.pid << "\n";
       running.push_back(std::move(r));
     }
@@ -104,10 +105,12 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
       std::cerr << ctx.log_prefix << ": point " << it->index << "/" << total << ": " << a.status << " after "
                 << a.wall_seconds << " s";
       if (a.status != "finished") {
-        const std::string how = a.signal ? "signal " + std::to_string(a.signal) : "exit status " + std::to_string(a.exit_code);
+        const std::string how =
+            a.signal ? "signal " + std::to_string(a.signal) : "exit status " + std::to_string(a.exit_code);
         std::cerr << " (" << how << "; its log: " << (fs::path(it->folder) / "run.log").string() << ")";
         if (a.status != "interrupted")
-          result.failures.push_back("point " + std::to_string(it->index) + " (" + it->folder + "): " + a.status + ", " + how);
+          result.failures.push_back("point " + std::to_string(it->index) + " (" + it->folder + "): " + a.status + ", " +
+                                    how);
       } else {
         ++result.ran;
       }

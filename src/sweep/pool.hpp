@@ -15,9 +15,9 @@ namespace drumdem::sweep {
 
 struct SweepContext {
   const Plan* plan = nullptr;
-  std::string out_dir;           // OUT: the points go in OUT/points
-  std::string executable;        // the drumdem that runs each point
-  int threads_per_point = 1;     // `run --threads`
+  std::string out_dir;                       // OUT: the points go in OUT/points
+  std::string executable;                    // the drumdem that runs each point
+  int threads_per_point = 1;                 // `run --threads`
   std::string log_prefix = "drumdem sweep";  // start of the progress lines on stderr
 };
 
@@ -48,9 +48,9 @@ class CountingSource : public PointSource {
 };
 
 struct PoolResult {
-  std::size_t ran = 0, skipped = 0;     // points run to their end in this call; found finished before
-  std::vector<std::string> failures;    // "point K (folder): status, exit code N"
-  int interrupted_by = 0;               // the signal that stopped the pool early, or 0
+  std::size_t ran = 0, skipped = 0;   // points run to their end in this call; found finished before
+  std::vector<std::string> failures;  // "point K (folder): status, exit code N"
+  int interrupted_by = 0;             // the signal that stopped the pool early, or 0
 };
 
 // Runs the points the source hands out until it has none left (or a signal stops the pool).

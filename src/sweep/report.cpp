@@ -49,7 +49,8 @@ nlohmann::json point_entry(const Plan& plan, const std::string& out_dir, std::si
     e["attempts"] = record["attempts"].size();
   }
   if (!finished) return e;
-  for (const char* key : {"rotations", "window_rotations", "discs", "dt_s", "chi", "h_m", "omega_rad_s", "orbital_rad_s"})
+  for (const char* key :
+       {"rotations", "window_rotations", "discs", "dt_s", "chi", "h_m", "omega_rad_s", "orbital_rad_s"})
     if (summary.contains(key)) e[key] = summary[key];
   return e;
 }
@@ -96,7 +97,8 @@ struct Marker {
 };
 
 // chi.dat: one gnuplot block per curve (x, mean chi, error bar, points), blocks two blank lines apart.
-std::string figure_data(const Plan& plan, const nlohmann::json& points, const Figure& f, std::vector<std::string>& titles) {
+std::string figure_data(const Plan& plan, const nlohmann::json& points, const Figure& f,
+                        std::vector<std::string>& titles) {
   const std::size_t ncurves = f.curves < 0 ? 1 : plan.axes[f.curves].values.size();
   std::vector<std::map<std::size_t, Marker>> curves(ncurves);
   for (const nlohmann::json& p : points) {
@@ -183,8 +185,10 @@ ReportResult write_report(const Plan& plan, const std::string& out_dir) {
     r.plot_note = f.note;
   }
   j["figure"] = r.plot_path.empty() ? nlohmann::json(nullptr)
-                                    : nlohmann::json{{"file", "chi.png"}, {"x", plan.axes[f.x].key},
-                                                     {"curves", f.curves >= 0 ? nlohmann::json(plan.axes[f.curves].key) : nlohmann::json(nullptr)}};
+                                    : nlohmann::json{{"file", "chi.png"},
+                                                     {"x", plan.axes[f.x].key},
+                                                     {"curves", f.curves >= 0 ? nlohmann::json(plan.axes[f.curves].key)
+                                                                              : nlohmann::json(nullptr)}};
   j["figure_note"] = r.plot_note;
   r.json_path = (fs::path(out_dir) / "sweep.json").string();
   fs::create_directories(out_dir);

@@ -47,19 +47,24 @@ void check_points(const Plan& plan, const std::string& out_dir) {
     const fs::path echo = fs::path(point_folder(plan, out_dir, k)) / "scene.toml";
     if (fs::is_regular_file(echo) && read_text(echo) != resolved)
       throw InputError("--out " + out_dir + ": " + echo.string() + " is not the scene of point " + std::to_string(k) +
-                       " of plan " + plan.path + " (the plan changed since that run, or the folder belongs to another "
+                       " of plan " + plan.path +
+                       " (the plan changed since that run, or the folder belongs to another "
                        "plan); allowed: an --out folder of this plan, or a new one");
   }
 }
 
 void reject_combination(const char* a, const char* b) {
-  throw InputError(std::string(a) + " with " + b + ": allowed: one of --list, --report, --sbatch, --point K, --mpi "
+  throw InputError(std::string(a) + " with " + b +
+                   ": allowed: one of --list, --report, --sbatch, --point K, --mpi "
                    "(or none: the local pool)");
 }
 
 void check_flags(const SweepOptions& o) {
-  const std::pair<const char*, bool> modes[] = {{"--list", o.list}, {"--report", o.report}, {"--sbatch", !o.sbatch_path.empty()},
-                                                {"--point", o.point.has_value()}, {"--mpi", o.mpi}};
+  const std::pair<const char*, bool> modes[] = {{"--list", o.list},
+                                                {"--report", o.report},
+                                                {"--sbatch", !o.sbatch_path.empty()},
+                                                {"--point", o.point.has_value()},
+                                                {"--mpi", o.mpi}};
   const char* first = nullptr;
   for (const auto& [name, on] : modes) {
     if (!on) continue;
@@ -67,18 +72,24 @@ void check_flags(const SweepOptions& o) {
     first = name;
   }
   if (o.threads_per_point < 1) reject("--threads-per-point", o.threads_per_point, "allowed: an integer >= 1");
-  if (o.workers < 0) reject("--workers", o.workers, "allowed: an integer >= 1 (or leave it out: cores / threads per point)");
+  if (o.workers < 0)
+    reject("--workers", o.workers, "allowed: an integer >= 1 (or leave it out: cores / threads per point)");
   if (o.workers > 0 && o.point) reject("--workers", o.workers, "not with --point K, which runs one point");
 }
 
 void list_points(const Plan& plan, const std::string& out_dir) {
   const std::size_t n = point_count(plan);
   std::cout << "plan " << plan.path << ": " << n << " point" << (n == 1 ? "" : "s") << "; base "
-            << (plan.base_scene.empty() ? (point_base(plan, 0).empty() ? "(built-in S-type scene)" : "(an axis)") : plan.base_scene) << "\n";
+            << (plan.base_scene.empty() ? (point_base(plan, 0).empty() ? "(built-in S-type scene)" : "(an axis)")
+                                        : plan.base_scene)
+            << "\n";
   for (const std::string& f : plan.fixed) std::cout << "  set " << f << "\n";
   for (std::size_t a = 0; a < plan.axes.size(); ++a)
-    std::cout << "  axis " << a << (a == 0 ? " (slowest)" : a + 1 == plan.axes.size() ? " (fastest)" : "") << ": "
-              << plan.axes[a].key << " (" << plan.axes[a].values.size() << " values)\n";
+    std::cout << "  axis " << a
+              << (a == 0                      ? " (slowest)"
+                  : a + 1 == plan.axes.size() ? " (fastest)"
+                                              : "")
+              << ": " << plan.axes[a].key << " (" << plan.axes[a].values.size() << " values)\n";
   std::cout << "index\tfolder\tvalues\n";
   for (std::size_t k = 0; k < n; ++k)
     std::cout << k << "\t" << point_folder(plan, out_dir, k) << "\t" << point_description(plan, k) << "\n";
@@ -87,7 +98,8 @@ void list_points(const Plan& plan, const std::string& out_dir) {
 [[noreturn]] void interrupted(int sig, const std::string& plan_path, const std::string& out_dir) {
   std::ostringstream os;
   os << "sweep interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
-     << "; the running points wrote their checkpoints; continue with: drumdem sweep " << plan_path << " --out " << out_dir;
+     << "; the running points wrote their checkpoints; continue with: drumdem sweep " << plan_path << " --out "
+     << out_dir;
   throw drum::RunInterrupted(sig, os.str());
 }
 
@@ -98,13 +110,16 @@ void report_and_finish(const Plan& plan, const SweepOptions& o, const std::strin
     std::cerr << "drumdem sweep: " << r.finished << " of " << r.points << " points finished; " << r.json_path << "; "
               << r.plot_note << "\n";
   }
-  std::cerr << "drumdem sweep: ran " << ran << ", skipped " << skipped << " (finished earlier), failed " << failed << "\n";
+  std::cerr << "drumdem sweep: ran " << ran << ", skipped " << skipped << " (finished earlier), failed " << failed
+            << "\n";
   if (sig != 0) interrupted(sig, o.plan_path, out_dir);
   if (failed > 0) {
     std::string list;
     for (const std::string& f : failures) list += "\n  " + f;
-    throw std::runtime_error("sweep: " + std::to_string(failed) + " point(s) failed (their run.log and sweep-point.json say why; "
-                             "a rerun tries them again)" + list);
+    throw std::runtime_error("sweep: " + std::to_string(failed) +
+                             " point(s) failed (their run.log and sweep-point.json say why; "
+                             "a rerun tries them again)" +
+                             list);
   }
 }
 
@@ -129,9 +144,11 @@ void run_sweep(const SweepOptions& o) {
   const int threads = o.threads_per_point;
   if (!o.sbatch_path.empty()) {
     fs::create_directories(out_dir);  // SLURM writes the tasks' logs there
-    const SbatchSettings s{own_executable(), fs::absolute(o.plan_path).string(), fs::absolute(out_dir).string(), threads};
+    const SbatchSettings s{own_executable(), fs::absolute(o.plan_path).string(), fs::absolute(out_dir).string(),
+                           threads};
     output::write_text_atomically(o.sbatch_path, sbatch_script(plan, s));
-    std::cout << o.sbatch_path << ": SLURM job array of " << n << " tasks (submit with: sbatch " << o.sbatch_path << ")\n";
+    std::cout << o.sbatch_path << ": SLURM job array of " << n << " tasks (submit with: sbatch " << o.sbatch_path
+              << ")\n";
     return;
   }
 

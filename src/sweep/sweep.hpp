@@ -10,14 +10,14 @@ namespace drumdem::sweep {
 
 struct SweepOptions {
   std::string plan_path;
-  std::string out_dir;              // "" = sweep-<plan file stem> in the current folder
-  int workers = 0;                  // points at once in the local pool; 0 = cores / threads_per_point
-  int threads_per_point = 1;        // `drumdem run --threads` of each point
-  bool mpi = false;                 // one pool per MPI rank, points handed out by rank 0
-  std::optional<std::size_t> point; // run this point alone (a SLURM array task)
-  std::string sbatch_path;          // write a SLURM job-array script here and stop
-  bool list = false;                // print the points and stop
-  bool report = false;              // write OUT/sweep.json and the figure and stop
+  std::string out_dir;               // "" = sweep-<plan file stem> in the current folder
+  int workers = 0;                   // points at once in the local pool; 0 = cores / threads_per_point
+  int threads_per_point = 1;         // `drumdem run --threads` of each point
+  bool mpi = false;                  // one pool per MPI rank, points handed out by rank 0
+  std::optional<std::size_t> point;  // run this point alone (a SLURM array task)
+  std::string sbatch_path;           // write a SLURM job-array script here and stop
+  bool list = false;                 // print the points and stop
+  bool report = false;               // write OUT/sweep.json and the figure and stop
 };
 
 // Runs the mode the options select. Throws InputError (bad plan or flags, exit 2),
