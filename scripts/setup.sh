@@ -6,8 +6,8 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 packages=(
-  build-essential cmake pkg-config libcairo2-dev gnuplot-nox python3-vtk9
-  libeigen3-dev libsundials-dev libboost-dev libgsl-dev
+  build-essential cmake pkg-config libcairo2-dev gnuplot-nox python3-vtk9 clang-format
+  libsundials-dev libboost-dev libgsl-dev
   libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libopenmpi-dev openmpi-bin
 )
@@ -26,6 +26,7 @@ fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
 if [ ! -f "$here/build/CMakeCache.txt" ]; then
-  cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=Release >&2
+  # DRUMDEM_WERROR=ON (set by run_tests.sh): warnings are errors in the tested build.
+  cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=Release -DDRUMDEM_WERROR="${DRUMDEM_WERROR:-OFF}" >&2
 fi
 cmake --build "$here/build" -j "$jobs" >&2

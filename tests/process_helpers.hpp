@@ -7,12 +7,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace drumdem::testing {
@@ -26,6 +28,9 @@ inline std::string fresh_dir(const std::string& prefix, const std::string& name)
   return p.string();
 }
 
+// An empty folder for one test, named after it and the process (removed first).
+inline std::string fresh_test_dir(const std::string& name) { return fresh_dir("drumdem_test_" + name, "dir"); }
+
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   EXPECT_TRUE(in) << path;
@@ -37,25 +42,35 @@ inline void spit(const std::string& path, const std::string& bytes) {
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
-// Runs the drumdem executable with args in a child process; returns its pid. Output goes to log.
-inline pid_t spawn_drumdem(const std::vector<std::string>& args, const std::string& log) {
+// Starts DRUMDEM_EXE with args in a child process; stdout and stderr go to the file `log`; the
+// signals `ignored` are ignored in the child, as nohup does. Returns the child's pid.
+inline pid_t spawn_drumdem(const std::vector<std::string>& args, const std::string& log,
+                           const std::vector<int>& ignored = {}) {
   const pid_t pid = ::fork();
   if (pid == 0) {
-    std::FILE* f = std::fopen(log.c_str(), "w");
-    if (f) {
+    for (const int sig : ignored) ::signal(sig, SIG_IGN);
+    if (std::FILE* f = std::fopen(log.c_str(), "w")) {
       ::dup2(::fileno(f), 1);
       ::dup2(::fileno(f), 2);
     }
-    std::vector<char*> argv;
     std::string exe = DRUMDEM_EXE;
-    argv.push_back(exe.data());
     std::vector<std::string> copy = args;
+    std::vector<char*> argv{exe.data()};
     for (std::string& a : copy) argv.push_back(a.data());
     argv.push_back(nullptr);
     ::execv(exe.c_str(), argv.data());
     ::_exit(127);
   }
   return pid;
+}
+
+// Waits until `exists()` is true, for at most `seconds`; returns the last answer.
+template <class Exists>
+bool wait_until(Exists exists, double seconds = 60) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!exists() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  return exists();
 }
 
 // How a child ended: its exit status, or the signal that ended it.

@@ -10,16 +10,16 @@
 #include <vector>
 
 #include "src/drum/checkpoint.hpp"
-#include "tests/drumdem_process.hpp"
+#include "tests/process_helpers.hpp"
 
 namespace drumdem {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::exit_status;
 using testing::fresh_test_dir;
 using testing::slurp;
 using testing::spawn_drumdem;
+using testing::wait_status;
 
 // A quick preparation: a short settling, the spin-up and one rotation at 600 rpm (about 60,000
 // steps), then 100 timed steps.
@@ -44,7 +44,7 @@ std::string entry_of(const std::string& cache) {
 
 // Runs the benchmark to its end; its JSON result.
 nlohmann::json bench(const std::string& cache, const std::string& log) {
-  EXPECT_EQ(exit_status(spawn_drumdem(bench_args(cache), log)), 0) << slurp(log);
+  EXPECT_EQ(wait_status(spawn_drumdem(bench_args(cache), log)), 0) << slurp(log);
   const std::string out = slurp(log);
   const auto brace = out.find('{');  // stderr's notes (if any) come first
   if (brace == std::string::npos) return nlohmann::json::object();
@@ -61,7 +61,7 @@ TEST(BenchCache, AnInterruptedPreparationIsResumedNotTakenForACacheHit) {
     return !entry_of(cache).empty() && fs::exists(entry_of(cache) + "/checkpoint.bin");
   })) << slurp(log);
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
-  EXPECT_EQ(exit_status(pid), 143) << slurp(log);
+  EXPECT_EQ(wait_status(pid), 143) << slurp(log);
   EXPECT_NE(slurp(log).find("resumes it"), std::string::npos) << slurp(log);
   const std::string entry = entry_of(cache);
   EXPECT_FALSE(fs::exists(entry + "/prepared.bin"));

@@ -13,16 +13,16 @@
 #include "src/drum/drum_run.hpp"
 #include "src/drum/scene_io.hpp"
 #include "src/drum/stop_signals.hpp"
-#include "tests/drumdem_process.hpp"
+#include "tests/process_helpers.hpp"
 
 namespace drumdem::drum {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::exit_status;
 using testing::fresh_test_dir;
 using testing::slurp;
 using testing::spawn_drumdem;
+using testing::wait_status;
 
 const std::string small_scene = std::string(DRUMDEM_SCENES) + "/small_test.toml";
 
@@ -59,7 +59,7 @@ TEST(StopSignals, SighupWritesACheckpointAndTheRunResumes) {
   // The first checkpoint is written when the rotation starts.
   ASSERT_TRUE(testing::wait_until([&] { return fs::exists(dir + "/checkpoint.bin"); })) << slurp(log);
   ASSERT_EQ(::kill(pid, SIGHUP), 0);
-  EXPECT_EQ(exit_status(pid), 129) << slurp(log);
+  EXPECT_EQ(wait_status(pid), 129) << slurp(log);
   EXPECT_NE(slurp(log).find("interrupted by SIGHUP"), std::string::npos) << slurp(log);
   const Checkpoint c = read_checkpoint(dir + "/checkpoint.bin");
   EXPECT_EQ(c.run.phase, RunPhase::rotating);
@@ -67,7 +67,7 @@ TEST(StopSignals, SighupWritesACheckpointAndTheRunResumes) {
   EXPECT_EQ(fs::file_size(dir + "/timeseries.csv"), c.run.csv_bytes);
 
   const pid_t resume = spawn_drumdem({"run", "--resume", dir, "--quiet"}, dir + "/resume.log");
-  EXPECT_EQ(exit_status(resume), 0) << slurp(dir + "/resume.log");
+  EXPECT_EQ(wait_status(resume), 0) << slurp(dir + "/resume.log");
   EXPECT_EQ(read_checkpoint(dir + "/checkpoint.bin").run.phase, RunPhase::finished);
 }
 
@@ -94,7 +94,7 @@ TEST(StopSignals, UnderNohupSighupDoesNotStopTheRun) {
   ASSERT_EQ(::kill(pid, SIGHUP), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
-  EXPECT_EQ(exit_status(pid), 143) << slurp(log);
+  EXPECT_EQ(wait_status(pid), 143) << slurp(log);
   EXPECT_EQ(slurp(log).find("SIGHUP"), std::string::npos) << slurp(log);
 }
 
