@@ -28,13 +28,13 @@ struct VerletPass {
     slip[p] = 0.0;
     if (h.touching[p]) pair::clear_history(h, p);
   }
-  template <bool Friction, bool Damping>
+  template <bool Friction, bool Damping, bool Untruncated>
   [[gnu::always_inline]] void contact(std::size_t p, const PairLaw& law, const pair::Geometry& g,
                                       const pair::NormalForce& f, bool wall, double spring, double v_floor_m_s) {
     slip[p] = Friction ? g.vs_m_s : 0.0;
     // zeta_{n+1} = zeta* + dt/2 (s_{n+1} - s_n), the trapezoid rule, then the commit rules
-    pair::commit_contact<Friction, Damping>(law, g, f, wall, spring + half_dt_s * (g.vs_m_s - slip_before[p]),
-                                            v_floor_m_s, h, p, sums);
+    pair::commit_contact<Friction, Damping, Untruncated>(
+        law, g, f, wall, spring + half_dt_s * (g.vs_m_s - slip_before[p]), v_floor_m_s, h, p, sums);
   }
 };
 
@@ -42,9 +42,9 @@ struct VerletPass {
 CommitSums run_pass(const ForceKernel& kernel, const PairLoopInputs& in, const VerletPass& proto, std::size_t p0,
                     std::size_t p1, const ForceOut& out) {
   CommitSums sums;
-  with_capabilities(kernel.capabilities(), [&]<bool F, bool D, bool C>() {
+  with_commit_capabilities(kernel.capabilities(), [&]<bool F, bool D, bool C, bool U>() {
     VerletPass pass = proto;
-    pair_loop<F, D, C>(in, p0, p1, pass, out);
+    pair_loop<F, D, C, U>(in, p0, p1, pass, out);
     sums = pass.sums;
   });
   sums.contacts = count_contacts(proto.h.touching, p0, p1);

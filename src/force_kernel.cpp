@@ -22,7 +22,7 @@ struct EvaluatePass {
   [[gnu::always_inline]] double k_t(std::size_t p) const { return k_t_of[p]; }
   [[gnu::always_inline]] double spring(std::size_t p) const { return zeta[p]; }
   [[gnu::always_inline]] void apart(std::size_t p) const { slip[p] = 0.0; }
-  template <bool Friction, bool Damping>
+  template <bool Friction, bool Damping, bool>
   [[gnu::always_inline]] void contact(std::size_t p, const PairLaw&, const pair::Geometry& g, const pair::NormalForce&,
                                       bool, double, double) const {
     slip[p] = Friction ? g.vs_m_s : 0.0;
@@ -58,6 +58,7 @@ ForceKernel::ForceKernel(KernelSetup setup, const std::vector<std::uint32_t>& sp
   capabilities_.friction = setup_.contact.friction_mu > 0;
   for (const Material& m : setup_.materials) capabilities_.damping = capabilities_.damping || m.dissipation_a_s > 0;
   capabilities_.clamp = setup_.contact.end == EndCriterion::force;
+  capabilities_.untruncated = setup_.contact.tangential_law == TangentialLaw::untruncated;
 }
 
 void ForceKernel::permute_discs(const std::vector<std::uint32_t>& order) {

@@ -24,10 +24,10 @@ struct CommitPass {
   [[gnu::always_inline]] double k_t(std::size_t p) const { return h.k_t[p]; }
   [[gnu::always_inline]] double spring(std::size_t p) const { return h.zeta[p]; }
   [[gnu::always_inline]] void apart(std::size_t p) const { pair::clear_history(h, p); }
-  template <bool Friction, bool Damping>
+  template <bool Friction, bool Damping, bool Untruncated>
   [[gnu::always_inline]] void contact(std::size_t p, const PairLaw& law, const pair::Geometry& g,
                                       const pair::NormalForce& f, bool wall, double spring, double v_floor_m_s) {
-    pair::commit_contact<Friction, Damping>(law, g, f, wall, spring, v_floor_m_s, h, p, sums);
+    pair::commit_contact<Friction, Damping, Untruncated>(law, g, f, wall, spring, v_floor_m_s, h, p, sums);
   }
 };
 
@@ -38,8 +38,8 @@ CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, Cont
   check_discs(s, t_s);
   const PairLoopInputs in = loop_inputs(s, pairs, t_s);
   CommitPass pass{{s.zeta().data(), h.k_t.data(), h.inv_k_t.data(), h.impact_speed_m_s.data(), h.touching.data()}, {}};
-  with_capabilities(capabilities_,
-                    [&]<bool F, bool D, bool C>() { pair_loop<F, D, C>(in, 0, pairs.size(), pass, {}); });
+  with_commit_capabilities(
+      capabilities_, [&]<bool F, bool D, bool C, bool U>() { pair_loop<F, D, C, U>(in, 0, pairs.size(), pass, {}); });
   pass.sums.contacts = count_contacts(h.touching.data(), 0, pairs.size());
   return finish_commit(s, pairs, pass.sums, t_s, ledger);
 }
@@ -123,7 +123,17 @@ MechanicalEnergy ForceKernel::energy(ConstStateView s, const PairList& pairs, co
     pair::Geometry g;
     if (!pair_geometry<true>(in, p, g)) continue;
     e.normal_elastic_J += contact::normal_elastic_energy(pair_law(in, p).k_n, g.xi_m);
-    if (h.touching[p]) e.tangential_elastic_J += 0.5 * h.k_t[p] * s.zeta()[p] * s.zeta()[p];
+    if (!h.touching[p]) continue;
+    if (!capabilities_.untruncated) {
+      e.tangential_elastic_J += 0.5 * h.k_t[p] * s.zeta()[p] * s.zeta()[p];
+    } else {  // the capped force's energy F_t^2 / (2 k_t) (docs/model.md "Energy and momentum budgets")
+      const PairLaw& law = pair_law(in, p);
+      const double f_n =
+          (capabilities_.clamp ? pair::normal_force<true, true>(law, g) : pair::normal_force<true, false>(law, g))
+              .f_n_N;
+      const double f_t = contact::tangential_force(h.k_t[p], s.zeta()[p], law.mu, f_n);
+      e.tangential_elastic_J += 0.5 * f_t * f_t * h.inv_k_t[p];
+    }
   }
   return e;
 }

@@ -15,6 +15,22 @@ EndCriterion parse_end_criterion(const std::string& key, const std::string& valu
   reject(key, "\"" + value + "\"", "allowed: \"overlap\" or \"force\"");
 }
 
+const char* to_string(TangentialLaw l) { return l == TangentialLaw::truncated ? "truncated" : "untruncated"; }
+
+TangentialLaw parse_tangential_law(const std::string& key, const std::string& value) {
+  if (value == "truncated") return TangentialLaw::truncated;
+  if (value == "untruncated") return TangentialLaw::untruncated;
+  reject(key, "\"" + value + "\"", "allowed: \"truncated\" (default) or \"untruncated\"");
+}
+
+const char* to_string(WallGeometry g) { return g == WallGeometry::concave ? "concave" : "convex_particle"; }
+
+WallGeometry parse_wall_geometry(const std::string& key, const std::string& value) {
+  if (value == "concave") return WallGeometry::concave;
+  if (value == "convex_particle") return WallGeometry::convex_particle;
+  reject(key, "\"" + value + "\"", "allowed: \"concave\" (default) or \"convex_particle\"");
+}
+
 double DrumWall::omega_at(double t_s) const {
   if (spin_up_duration_s <= 0) return t_s >= spin_up_start_s ? omega_rad_s : 0.0;
   return omega_rad_s * std::clamp((t_s - spin_up_start_s) / spin_up_duration_s, 0.0, 1.0);

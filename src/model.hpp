@@ -14,6 +14,21 @@ enum class EndCriterion {
 const char* to_string(EndCriterion);
 EndCriterion parse_end_criterion(const std::string& key, const std::string& value);
 
+// The tangential spring at the Coulomb cap (docs/model.md "Tangential force"): truncated to the cap
+// while sliding (Cundall & Strack 1979, the default), or the study's literal reading, a spring
+// zeta = integral of the slip since the contact began that is never truncated, only its force capped.
+enum class TangentialLaw { truncated, untruncated };
+const char* to_string(TangentialLaw);
+TangentialLaw parse_tangential_law(const std::string& key, const std::string& value);
+
+// The effective radius of the drum wall's contact (docs/model.md "Bodies"): the concave inner
+// surface, R_eff = r R/(R - r) (the default), or the study's literal reading, the wall as a particle
+// of radius R = D/2 and infinite mass, R_eff = r R/(R + r). The contact geometry (the overlap) is
+// the drum's in both.
+enum class WallGeometry { concave, convex_particle };
+const char* to_string(WallGeometry);
+WallGeometry parse_wall_geometry(const std::string& key, const std::string& value);
+
 struct Material {
   std::string name;
   double youngs_modulus_pa = 1.0e7;
@@ -33,6 +48,7 @@ struct ContactSettings {
   double friction_mu = 0.5;
   double c_tn = 3.21;  // t_n constant: 3.21 as printed, or 3.2180654597 exact
   EndCriterion end = EndCriterion::overlap;
+  TangentialLaw tangential_law = TangentialLaw::truncated;
   double impact_speed_floor_m_s = 0.1;  // v_ref: k_t uses max(v_n0, v_ref) so resting contacts keep a stiff spring
   double max_overlap_fraction = 0.5;    // a contact deeper than this fraction of the smaller radius is an instability
 };
@@ -50,6 +66,7 @@ struct DrumWall {
   double omega_rad_s = 0;  // counter-clockwise positive
   double spin_up_start_s = 0, spin_up_duration_s = 0;
   std::size_t material = 0;
+  WallGeometry geometry = WallGeometry::concave;  // enters k_n only (its R_eff)
   double omega_at(double t_s) const;
 };
 

@@ -142,15 +142,30 @@ struct HistoryArrays {
   std::uint8_t* touching;
 };
 
+// The spring of a contact at its first accepted state, the end of a step of dt_s during which it
+// began: the slip integrated over the part of the step in contact only, zeta = v_s tau. The time in
+// contact is tau = xi / V_n (the overlap grows from 0 at the onset like V_n0 (t - t_0) + O((t - t_0)^{5/2}),
+// the Kuwabara–Kono acceleration being O(xi^{1/2}) there), at most dt_s (V_n <= 0: a grazing onset).
+// The error of tau is O(dt^{5/2}) and that of zeta O(dt^2): a contact starts with a second-order spring,
+// where the trapezoid rule over the whole step, v_s dt/2, is off by v_s dt (1/2 - tau/dt), first order
+// (docs/model.md "Time integration"; measured in tests/test_collisions_2d.cpp).
+[[gnu::always_inline]] inline double onset_spring(const Geometry& g, double dt_s) {
+  const double tau_s = g.xi_m < g.vn_m_s * dt_s ? g.xi_m / g.vn_m_s : dt_s;
+  return g.vs_m_s * tau_s;
+}
+
 // The commit rules of a touching pair at an accepted state, whose spring the integrator has
 // brought to zeta_m (docs/model.md "Tangential force", "Energy and momentum budgets"):
 //  - at the onset the contact's k_t is fixed from the impact normal speed;
 //  - the dissipated power (F_n - k_n xi^1.5) V_n is summed: the dashpot, or the spring released by
 //    the force criterion's clamp;
-//  - the spring is truncated to the Coulomb cap (Cundall & Strack 1979), the spring energy that
-//    removes is summed as friction, and the power of a moving wall through the spring is summed.
-// (A later option such as an untruncated spring changes only the truncation here.)
-template <bool Friction, bool Damping>
+//  - truncated law: the spring is truncated to the Coulomb cap (Cundall & Strack 1979), the spring
+//    energy that removes is summed as friction, and the power of a moving wall through the spring
+//    is summed;
+//  - untruncated law (the study's literal reading): the spring is kept as it is; the power the
+//    capped force takes from the motion, -F_t v_s, and the energy it stores, F_t^2 / (2 k_t), are
+//    summed (the ledger books their difference as friction), and the moving wall's power -F_t R Omega.
+template <bool Friction, bool Damping, bool Untruncated>
 [[gnu::always_inline]] inline void commit_contact(const PairLaw& law, const Geometry& g, const NormalForce& f,
                                                   bool wall, double zeta_m, double v_floor_m_s, const HistoryArrays& h,
                                                   std::size_t p, CommitSums& sums) {
@@ -163,12 +178,18 @@ template <bool Friction, bool Damping>
   }
   if constexpr (Damping)  // without a dashpot F_n is its elastic part (the clamp never acts): nothing dissipated
     sums.damping_power_W += (f.f_n_N - contact::normal_elastic_force(law.k_n, g.xi_m, f.sqrt_xi)) * g.vn_m_s;
-  if constexpr (Friction) {
+  if constexpr (Friction && !Untruncated) {
     const double k_t = h.k_t[p], truncated = contact::truncate_spring(h.inv_k_t[p], zeta_m, law.mu, f.f_n_N);
     // 1/2 k_t (zeta^2 - truncated^2), factored: exactly 0 in stick, whatever the compiler fuses
     sums.friction_J += 0.5 * k_t * ((zeta_m - truncated) * (zeta_m + truncated));
     h.zeta[p] = truncated;
     if (wall) sums.wall_power_W += k_t * truncated * g.wall_speed_m_s;  // -F_t R Omega, F_t = -k_t zeta
+  } else if constexpr (Friction) {
+    const double f_t = contact::tangential_force(h.k_t[p], zeta_m, law.mu, f.f_n_N);
+    sums.capped_power_W -= f_t * g.vs_m_s;
+    sums.tangential_elastic_J += 0.5 * f_t * f_t * h.inv_k_t[p];
+    h.zeta[p] = zeta_m;
+    if (wall) sums.wall_power_W -= f_t * g.wall_speed_m_s;
   } else {
     h.zeta[p] = 0.0;
   }

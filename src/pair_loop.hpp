@@ -44,6 +44,7 @@ struct ForceOut {
 // what it uses, docs/performance.md).
 struct Capabilities {
   bool friction = false, damping = false, clamp = false;  // clamp: the force end criterion
+  bool untruncated = false;  // the untruncated tangential law (with friction): changes the commit only
 };
 // Calls f.template operator()<Friction, Damping, Clamp>() with c as compile-time constants.
 template <class F>
@@ -68,15 +69,25 @@ void with_capabilities(const Capabilities& c, F&& f) {
   }
 }
 
+// For the passes that commit: calls f.template operator()<Friction, Damping, Clamp, Untruncated>(),
+// the tangential law compiled in too (hoisted out of the pair loop; without friction it is moot).
+template <class F>
+void with_commit_capabilities(const Capabilities& c, F&& f) {
+  if (c.friction && c.untruncated)
+    return with_capabilities(c, [&]<bool Fr, bool D, bool C>() { f.template operator()<Fr, D, C, true>(); });
+  with_capabilities(c, [&]<bool Fr, bool D, bool C>() { f.template operator()<Fr, D, C, false>(); });
+}
+
 // The pairs [p0, p1) through the evaluator. A Pass provides:
 //   static constexpr bool kForces             whether the pass applies forces (the commit does not)
 //   bool committed(p), double k_t(p)          the pair's history, for its tangential stiffness
 //   double spring(p)                          the spring length the force sees
 //   void apart(p)                             the pair does not touch
-//   void contact<Friction, Damping>(p, law, g, f, wall, spring, v_floor)   a touching pair, after F_n
+//   void contact<Friction, Damping, Untruncated>(p, law, g, f, wall, spring, v_floor)   a touching pair,
+//                                             after F_n (Untruncated: the tangential law, for a commit)
 // Everything the loop reads is held in locals (registers): read through a struct in memory, each
 // store would make the compiler reload it (docs/performance.md).
-template <bool Friction, bool Damping, bool Clamp, class Pass>
+template <bool Friction, bool Damping, bool Clamp, bool Untruncated = false, class Pass>
 [[gnu::always_inline]] inline void pair_loop(const PairLoopInputs& in, std::size_t p0, std::size_t p1, Pass& pass,
                                              const ForceOut& out) {
   const pair::DiscArrays d = in.discs;
@@ -121,7 +132,7 @@ template <bool Friction, bool Damping, bool Clamp, class Pass>
     if constexpr (Friction && Pass::kForces)
       f_t = contact::tangential_force(pair::contact_stiffness(pass.committed(p), pass.k_t(p), *law, g.vn_m_s, v_floor),
                                       spring, law->mu, f.f_n_N);
-    pass.template contact<Friction, Damping>(p, *law, g, f, wall, spring, v_floor);
+    pass.template contact<Friction, Damping, Untruncated>(p, *law, g, f, wall, spring, v_floor);
     if constexpr (Pass::kForces) {
       const pair::PairForce F = pair::pair_force(g, f.f_n_N, f_t);
       ax[i] += F.fx_N * inv_m[i];

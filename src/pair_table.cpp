@@ -17,6 +17,10 @@ double disc_inertia(const Species& s, double thickness_m) {
 }
 double pair_dissipation(const Material& a, const Material& b) { return 0.5 * (a.dissipation_a_s + b.dissipation_a_s); }
 
+double drum_partner_radius(const DrumWall& drum) {
+  return drum.geometry == WallGeometry::concave ? -drum.radius_m : drum.radius_m;
+}
+
 namespace {
 PairLaw make_law(const Material& mi, const Material& mj, double r_i, double r_j, double m_i, double m_j,
                  const ContactSettings& c) {
@@ -28,7 +32,7 @@ PairLaw make_law(const Material& mi, const Material& mj, double r_i, double r_j,
   law.m_eff_kg = effective_mass(m_i, m_j);
   law.kt_factor = tangential_factor(c.c_tn, law.m_eff_kg, law.k_n);
   law.mu = c.friction_mu;
-  law.inv_r_min = 1.0 / (r_j > 0 ? std::min(r_i, r_j) : r_i);  // walls have r_j = inf or -R_drum
+  law.inv_r_min = 1.0 / (r_j > 0 ? std::min(r_i, r_j) : r_i);  // walls have r_j = inf or -+R_drum
   return law;
 }
 }  // namespace
@@ -49,9 +53,9 @@ PairTable::PairTable(const std::vector<Material>& materials, const std::vector<S
     for (const FlatWall& flat : flat_walls)  // flat wall: R_j = inf, m_j = inf
       laws_[a * columns_ + col++] =
           make_law(materials[si.material], materials[flat.material], si.radius_m, inf, m_i, inf, contact);
-    for (const DrumWall& drum : drums)  // concave wall: R_j = -R_drum, m_j = inf
-      laws_[a * columns_ + col++] =
-          make_law(materials[si.material], materials[drum.material], si.radius_m, -drum.radius_m, m_i, inf, contact);
+    for (const DrumWall& drum : drums)  // concave wall: R_j = -R_drum; as a particle: R_j = +R_drum; m_j = inf
+      laws_[a * columns_ + col++] = make_law(materials[si.material], materials[drum.material], si.radius_m,
+                                             drum_partner_radius(drum), m_i, inf, contact);
   }
 }
 

@@ -42,6 +42,10 @@ class PairTable {
 double disc_mass(const Species&, double thickness_m);
 double disc_inertia(const Species&, double thickness_m);
 
+// The partner radius R_j of a drum wall in R_eff = R_i R_j/(R_i + R_j) (docs/model.md "Bodies"):
+// -R_drum for the concave wall, +R_drum for the wall as a particle (WallGeometry).
+double drum_partner_radius(const DrumWall& drum);
+
 // A in the pair: the mean of the two materials' A (one material: that A). Documented in docs/model.md.
 double pair_dissipation(const Material& a, const Material& b);
 

@@ -45,10 +45,6 @@ class Kernel2d : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Kernel2d, VerletMatchesTheReferenceAndThePublishedValues) {
   const CollisionCase& c = case_of("", GetParam());
-  if (c.tangential_law != TangentialLaw::truncated)
-    GTEST_SKIP() << c.id
-                 << " uses the untruncated (literal) tangential law, which the force kernel does not "
-                    "implement yet (issue #13); the 2-D reference is tested against it in test_reference_2d";
   const CollisionOutcome o = run_collision(c, CollisionOptions{});
   print_errors(c, o);
   expect_2d_tolerances(c, o.measured, o.reference, "2-D reference");
@@ -120,6 +116,45 @@ TEST(Kernel2d, OnsetPhaseErrorOfTheSpringIsFirstOrder) {
   }
 }
 
+// The wall as a particle of diameter D (drum.wall_geometry = "convex_particle") against the concave
+// wall, head-on and elastic on Q4's drum (R = 0.1 m) with its disc (r = 1.5 mm). Only R_eff changes:
+// r R/(R + r) against r R/(R - r). Hertz (docs/model.md §2): k_n = (4/3) Y_eff R_eff^{1/2},
+// t_c = C (m/k_n)^{2/5} v^{-1/5} and xi_max = (5 m v^2/(4 k_n))^{2/5}, so both scale as
+// k_n^{-2/5} = R_eff^{-1/5} (the peak force k_n xi_max^{3/2} as k_n^{2/5} = R_eff^{1/5}):
+//   t_c(convex)/t_c(concave) = xi_max(convex)/xi_max(concave) = ((R + r)/(R - r))^{1/5}
+//                            = (101.5/98.5)^{1/5} = 1.0060185,
+// a 6.0e-3 effect, met by the kernel (t_c/200; measured to 1e-7) within 1e-4 and by the 2-D
+// reference within 1e-9; damped, oblique and on the turning wall (Q4, Q5) the particle reading
+// meets the 2-D tolerances against its reference.
+TEST(Kernel2d, TheWallAsAParticleScalesTheContactAsHertzSays) {
+  CollisionCase c = case_of("public", "Q4");  // a drum-wall case; made head-on, elastic, wall at rest
+  c.impact_angle_deg = 0;
+  c.omega0_rad_s = 0;
+  c.drum_omega_rad_s = 0;
+  c.dissipation_a_s = 0;
+  c.published.clear();
+  ASSERT_EQ(c.partner, Partner::concave_wall);
+  const double r = c.radius_i_m, R = c.drum_radius_m;
+  const double expected = std::pow((R + r) / (R - r), 0.2);
+  CollisionCase convex = c;
+  convex.wall_geometry = WallGeometry::convex_particle;
+  const CollisionOutcome a = run_collision(c, CollisionOptions{}), b = run_collision(convex, CollisionOptions{});
+  std::printf("[ kernel 2-D ] wall as a particle / concave: t_c %.7f, xi_max %.7f (Hertz %.7f)\n",
+              b.measured.at("t_c") / a.measured.at("t_c"), b.measured.at("xi_max") / a.measured.at("xi_max"), expected);
+  EXPECT_NEAR(b.measured.at("t_c") / a.measured.at("t_c"), expected, 1e-4);
+  EXPECT_NEAR(b.measured.at("xi_max") / a.measured.at("xi_max"), expected, 1e-4);
+  EXPECT_NEAR(b.reference.at("t_c") / a.reference.at("t_c"), expected, 1e-9);
+  EXPECT_NEAR(b.reference.at("xi_max") / a.reference.at("xi_max"), expected, 1e-9);
+  EXPECT_GT(std::abs(b.measured.at("t_c") / a.measured.at("t_c") - 1), 3e-3);   // the options do differ
+  for (CollisionCase d : {case_of("public", "Q4"), case_of("public", "Q5")}) {  // damped, oblique, turning wall
+    d.wall_geometry = WallGeometry::convex_particle;
+    d.published.clear();
+    const CollisionOutcome o = run_collision(d, CollisionOptions{});
+    expect_2d_tolerances(d, o.measured, o.reference, "2-D reference (wall as a particle)");
+    EXPECT_LT(std::abs(o.measured.at("wall_work_J") / o.reference.at("wall_work_J") - 1), 1e-3);
+  }
+}
+
 // The fixed-normal reference is not good enough for these cases: what collide now reports.
 TEST(Kernel2d, TheFixedNormalReferenceMissesTheTurningNormal) {
   const CollisionOutcome o = run_collision(case_of("public", "Q1"), CollisionOptions{});
@@ -143,10 +178,28 @@ TEST(Cases2d, BadKeysAreNamed) {
   const std::string wall = R"({"cases": [{"id": "X", "inputs": {"partner": "concave_wall", "E_i": 1e7, "nu_i": 0.3,
       "rho_i": 1000, "r_i": 0.001, "thickness": 0.001, "A": 0, "impact_speed": 1, "end_criterion": "overlap", )";
   auto message = [](const std::string& text) { return testing::input_error([&] { parse_cases(text, "test"); }); };
+  // tangential_law: both laws accepted (and run by the kernel, Kernel2d above), a third refused
+  for (const char* law : {"truncated", "untruncated"}) {
+    EXPECT_EQ(message(disc + R"("tangential_law": ")" + law + R"("}}]})"), "") << law;
+    const auto cases = parse_cases(disc + R"("tangential_law": ")" + law + R"("}}]})", "test");
+    EXPECT_STREQ(to_string(cases.at(0).tangential_law), law);
+  }
   std::string m = message(disc + R"("tangential_law": "sticky"}}]})");
   EXPECT_NE(m.find("tangential_law"), std::string::npos) << m;
   EXPECT_NE(m.find("sticky"), std::string::npos) << m;
-  EXPECT_NE(m.find("untruncated"), std::string::npos) << m;
+  EXPECT_NE(m.find("\"truncated\""), std::string::npos) << m;
+  EXPECT_NE(m.find("\"untruncated\""), std::string::npos) << m;
+  // wall_geometry: the drum wall's, both values accepted there, a third refused, not on a disc
+  for (const char* geometry : {"concave", "convex_particle"})
+    EXPECT_EQ(message(wall + R"("wall_geometry": ")" + geometry + R"("}}]})"), "") << geometry;
+  m = message(wall + R"("wall_geometry": "flat"}}]})");
+  EXPECT_NE(m.find("wall_geometry"), std::string::npos) << m;
+  EXPECT_NE(m.find("flat"), std::string::npos) << m;
+  EXPECT_NE(m.find("\"concave\""), std::string::npos) << m;
+  EXPECT_NE(m.find("\"convex_particle\""), std::string::npos) << m;
+  m = message(disc + R"("wall_geometry": "convex_particle"}}]})");
+  EXPECT_NE(m.find("wall_geometry"), std::string::npos) << m;
+  EXPECT_NE(m.find("concave_wall"), std::string::npos) << m;
   m = message(disc + R"("drum_omega_rad_s": 15}}]})");
   EXPECT_NE(m.find("drum_omega_rad_s"), std::string::npos) << m;
   EXPECT_NE(m.find("concave_wall"), std::string::npos) << m;

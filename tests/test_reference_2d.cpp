@@ -108,10 +108,42 @@ TEST(Reference2d, IsThe1dSolutionWhereTheNormalStaysFixed) {
   }
 }
 
+// Both tangential laws: the 1-D solver has the untruncated law too (its own "capped" mode), and
+// every case is also solved under the other law, so that each law is checked on every kind of case.
 TEST(Reference2d, WithTheTurningSwitchedOffIsThe1dSolution) {
+  int untruncated = 0;
   for (const auto* set : {&testing::public_cases(), &cases_2d(), &generated_2d()})
-    for (const CollisionCase& c : *set)
-      if (c.tangential_law == TangentialLaw::truncated) expect_matches_1d(c, true);  // the 1-D solver has no other law
+    for (CollisionCase c : *set)
+      for (const TangentialLaw law : {TangentialLaw::truncated, TangentialLaw::untruncated}) {
+        c.tangential_law = law;
+        expect_matches_1d(c, true);
+        untruncated += law == TangentialLaw::untruncated;
+      }
+  EXPECT_GT(untruncated, 20);
+}
+
+// The two laws differ where a contact reaches the cap and then sticks again: on LQ2 (the public
+// untruncated case, Q2 under the other law) the 1-D e_t of the two laws differs by 9.9e-4, 1e6 x
+// the solver's accuracy; on a gross-sliding case (Q3: elastic, it slides from touch to end) the two
+// laws agree to round-off, since the spring never comes back below the cap.
+TEST(Reference2d, TheTwoTangentialLawsDifferOnlyWhereTheSpringUnwinds) {
+  auto e_t_1d = [](CollisionCase c, TangentialLaw law) {
+    c.tangential_law = law;
+    const ReferenceInputs in = reference_inputs(c);
+    return -solve_reference_collision(in).v_s_final_m_s / in.v_s0_m_s;
+  };
+  const CollisionCase* lq2 = nullptr;
+  const CollisionCase* q3 = nullptr;
+  for (const CollisionCase& c : cases_2d()) {
+    if (c.id == "LQ2") lq2 = &c;
+    if (c.id == "Q3") q3 = &c;
+  }
+  ASSERT_TRUE(lq2 && q3);
+  const double d_lq2 = e_t_1d(*lq2, TangentialLaw::untruncated) - e_t_1d(*lq2, TangentialLaw::truncated);
+  const double d_q3 = e_t_1d(*q3, TangentialLaw::untruncated) - e_t_1d(*q3, TangentialLaw::truncated);
+  std::printf("[ reference 1-D ] e_t untruncated - truncated: LQ2 %.3e, Q3 %.1e\n", d_lq2, d_q3);
+  EXPECT_GT(std::abs(d_lq2), 5e-4);
+  EXPECT_LT(std::abs(d_q3), 1e-9);
 }
 
 // The budget (kinetic + normal + tangential elastic + dissipated - wall work) closes to 1e-10 over

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tests/test_helpers.hpp"
+#include "src/drum/checkpoint.hpp"
 #include "src/drum/scene_io.hpp"
 #include "src/error.hpp"
 
@@ -33,7 +34,8 @@ TEST(SceneIo, ShippedSTypeIsTheBuiltInDefault) {
 }
 
 TEST(SceneIo, EveryShippedSceneParsesAndValidates) {
-  for (const char* name : {"s_type.toml", "d_type.toml", "s_plus_d.toml", "s_minus_d.toml", "small_test.toml"}) {
+  for (const char* name :
+       {"s_type.toml", "s_type_literal.toml", "d_type.toml", "s_plus_d.toml", "s_minus_d.toml", "small_test.toml"}) {
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(load_scene(scene_path(name)));
   }
@@ -43,6 +45,38 @@ TEST(SceneIo, EveryShippedSceneParsesAndValidates) {
   const Scene small = load_scene(scene_path("small_test.toml"));
   EXPECT_EQ(small.drum.diameter_m, 0.05);
   EXPECT_EQ(small.output.rotations, 0.5);
+}
+
+// The study's literal reading (docs/model.md "The study's literal reading") is the S-type scene with
+// exactly two keys changed: the untruncated spring and the wall as a particle; C_tn = 3.21 in both.
+// The two keys are read, written, overridden and (on resume) compared like any other.
+TEST(SceneIo, TheLiteralSceneIsTheSTypeSceneWithTheTwoLiteralOptions) {
+  const Scene literal = load_scene(scene_path("s_type_literal.toml"));
+  EXPECT_EQ(literal.contact.tangential_law, TangentialLaw::untruncated);
+  EXPECT_EQ(literal.drum.wall_geometry, WallGeometry::convex_particle);
+  EXPECT_EQ(literal.contact.c_tn, 3.21);
+  Scene expected = load_scene(scene_path("s_type.toml"));
+  EXPECT_EQ(expected.contact.tangential_law, TangentialLaw::truncated);
+  EXPECT_EQ(expected.drum.wall_geometry, WallGeometry::concave);
+  expected.name = literal.name;
+  expected.contact.tangential_law = TangentialLaw::untruncated;
+  expected.drum.wall_geometry = WallGeometry::convex_particle;
+  EXPECT_EQ(to_toml(literal), to_toml(expected));
+  const Scene by_set = load_scene(scene_path("s_type.toml"),
+                                  {"contact.tangential_law=untruncated", "drum.wall_geometry=\"convex_particle\"",
+                                   "name=\"" + literal.name + "\""});
+  EXPECT_EQ(to_toml(by_set), to_toml(literal));
+  EXPECT_EQ(to_toml(parse_scene(to_toml(literal), "round trip")), to_toml(literal));
+  // a resume compares the resolved scenes key by key (drum_run.cpp): a changed option is named
+  const Scene defaults;
+  Scene law = defaults, wall = defaults;
+  law.contact.tangential_law = TangentialLaw::untruncated;
+  wall.drum.wall_geometry = WallGeometry::convex_particle;
+  const SceneDifference d = first_scene_difference(to_toml(defaults), to_toml(law));
+  EXPECT_EQ(d.key, "contact.tangential_law");
+  EXPECT_NE(d.checkpoint_value.find("truncated"), std::string::npos) << d.checkpoint_value;
+  EXPECT_NE(d.given_value.find("untruncated"), std::string::npos) << d.given_value;
+  EXPECT_EQ(first_scene_difference(to_toml(defaults), to_toml(wall)).key, "drum.wall_geometry");
 }
 
 TEST(SceneIo, RoundTripOfAModifiedScene) {
@@ -56,6 +90,8 @@ TEST(SceneIo, RoundTripOfAModifiedScene) {
   s.species[0].volume_fraction = 0.45;
   s.species[1].volume_fraction = 0.45;
   s.contact.end = EndCriterion::force;
+  s.contact.tangential_law = TangentialLaw::untruncated;
+  s.drum.wall_geometry = WallGeometry::convex_particle;
   s.contact.c_tn = 3.2180654597;
   s.fill.seed = 9007199254740993ULL;
   s.time_step.dt_s = 1.0 / 3.0 * 1e-6;
@@ -159,6 +195,11 @@ TEST(SceneIo, UnknownKeysAndWrongTypesNameThePathAndLine) {
       {"species = [1, 2]\n", {"species[0] = 1", "a table"}},
       {"[output]\nsnapshot_rotations = [1, \"x\"]\n", {"output.snapshot_rotations[1] = \"x\"", "a number"}},
       {"[contact]\nend_criterion = \"sticky\"\n", {"contact.end_criterion = \"sticky\"", "overlap", "t.toml line 2"}},
+      {"[contact]\ntangential_law = \"sticky\"\n",
+       {"contact.tangential_law = \"sticky\"", "\"truncated\"", "\"untruncated\"", "t.toml line 2"}},
+      {"[contact]\ntangential_law = 1\n", {"contact.tangential_law = 1", "string"}},
+      {"[drum]\ndiameter_m = 0.2\nwall_geometry = \"convex\"\n",
+       {"drum.wall_geometry = \"convex\"", "\"concave\"", "\"convex_particle\"", "t.toml line 3"}},
   };
   for (const Row& row : rows) {
     SCOPED_TRACE(row.text);

@@ -11,8 +11,6 @@
 
 namespace drumdem::verification {
 
-const char* to_string(TangentialLaw l) { return l == TangentialLaw::truncated ? "truncated" : "untruncated"; }
-
 const char* to_string(Partner p) {
   switch (p) {
     case Partner::disc:
@@ -62,12 +60,6 @@ struct Reader {
     if (!(v > -1 && v < 0.5)) reject(where + key, v, "must lie in (-1, 0.5)");
   }
 };
-
-TangentialLaw parse_law(const std::string& key, const std::string& v) {
-  if (v == "truncated") return TangentialLaw::truncated;
-  if (v == "untruncated") return TangentialLaw::untruncated;
-  reject(key, "\"" + v + "\"", "allowed: \"truncated\" (default), \"untruncated\"");
-}
 
 Partner parse_partner(const std::string& key, const std::string& v) {
   if (v == "disc") return Partner::disc;
@@ -126,7 +118,10 @@ CollisionCase parse_case(const json& j, std::size_t index) {
     reject(r.where + "drum_omega_rad_s", c.drum_omega_rad_s, "must be finite [rad/s]");
   if (c.drum_omega_rad_s != 0 && c.partner != Partner::concave_wall)
     reject(r.where + "drum_omega_rad_s", c.drum_omega_rad_s, "turns the drum wall: only with partner \"concave_wall\"");
-  c.tangential_law = parse_law(r.where + "tangential_law", r.text("tangential_law", "truncated"));
+  c.tangential_law = parse_tangential_law(r.where + "tangential_law", r.text("tangential_law", "truncated"));
+  c.wall_geometry = parse_wall_geometry(r.where + "wall_geometry", r.text("wall_geometry", "concave"));
+  if (c.wall_geometry != WallGeometry::concave && c.partner != Partner::concave_wall)
+    reject(r.where + "wall_geometry", "\"convex_particle\"", "is the drum wall's: only with partner \"concave_wall\"");
   c.mu = r.number("mu", 0.0);
   if (!(c.mu >= 0) || !std::isfinite(c.mu)) reject(r.where + "mu", c.mu, "must be a finite number >= 0");
   c.c_tn = r.number("C_tn", 3.21);
@@ -177,7 +172,8 @@ CollisionCase parse_case(const json& j, std::size_t index) {
                                                 "R_drum",
                                                 "omega0_j",
                                                 "drum_omega_rad_s",
-                                                "tangential_law"};
+                                                "tangential_law",
+                                                "wall_geometry"};
     if (!known.count(key)) reject(r.where + key, value.dump(), "unknown key");
   }
   if (j.contains("outputs") && j["outputs"].is_object())

@@ -13,11 +13,11 @@ namespace drumdem::verification {
 enum class Partner { disc, flat_wall, concave_wall };
 const char* to_string(Partner);
 
-// The tangential law of a case: the Cundall–Strack spring truncated at the Coulomb cap (the
-// kernel's, docs/model.md "Tangential force"), or the study's literal reading, a spring that is
-// never truncated with only its force capped (issue #13; the reference solves it, the kernel not yet).
-enum class TangentialLaw { truncated, untruncated };
-const char* to_string(TangentialLaw);
+// The tangential law of a case (src/model.hpp): the Cundall–Strack spring truncated at the Coulomb
+// cap, or the study's literal reading, a spring never truncated with only its force capped.
+using drumdem::TangentialLaw;
+// The drum wall's effective radius (src/model.hpp): concave, or the wall as a particle of radius R.
+using drumdem::WallGeometry;
 
 struct CollisionCase {
   std::string id, description;
@@ -34,6 +34,7 @@ struct CollisionCase {
   double omega0_j_rad_s = 0;    // initial spin of a disc partner
   double drum_omega_rad_s = 0;  // concave wall: constant angular velocity, counter-clockwise positive
   TangentialLaw tangential_law = TangentialLaw::truncated;
+  WallGeometry wall_geometry = WallGeometry::concave;  // concave wall only
   double mu = 0;
   double c_tn = 3.21;
   double drum_radius_m = 0.1;

@@ -23,6 +23,28 @@ const PairLaw& case_law(const PairTable& t, const CollisionCase& c) {
   return c.partner == Partner::disc ? t.disc(0, 1) : t.wall(0, 0);
 }
 
+// The case's effective radius, written out here for the references rather than taken from the
+// kernel's pair table (docs/model.md "Bodies", §1): disc r_i r_j/(r_i + r_j), flat wall r_i, drum
+// wall r_i R/(R - r_i) (concave) or r_i R/(R + r_i) (the wall as a particle of radius R).
+double reference_effective_radius(const CollisionCase& c) {
+  const double r = c.radius_i_m, R = c.drum_radius_m;
+  switch (c.partner) {
+    case Partner::disc:
+      return r * c.radius_j_m / (r + c.radius_j_m);
+    case Partner::flat_wall:
+      return r;
+    default:
+      return c.wall_geometry == WallGeometry::concave ? r * R / (R - r) : r * R / (r + R);
+  }
+}
+// k_n = (4/3) Y_i Y_j/(Y_i + Y_j) sqrt(R_eff), Y = E/(1 - nu^2) (Hertz 1882; docs/model.md "Normal force").
+double reference_stiffness(const CollisionCase& c) {
+  return contact::hertz_stiffness(contact::plane_modulus(c.youngs_i_pa, c.poisson_i),
+                                  contact::plane_modulus(c.youngs_j_pa, c.poisson_j), reference_effective_radius(c));
+}
+// eta_n = (3/2) A k_n (Brilliantov et al. 1996), both bodies of the case's A.
+double reference_damping(const CollisionCase& c) { return 1.5 * c.dissipation_a_s * reference_stiffness(c); }
+
 }  // namespace
 
 KernelSetup collision_setup(const CollisionCase& c) {
@@ -35,12 +57,13 @@ KernelSetup collision_setup(const CollisionCase& c) {
   k.contact.friction_mu = c.mu;
   k.contact.c_tn = c.c_tn;
   k.contact.end = c.end;
+  k.contact.tangential_law = c.tangential_law;
   // The floor on the impact speed must never bind in a collision case.
   k.contact.impact_speed_floor_m_s = 1e-3 * impact_normal_speed(c);
   if (c.partner == Partner::flat_wall) k.flat_walls.push_back(FlatWall{0, 0, 0, 1, 1});
   // A wall turning at constant speed from any time on (spin-up start -inf, no ramp).
   if (c.partner == Partner::concave_wall)
-    k.drums.push_back(DrumWall{0, 0, c.drum_radius_m, c.drum_omega_rad_s, -INFINITY, 0, 1});
+    k.drums.push_back(DrumWall{0, 0, c.drum_radius_m, c.drum_omega_rad_s, -INFINITY, 0, 1, c.wall_geometry});
   return k;
 }
 
@@ -64,11 +87,12 @@ ReferenceInputs reference_inputs(const CollisionCase& c) {
   const auto& d = k.discs();
   ReferenceInputs in;
   in.m_eff_kg = L.m_eff_kg;
-  in.k_n = L.k_n;
-  in.eta_n = L.eta_n;
+  in.k_n = reference_stiffness(c);
+  in.eta_n = reference_damping(c);
   in.v_n0_m_s = impact_normal_speed(c);
   in.end = c.end;
   in.mu = c.mu;
+  in.law = c.tangential_law;
   in.k_t = contact::tangential_stiffness(L.kt_factor, in.v_n0_m_s);
   // Slip along +x, the fixed-normal schema's tangent (= -t at touch): v_s = v_x + r_i omega_i +
   // r_j omega_j - R Omega (the contact point of a spinning disc j moves with -r_j omega_j along +x,
@@ -97,8 +121,8 @@ Reference2dInputs reference_2d_inputs(const CollisionCase& c) {
   }
   in.drum_radius_m = c.drum_radius_m;
   in.drum_omega_rad_s = c.partner == Partner::concave_wall ? c.drum_omega_rad_s : 0.0;
-  in.k_n = L.k_n;
-  in.eta_n = L.eta_n;
+  in.k_n = reference_stiffness(c);
+  in.eta_n = reference_damping(c);
   in.end = c.end;
   in.mu = c.mu;
   in.k_t = contact::tangential_stiffness(L.kt_factor, impact_normal_speed(c));

@@ -56,10 +56,10 @@ void print_collision_table(std::ostream& os, const CollisionCase& c, const Colli
      << " force evaluations\n";
   os << line("   %-12s %-6s %19s %19s %10s %19s %10s\n", "output", "unit", "drumdem", "reference", "rel.err",
              "published", "ref-pub");
-  if (o.kernel_law_differs)
-    os << "   note: the case's tangential law is \"" << to_string(c.tangential_law)
-       << "\"; the kernel implements only the truncated spring (issue #13), so the drumdem column is the truncated "
-          "law's and is not comparable with the reference\n";
+  if (c.tangential_law != TangentialLaw::truncated || c.wall_geometry != WallGeometry::concave)
+    os << "   tangential law " << to_string(c.tangential_law)
+       << (c.partner == Partner::concave_wall ? std::string(", wall geometry ") + to_string(c.wall_geometry) : "")
+       << " (kernel and references alike)\n";
   for (const char* k : kOrder) {
     if (!o.measured.count(k) || (schema_alias(k) && !o.published.count(k))) continue;
     const double m = o.measured.at(k), r = o.reference.count(k) ? o.reference.at(k) : NAN;
@@ -106,8 +106,8 @@ nlohmann::json collision_json(const std::vector<CollisionOutcome>& outcomes) {
     j["reference"] = o.reference;
     j["fixed_normal_reference"] = o.fixed_normal;
     j["reference_energy_residual"] = o.reference_energy_residual;
-    j["tangential_law"] =
-        o.kernel_law_differs ? "untruncated (the kernel ran the truncated law: measured not comparable)" : "truncated";
+    j["tangential_law"] = to_string(o.tangential_law);
+    j["wall_geometry"] = to_string(o.wall_geometry);
     j["published"] = o.published;
     nlohmann::json err;
     for (const auto& [k, v] : o.measured)

@@ -201,7 +201,8 @@ CollisionOutcome simulate_collision(const CollisionCase& c, const CollisionOptio
   out.integrator = integrator->info();
   out.stats = integrator->stats();
   out.tangential = c.impact_angle_deg != 0 || c.omega0_rad_s != 0 || c.omega0_j_rad_s != 0 || c.drum_omega_rad_s != 0;
-  out.kernel_law_differs = c.tangential_law != TangentialLaw::truncated;
+  out.tangential_law = c.tangential_law;
+  out.wall_geometry = c.wall_geometry;
   out.published = c.published;
   const auto s = sys.state().view();
   auto& m = out.measured;

@@ -45,12 +45,13 @@ struct EnergyBudget {
 // (concave wall), and the fixed-normal schema's v_t_final (= v_i_final_x) and omega_final.
 struct CollisionOutcome {
   std::string id;
-  bool tangential = false;                     // oblique or spinning: v_t, omega, v_s, e_t reported
-  bool kernel_law_differs = false;             // the case's tangential law is not the kernel's (issue #13)
-  std::map<std::string, double> measured;      // the simulation
-  std::map<std::string, double> reference;     // the 2-D reference solution (+ closed forms, series)
-  std::map<std::string, double> fixed_normal;  // the 1-D (fixed-normal) reference of the same case
-  std::map<std::string, double> published;     // the case file's outputs
+  bool tangential = false;                                  // oblique or spinning: v_t, omega, v_s, e_t reported
+  TangentialLaw tangential_law = TangentialLaw::truncated;  // the case's, run by the kernel and the references
+  WallGeometry wall_geometry = WallGeometry::concave;       // of a concave_wall case
+  std::map<std::string, double> measured;                   // the simulation
+  std::map<std::string, double> reference;                  // the 2-D reference solution (+ closed forms, series)
+  std::map<std::string, double> fixed_normal;               // the 1-D (fixed-normal) reference of the same case
+  std::map<std::string, double> published;                  // the case file's outputs
   EnergyBudget energy;
   double reference_energy_residual = 0;  // the 2-D reference's own budget (relative), a self-check
   std::optional<double> linear_momentum_error, angular_momentum_error;  // relative; disc–disc only

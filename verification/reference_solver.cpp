@@ -7,6 +7,9 @@
 //     stick: z' = w,  w' = -kappa z            (kappa    = M_t k_t T^2)
 //     slip:  z  = s q f_n,  w' = -s mu_gamma f_n (mu_gamma = mu M_t m_eff,  q = mu_gamma/kappa)
 //     free:  F_n <= 0 (attractive tail of the overlap criterion): cap = 0, F_t = 0.
+// Untruncated law (the study's literal reading): the spring is never truncated, z' = w in every
+// mode; at the cap ("capped") w' = -s mu_gamma f_n while |z| > q f_n, stick again when |z| falls
+// back to q f_n; in the free tail z' = w, F_t = 0.
 // M_t = tangential_inverse_mass (1/m + r^2/I).
 //
 // The contact is integrated (verification/phased_contact.cpp) in three phases, each with its own
@@ -71,16 +74,17 @@ void require_finite(const char* where, const char* field, double value) {
 // ---------------------------------------------------------------------------------------------
 // Dimensionless problem
 
-enum class Mode { stick, slip, free };
+enum class Mode { stick, slip, capped, free };  // capped: the untruncated law at the cap
 
 struct Problem {
   double b = 0;  // dimensionless damping (docs/verification.md "Closed forms")
   EndCriterion end = EndCriterion::overlap;
-  bool tangential = false;  // false: F_t == 0 throughout (mu, k_t or v_s0 zero)
-  double kappa = 0;         // M_t k_t T^2
-  double mu_gamma = 0;      // mu M_t m_eff
-  double q = 0;             // cap on |z| per unit f_n: mu k_n L^(1/2)/k_t = mu_gamma/kappa
-  double w0 = 0;            // v_s0 / v
+  bool tangential = false;   // false: F_t == 0 throughout (mu, k_t or v_s0 zero)
+  double kappa = 0;          // M_t k_t T^2
+  double mu_gamma = 0;       // mu M_t m_eff
+  double q = 0;              // cap on |z| per unit f_n: mu k_n L^(1/2)/k_t = mu_gamma/kappa
+  double w0 = 0;             // v_s0 / v
+  bool untruncated = false;  // the untruncated law (ReferenceInputs::law)
   double rel_tol = 1e-13;
 };
 
@@ -106,6 +110,7 @@ enum Event : int {
   force_zero,     // x + b x' = 0 (Schwager & Pöschel 2008 PRE 78 051304 end; cap -> 0)
   stick_to_slip,  // k_t |zeta| = mu F_n
   slip_to_stick,  // k_t s v_s = mu dF_n/dt (spring would unload faster than the cap)
+  cap_to_stick,   // untruncated: k_t |zeta| falls back to mu F_n
 };
 
 // One collision: the normal problem with the tangential spring along a fixed tangent.
@@ -139,7 +144,12 @@ void Integrator::tau_rates(const State& st, double* r) const {
     case Mode::slip:  // F_t = -s mu F_n; zeta = s mu F_n/k_t is algebraic (set at slip->stick)
       dw = -s_ * pb_.mu_gamma * fn;
       break;
+    case Mode::capped:  // F_t = -s mu F_n; the untruncated spring keeps integrating the slip
+      dz = st.y[kW];
+      dw = -s_ * pb_.mu_gamma * fn;
+      break;
     case Mode::free:
+      if (pb_.untruncated) dz = st.y[kW];
       break;
   }
   r[kP] = -fn;
@@ -153,6 +163,7 @@ void Integrator::active_events(std::vector<int>& evs) const {
   if (pb_.b > 0.0 && max_found() && force_matters) evs.push_back(force_zero);
   if (mode_ == Mode::stick) evs.push_back(stick_to_slip);
   if (mode_ == Mode::slip) evs.push_back(slip_to_stick);
+  if (mode_ == Mode::capped) evs.push_back(cap_to_stick);
 }
 
 // Event functions, written so that the event is a crossing from >= 0 to < 0.
@@ -165,6 +176,8 @@ std::optional<double> Integrator::event_value(int ev, const State& st) const {
     case slip_to_stick:  // slip persists while k_t s v_s >= mu dF_n/dt (docs/model.md "Tangential force")
       if (pb_.b > 0.0 && st.sqrt_x <= 0.0) return std::nullopt;  // F_n ~ t^(1/2): rate undefined
       return s_ * st.y[kW] - pb_.q * normal_force_rate(st, pb_.b);
+    case cap_to_stick:  // the untruncated spring is at or beyond the cap while |zeta| >= mu F_n / k_t
+      return std::abs(st.y[kZ]) - pb_.q * normal_force(st, pb_.b);
     default:
       return std::nullopt;
   }
@@ -174,13 +187,20 @@ bool Integrator::apply_event(int ev, State& st) {
   switch (ev) {
     case force_zero:
       if (pb_.end == EndCriterion::force) return true;
-      mode_ = Mode::free;  // cap mu max(F_n, 0) = 0 from here on: spring fully released
-      st.y[kZ] = 0.0;
+      mode_ = Mode::free;  // cap mu max(F_n, 0) = 0 from here on: the truncated spring is released
+      if (!pb_.untruncated) st.y[kZ] = 0.0;
       return false;
     case stick_to_slip:
-      mode_ = Mode::slip;
       s_ = (st.y[kZ] >= 0.0) ? 1.0 : -1.0;
+      if (pb_.untruncated) {
+        mode_ = Mode::capped;
+        return false;
+      }
+      mode_ = Mode::slip;
       st.y[kZ] = s_ * pb_.q * normal_force(st, pb_.b);  // zeta = s mu F_n / k_t
+      return false;
+    case cap_to_stick:
+      mode_ = Mode::stick;
       return false;
     case slip_to_stick:
       mode_ = Mode::stick;
@@ -200,7 +220,7 @@ State Integrator::run() {
   } else if (pb_.b > 0.0) {
     mode_ = Mode::stick;
   } else {
-    mode_ = Mode::slip;
+    mode_ = pb_.untruncated ? Mode::capped : Mode::slip;
     s_ = (pb_.w0 > 0.0) ? 1.0 : -1.0;
   }
   State st;
@@ -301,6 +321,7 @@ ReferenceResult solve_reference_collision(const ReferenceInputs& in) {
       dimensionless_normal_problem(dimensionless_damping(in.m_eff_kg, in.k_n, in.eta_n, v), in.end, in.rel_tol);
   pb.tangential = in.mu > 0.0 && in.k_t > 0.0 && in.v_s0_m_s != 0.0;
   pb.w0 = in.v_s0_m_s / v;
+  pb.untruncated = in.law == TangentialLaw::untruncated;
   if (pb.tangential) {
     const double M_t = in.tangential_inverse_mass_per_kg;
     pb.kappa = M_t * in.k_t * sc.T_s * sc.T_s;  // stick: w'' = -kappa w

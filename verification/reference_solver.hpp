@@ -6,11 +6,12 @@
 // bisection.
 #include <string>
 
-#include "src/model.hpp"  // EndCriterion
+#include "src/model.hpp"  // EndCriterion, TangentialLaw
 
 namespace drumdem::verification {
 
-using drumdem::EndCriterion;  // overlap | force, shared with the kernel
+using drumdem::EndCriterion;   // overlap | force, shared with the kernel
+using drumdem::TangentialLaw;  // truncated | untruncated, shared with the kernel
 
 // Dimensional inputs of the relative-motion problem (SI units).
 struct ReferenceInputs {
@@ -26,6 +27,9 @@ struct ReferenceInputs {
   double mu = 0;
   double v_s0_m_s = 0;  // slip velocity of the contact point at impact
   double tangential_inverse_mass_per_kg = 0;
+  // truncated: zeta is truncated to the cap while sliding (Cundall & Strack 1979); untruncated (the
+  // study's literal reading): dzeta/dt = v_s throughout the contact, only the force is capped.
+  TangentialLaw law = TangentialLaw::truncated;
   double rel_tol = 1e-13;  // rk8pd eps_rel = eps_abs on the dimensionless system
 };
 

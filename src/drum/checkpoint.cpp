@@ -267,6 +267,8 @@ Writer system_section(const SystemSnapshot& s) {
   w.put(s.carry.to_epoch);
   std::vector<std::uint64_t> old_of_new(s.carry.old_of_new.begin(), s.carry.old_of_new.end());
   w.put_vector(old_of_new);
+  w.put(l.capped_power_W);  // format 4: the untruncated law's ledger terms
+  w.put(l.tangential_elastic_J);
   return w;
 }
 
@@ -326,6 +328,10 @@ SystemSnapshot get_system(Reader& r, std::uint32_t version) {
     if (q != PairCarry::kNewPair && q > std::numeric_limits<std::uint32_t>::max())
       r.fail("pair map entry " + std::to_string(q) + " beyond any pair list");
   s.carry.old_of_new.assign(old_of_new.begin(), old_of_new.end());
+  if (version >= 4) {
+    l.capped_power_W = r.get<double>();
+    l.tangential_elastic_J = r.get<double>();
+  }
   r.expect_end();
   return s;
 }

@@ -27,10 +27,12 @@
 
 namespace drumdem::drum {
 
-// 2: species per disc (reordering); 3: the last rebuild's pair map (Verlet carries its rates across it)
-inline constexpr std::uint32_t checkpoint_format_version = 3;
+// 2: species per disc (reordering); 3: the last rebuild's pair map (Verlet carries its rates across it);
+// 4: the untruncated tangential law's ledger terms (capped power and stored energy at the last commit)
+inline constexpr std::uint32_t checkpoint_format_version = 4;
 // Version 2 files are read too (without the pair map: a resumed Verlet run then evaluates its
-// rates once more after a pending rebuild, and goes on from there).
+// rates once more after a pending rebuild, and goes on from there); versions 2 and 3 without the
+// untruncated law's ledger terms, which are 0 under the truncated law they were written with.
 inline constexpr std::uint32_t checkpoint_oldest_readable_version = 2;
 inline constexpr const char* checkpoint_file_name = "checkpoint.bin";
 

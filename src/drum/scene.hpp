@@ -39,6 +39,8 @@ struct DrumSpec {
   bool clockwise = true;   // the study turns the drum clockwise
   double spin_up_s = 0.5;  // linear ramp of the wall speed from rest
   std::string wall_material = "disc";
+  // concave (R_eff = r R/(R - r)) or convex_particle, the study's wall "of diameter D" (docs/model.md "Bodies")
+  WallGeometry wall_geometry = WallGeometry::concave;
 };
 
 struct FillSpec {
@@ -73,7 +75,7 @@ struct Scene {
   // chi = 2 (h_b - h_s)/(h_b + h_s) with species[0] as b and species[1] as s.
   std::vector<SpeciesSpec> species = {SpeciesSpec{"big", 1.5e-3, 1000.0, "disc", "#d62728", 0.5},
                                       SpeciesSpec{"small", 1.0e-3, 1000.0, "disc", "#1f77b4", 0.5}};
-  ContactSettings contact;  // mu 0.5, C_tn 3.21, overlap criterion, v_ref 0.1 m/s
+  ContactSettings contact;  // mu 0.5, C_tn 3.21, overlap criterion, truncated spring, v_ref 0.1 m/s
   FillSpec fill;
   TimeStepSpec time_step;
   std::string integrator = "verlet";

@@ -119,6 +119,20 @@ class TableReader {
   std::vector<std::string> known_;
 };
 
+// A key with a fixed set of string values (an enum E): parse(key path, text) throws InputError
+// naming the key, the value and the allowed values; the file location is added.
+template <class E>
+void read_choice(TableReader& r, const toml::table& t, const char* key, E& value,
+                 E (*parse)(const std::string&, const std::string&)) {
+  std::string text = to_string(value);
+  r.read(key, text);
+  try {
+    value = parse(r.key_path(key), text);
+  } catch (const InputError& err) {
+    throw InputError(err.what() + location(*t.get(key)));
+  }
+}
+
 DrumSpec read_drum(const toml::table& t) {
   DrumSpec d;
   TableReader r(t, "drum");
@@ -128,6 +142,7 @@ DrumSpec read_drum(const toml::table& t) {
   r.read("clockwise", d.clockwise);
   r.read("spin_up_s", d.spin_up_s);
   r.read("wall_material", d.wall_material);
+  read_choice(r, t, "wall_geometry", d.wall_geometry, parse_wall_geometry);
   r.finish();
   return d;
 }
@@ -165,13 +180,8 @@ ContactSettings read_contact(const toml::table& t) {
   TableReader r(t, "contact");
   r.read("friction_mu", c.friction_mu);
   r.read("c_tn", c.c_tn);
-  std::string end = to_string(c.end);
-  r.read("end_criterion", end);
-  try {
-    c.end = parse_end_criterion(r.key_path("end_criterion"), end);
-  } catch (const InputError& err) {
-    throw InputError(err.what() + location(*t.get("end_criterion")));
-  }
+  read_choice(r, t, "end_criterion", c.end, parse_end_criterion);
+  read_choice(r, t, "tangential_law", c.tangential_law, parse_tangential_law);
   r.read("impact_speed_floor_m_s", c.impact_speed_floor_m_s);
   r.read("max_overlap_fraction", c.max_overlap_fraction);
   r.finish();

@@ -57,6 +57,7 @@ std::string to_toml(const Scene& s) {
   w.key("clockwise", s.drum.clockwise);
   w.key("spin_up_s", s.drum.spin_up_s);
   w.key("wall_material", s.drum.wall_material);
+  w.key("wall_geometry", std::string(to_string(s.drum.wall_geometry)));
   for (const MaterialSpec& m : s.materials) {
     w.header("[[materials]]");
     w.key("name", m.name);
@@ -79,6 +80,7 @@ std::string to_toml(const Scene& s) {
   w.key("friction_mu", s.contact.friction_mu);
   w.key("c_tn", s.contact.c_tn);
   w.key("end_criterion", std::string(to_string(s.contact.end)));
+  w.key("tangential_law", std::string(to_string(s.contact.tangential_law)));
   w.key("impact_speed_floor_m_s", s.contact.impact_speed_floor_m_s);
   w.key("max_overlap_fraction", s.contact.max_overlap_fraction);
   w.header("[fill]");
