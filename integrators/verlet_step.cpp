@@ -32,9 +32,11 @@ struct VerletPass {
   [[gnu::always_inline]] void contact(std::size_t p, const PairLaw& law, const pair::Geometry& g,
                                       const pair::NormalForce& f, bool wall, double spring, double v_floor_m_s) {
     slip[p] = Friction ? g.vs_m_s : 0.0;
-    // zeta_{n+1} = zeta* + dt/2 (s_{n+1} - s_n), the trapezoid rule, then the commit rules
-    pair::commit_contact<Friction, Damping, Untruncated>(
-        law, g, f, wall, spring + half_dt_s * (g.vs_m_s - slip_before[p]), v_floor_m_s, h, p, sums);
+    // zeta_{n+1} = zeta* + dt/2 (s_{n+1} - s_n), the trapezoid rule, for a committed contact; a contact
+    // that began inside this step gets the slip over the part of the step in contact
+    // (pair::onset_spring: second order, where the trapezoid rule's dt/2 s_{n+1} is first order)
+    const double zeta = h.touching[p] ? spring + half_dt_s * (g.vs_m_s - slip_before[p]) : pair::onset_spring(g, dt_s);
+    pair::commit_contact<Friction, Damping, Untruncated>(law, g, f, wall, zeta, v_floor_m_s, h, p, sums);
   }
 };
 

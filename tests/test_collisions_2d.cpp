@@ -90,29 +90,39 @@ TEST(Kernel2d, StartGeometryDoesNotDependOnTheStep) {
   EXPECT_THROW(run_collision(c, bad), InputError);
 }
 
-// Where in a step the contact begins matters at first order: Verlet's trapezoid update of the spring
-// integrates the slip over the whole onset step, s dt / 2, while the pair touched only for a part f of
-// it (true spring s f dt), an error s dt (1/2 - f) that the truncation removes only when the contact
-// starts sliding (elastic P7: no effect). The default flight of 2.5 steps (f = 1/2) cancels it; a
-// touch on a step boundary (flight 0, f = 1) is the worst: Q1's e_t error is then 4.35e-3 at t_c/200,
-// 2.22e-3 at t_c/400, 1.12e-3 at t_c/800, i.e. 0.87/n, which MISSES issue #10's 2e-3 at t_c/200 by
-// 2.2x (a kernel matter: the onset step's spring, reported to the lead). Asserted: the first-order
-// bound 1/n (the measured 0.87/n with 15 % room) at every phase.
-TEST(Kernel2d, OnsetPhaseErrorOfTheSpringIsFirstOrder) {
-  const CollisionCase& c = case_of("public", "Q1");
-  for (const double n : {200.0, 400.0}) {
-    double worst = 0;
-    for (const double flight : {0.0, 0.25, 0.5, 0.75}) {
-      CollisionOptions opt;
-      opt.steps_per_tc = n;
-      opt.flight_steps = flight;
-      const CollisionOutcome o = run_collision(c, opt);
-      worst = std::max(worst, std::abs(o.measured.at("e_t") - o.reference.at("e_t")));
-      EXPECT_LT(std::abs(o.measured.at("e_n") - o.reference.at("e_n")), 3e-4) << n << " " << flight;
+// Where in a step the contact begins: Verlet's trapezoid update of the spring integrated the slip
+// over the whole onset step, s dt / 2, while the pair touched only for a part f of it (true spring
+// s f dt), an error s dt (1/2 - f), first order, that the truncation removes only when the contact
+// starts sliding. With a touch on a step boundary (flight 0, f = 1) Q1's e_t missed issue #10's 2e-3
+// at t_c/200 (4.35e-3, 2.22e-3 at t_c/400: 0.87/n), Q2's spin by 2x, R1's e_t (3.9e-3). The kernel
+// now starts a contact with the slip over the time in contact, tau = xi/V_n (pair::onset_spring,
+// src/pair_evaluator.hpp): asserted, every 2-D tolerance at every onset phase at t_c/200 on the three
+// cases that missed, and an observed order of the worst e_t error over the phases >= 1.8 between
+// t_c/200 and t_c/400 (the measured numbers are printed).
+TEST(Kernel2d, OnsetPhaseErrorOfTheSpringIsSecondOrder) {
+  for (const char* id : {"Q1", "Q2", "R1"}) {
+    const CollisionCase& c = case_of("", id);
+    double worst[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      const double n = k == 0 ? 200.0 : 400.0;
+      for (const double flight : {0.0, 0.25, 0.5, 0.75}) {
+        CollisionOptions opt;
+        opt.steps_per_tc = n;
+        opt.flight_steps = flight;
+        const CollisionOutcome o = run_collision(c, opt);
+        worst[k] = std::max(worst[k], std::abs(o.measured.at("e_t") - o.reference.at("e_t")));
+        if (k == 0) {
+          SCOPED_TRACE("flight " + std::to_string(flight) + " steps at t_c/200");
+          expect_2d_tolerances(c, o.measured, o.reference, "2-D reference");
+        }
+      }
     }
-    std::printf("[ kernel 2-D ] Q1 at t_c/%g: largest e_t error over the onset phase %.2e (issue #10: 2e-3)\n", n,
-                worst);
-    EXPECT_LT(worst, 1.0 / n);
+    const double order = std::log2(worst[0] / worst[1]);
+    std::printf("[ kernel 2-D ] %s: largest e_t error over the onset phase %.2e at t_c/200, %.2e at t_c/400 "
+                "(order %.2f; issue #10: 2e-3)\n",
+                id, worst[0], worst[1], order);
+    EXPECT_LT(worst[0], 2e-3) << id;
+    EXPECT_GE(order, 1.8) << id;
   }
 }
 

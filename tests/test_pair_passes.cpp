@@ -99,6 +99,17 @@ TEST_P(PairPasses, PlainEvaluateAndCommitAgreeWithTheFusedPass) {
   plain.evaluate(plain.state().view(), plain.time(), plain_rates.view());
   for (std::size_t p = 0; p < layout.pairs; ++p)
     zeta[p] = zeta[p] + 0.5 * c.dt_s * (plain_rates.view().slip()[p] - before.view().slip()[p]);
+  // ... and a contact that begins in the step: the slip over the time in contact (pair::onset_spring)
+  for (std::size_t p = 0; p < layout.pairs; ++p) {
+    if (h0.touching[p]) continue;
+    const PairKinematics k = plain.kernel().kinematics(plain.state().view(), plain.pairs(), p, plain.time());
+    if (!(k.xi_m > 0)) continue;
+    pair::Geometry g{};
+    g.xi_m = k.xi_m;
+    g.vn_m_s = k.vn_m_s;
+    g.vs_m_s = k.slip_m_s;
+    zeta[p] = pair::onset_spring(g, c.dt_s);
+  }
   const CommitReport plain_report = plain.commit(plain.time());
   // Fused: one pass.
   VerletStep step;
