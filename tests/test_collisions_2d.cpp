@@ -45,10 +45,6 @@ class Kernel2d : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Kernel2d, VerletMatchesTheReferenceAndThePublishedValues) {
   const CollisionCase& c = case_of("", GetParam());
-  if (c.tangential_law != TangentialLaw::truncated)
-    GTEST_SKIP() << c.id
-                 << " uses the untruncated (literal) tangential law, which the force kernel does not "
-                    "implement yet (issue #13); the 2-D reference is tested against it in test_reference_2d";
   const CollisionOutcome o = run_collision(c, CollisionOptions{});
   print_errors(c, o);
   expect_2d_tolerances(c, o.measured, o.reference, "2-D reference");
@@ -94,29 +90,78 @@ TEST(Kernel2d, StartGeometryDoesNotDependOnTheStep) {
   EXPECT_THROW(run_collision(c, bad), InputError);
 }
 
-// Where in a step the contact begins matters at first order: Verlet's trapezoid update of the spring
-// integrates the slip over the whole onset step, s dt / 2, while the pair touched only for a part f of
-// it (true spring s f dt), an error s dt (1/2 - f) that the truncation removes only when the contact
-// starts sliding (elastic P7: no effect). The default flight of 2.5 steps (f = 1/2) cancels it; a
-// touch on a step boundary (flight 0, f = 1) is the worst: Q1's e_t error is then 4.35e-3 at t_c/200,
-// 2.22e-3 at t_c/400, 1.12e-3 at t_c/800, i.e. 0.87/n, which MISSES issue #10's 2e-3 at t_c/200 by
-// 2.2x (a kernel matter: the onset step's spring, reported to the lead). Asserted: the first-order
-// bound 1/n (the measured 0.87/n with 15 % room) at every phase.
-TEST(Kernel2d, OnsetPhaseErrorOfTheSpringIsFirstOrder) {
-  const CollisionCase& c = case_of("public", "Q1");
-  for (const double n : {200.0, 400.0}) {
-    double worst = 0;
-    for (const double flight : {0.0, 0.25, 0.5, 0.75}) {
-      CollisionOptions opt;
-      opt.steps_per_tc = n;
-      opt.flight_steps = flight;
-      const CollisionOutcome o = run_collision(c, opt);
-      worst = std::max(worst, std::abs(o.measured.at("e_t") - o.reference.at("e_t")));
-      EXPECT_LT(std::abs(o.measured.at("e_n") - o.reference.at("e_n")), 3e-4) << n << " " << flight;
+// Where in a step the contact begins: Verlet's trapezoid update of the spring integrated the slip
+// over the whole onset step, s dt / 2, while the pair touched only for a part f of it (true spring
+// s f dt), an error s dt (1/2 - f), first order, that the truncation removes only when the contact
+// starts sliding. With a touch on a step boundary (flight 0, f = 1) Q1's e_t missed issue #10's 2e-3
+// at t_c/200 (4.35e-3, 2.22e-3 at t_c/400: 0.87/n), Q2's spin by 2x, R1's e_t (3.9e-3). The kernel
+// now starts a contact with the slip over the time in contact, tau = xi/V_n (pair::onset_spring,
+// src/pair_evaluator.hpp): asserted, every 2-D tolerance at every onset phase at t_c/200 on the three
+// cases that missed, and an observed order of the worst e_t error over the phases >= 1.8 between
+// t_c/200 and t_c/400 (the measured numbers are printed).
+TEST(Kernel2d, OnsetPhaseErrorOfTheSpringIsSecondOrder) {
+  for (const char* id : {"Q1", "Q2", "R1"}) {
+    const CollisionCase& c = case_of("", id);
+    double worst[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      const double n = k == 0 ? 200.0 : 400.0;
+      for (const double flight : {0.0, 0.25, 0.5, 0.75}) {
+        CollisionOptions opt;
+        opt.steps_per_tc = n;
+        opt.flight_steps = flight;
+        const CollisionOutcome o = run_collision(c, opt);
+        worst[k] = std::max(worst[k], std::abs(o.measured.at("e_t") - o.reference.at("e_t")));
+        if (k == 0) {
+          SCOPED_TRACE("flight " + std::to_string(flight) + " steps at t_c/200");
+          expect_2d_tolerances(c, o.measured, o.reference, "2-D reference");
+        }
+      }
     }
-    std::printf("[ kernel 2-D ] Q1 at t_c/%g: largest e_t error over the onset phase %.2e (issue #10: 2e-3)\n", n,
-                worst);
-    EXPECT_LT(worst, 1.0 / n);
+    const double order = std::log2(worst[0] / worst[1]);
+    std::printf("[ kernel 2-D ] %s: largest e_t error over the onset phase %.2e at t_c/200, %.2e at t_c/400 "
+                "(order %.2f; issue #10: 2e-3)\n",
+                id, worst[0], worst[1], order);
+    EXPECT_LT(worst[0], 2e-3) << id;
+    EXPECT_GE(order, 1.8) << id;
+  }
+}
+
+// The wall as a particle of diameter D (drum.wall_geometry = "convex_particle") against the concave
+// wall, head-on and elastic on Q4's drum (R = 0.1 m) with its disc (r = 1.5 mm). Only R_eff changes:
+// r R/(R + r) against r R/(R - r). Hertz (docs/model.md §2): k_n = (4/3) Y_eff R_eff^{1/2},
+// t_c = C (m/k_n)^{2/5} v^{-1/5} and xi_max = (5 m v^2/(4 k_n))^{2/5}, so both scale as
+// k_n^{-2/5} = R_eff^{-1/5} (the peak force k_n xi_max^{3/2} as k_n^{2/5} = R_eff^{1/5}):
+//   t_c(convex)/t_c(concave) = xi_max(convex)/xi_max(concave) = ((R + r)/(R - r))^{1/5}
+//                            = (101.5/98.5)^{1/5} = 1.0060185,
+// a 6.0e-3 effect, met by the kernel (t_c/200; measured to 1e-7) within 1e-4 and by the 2-D
+// reference within 1e-9; damped, oblique and on the turning wall (Q4, Q5) the particle reading
+// meets the 2-D tolerances against its reference.
+TEST(Kernel2d, TheWallAsAParticleScalesTheContactAsHertzSays) {
+  CollisionCase c = case_of("public", "Q4");  // a drum-wall case; made head-on, elastic, wall at rest
+  c.impact_angle_deg = 0;
+  c.omega0_rad_s = 0;
+  c.drum_omega_rad_s = 0;
+  c.dissipation_a_s = 0;
+  c.published.clear();
+  ASSERT_EQ(c.partner, Partner::concave_wall);
+  const double r = c.radius_i_m, R = c.drum_radius_m;
+  const double expected = std::pow((R + r) / (R - r), 0.2);
+  CollisionCase convex = c;
+  convex.wall_geometry = WallGeometry::convex_particle;
+  const CollisionOutcome a = run_collision(c, CollisionOptions{}), b = run_collision(convex, CollisionOptions{});
+  std::printf("[ kernel 2-D ] wall as a particle / concave: t_c %.7f, xi_max %.7f (Hertz %.7f)\n",
+              b.measured.at("t_c") / a.measured.at("t_c"), b.measured.at("xi_max") / a.measured.at("xi_max"), expected);
+  EXPECT_NEAR(b.measured.at("t_c") / a.measured.at("t_c"), expected, 1e-4);
+  EXPECT_NEAR(b.measured.at("xi_max") / a.measured.at("xi_max"), expected, 1e-4);
+  EXPECT_NEAR(b.reference.at("t_c") / a.reference.at("t_c"), expected, 1e-9);
+  EXPECT_NEAR(b.reference.at("xi_max") / a.reference.at("xi_max"), expected, 1e-9);
+  EXPECT_GT(std::abs(b.measured.at("t_c") / a.measured.at("t_c") - 1), 3e-3);   // the options do differ
+  for (CollisionCase d : {case_of("public", "Q4"), case_of("public", "Q5")}) {  // damped, oblique, turning wall
+    d.wall_geometry = WallGeometry::convex_particle;
+    d.published.clear();
+    const CollisionOutcome o = run_collision(d, CollisionOptions{});
+    expect_2d_tolerances(d, o.measured, o.reference, "2-D reference (wall as a particle)");
+    EXPECT_LT(std::abs(o.measured.at("wall_work_J") / o.reference.at("wall_work_J") - 1), 1e-3);
   }
 }
 
@@ -143,10 +188,28 @@ TEST(Cases2d, BadKeysAreNamed) {
   const std::string wall = R"({"cases": [{"id": "X", "inputs": {"partner": "concave_wall", "E_i": 1e7, "nu_i": 0.3,
       "rho_i": 1000, "r_i": 0.001, "thickness": 0.001, "A": 0, "impact_speed": 1, "end_criterion": "overlap", )";
   auto message = [](const std::string& text) { return testing::input_error([&] { parse_cases(text, "test"); }); };
+  // tangential_law: both laws accepted (and run by the kernel, Kernel2d above), a third refused
+  for (const char* law : {"truncated", "untruncated"}) {
+    EXPECT_EQ(message(disc + R"("tangential_law": ")" + law + R"("}}]})"), "") << law;
+    const auto cases = parse_cases(disc + R"("tangential_law": ")" + law + R"("}}]})", "test");
+    EXPECT_STREQ(to_string(cases.at(0).tangential_law), law);
+  }
   std::string m = message(disc + R"("tangential_law": "sticky"}}]})");
   EXPECT_NE(m.find("tangential_law"), std::string::npos) << m;
   EXPECT_NE(m.find("sticky"), std::string::npos) << m;
-  EXPECT_NE(m.find("untruncated"), std::string::npos) << m;
+  EXPECT_NE(m.find("\"truncated\""), std::string::npos) << m;
+  EXPECT_NE(m.find("\"untruncated\""), std::string::npos) << m;
+  // wall_geometry: the drum wall's, both values accepted there, a third refused, not on a disc
+  for (const char* geometry : {"concave", "convex_particle"})
+    EXPECT_EQ(message(wall + R"("wall_geometry": ")" + geometry + R"("}}]})"), "") << geometry;
+  m = message(wall + R"("wall_geometry": "flat"}}]})");
+  EXPECT_NE(m.find("wall_geometry"), std::string::npos) << m;
+  EXPECT_NE(m.find("flat"), std::string::npos) << m;
+  EXPECT_NE(m.find("\"concave\""), std::string::npos) << m;
+  EXPECT_NE(m.find("\"convex_particle\""), std::string::npos) << m;
+  m = message(disc + R"("wall_geometry": "convex_particle"}}]})");
+  EXPECT_NE(m.find("wall_geometry"), std::string::npos) << m;
+  EXPECT_NE(m.find("concave_wall"), std::string::npos) << m;
   m = message(disc + R"("drum_omega_rad_s": 15}}]})");
   EXPECT_NE(m.find("drum_omega_rad_s"), std::string::npos) << m;
   EXPECT_NE(m.find("concave_wall"), std::string::npos) << m;
