@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -243,6 +244,29 @@ TEST(Checkpoint, MismatchedSceneOnResumeIsRefusedNamingTheKey) {
   // The checkpoint's own scene, with a --set that changes nothing, is accepted.
   EXPECT_EQ(to_toml(resume_scene(dir, "", {"output.rotations=0.01"})),
             read_checkpoint(dir + "/checkpoint.bin").scene_toml);
+}
+
+// A checkpoint written before a scene key existed (here: its scene text without the two contact
+// options of issue #13) resumes, the key taking its default; it is refused only if the given scene
+// sets another value.
+TEST(Checkpoint, ACheckpointWrittenBeforeAKeyExistedResumesWithTheKeysDefault) {
+  const std::string dir = fresh_dir("older_keys");
+  fs::copy(quick_checkpoint_dir(), dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  Checkpoint c = read_checkpoint(dir + "/checkpoint.bin");
+  std::istringstream in(c.scene_toml);
+  std::string older;
+  for (std::string line; std::getline(in, line);)
+    if (line.find("tangential_law") == std::string::npos && line.find("wall_geometry") == std::string::npos)
+      older += line + "\n";
+  ASSERT_LT(older.size(), c.scene_toml.size()) << "the scene text has no such keys to drop";
+  c.scene_toml = older;
+  drumdem::testing::spit(dir + "/checkpoint.bin", encode_checkpoint(c));
+  RunOptions resume = quiet(dir);
+  resume.resume_dir = dir;
+  EXPECT_NO_THROW(run_drum(resume_scene(dir, "", {}), resume));
+  const std::string msg =
+      input_error([&] { run_drum(resume_scene(dir, "", {"contact.tangential_law=untruncated"}), resume); });
+  EXPECT_NE(msg.find("differs from the checkpoint's at contact.tangential_law"), std::string::npos) << msg;
 }
 
 // The timeseries.csv of another run (shorter than the checkpoint records) is refused.

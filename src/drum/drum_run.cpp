@@ -13,6 +13,7 @@
 #include "src/drum/drum_context.hpp"
 #include "src/drum/drum_phases.hpp"
 #include "src/drum/drum_samples.hpp"
+#include "src/drum/scene_io.hpp"
 #include "src/drum/scene_validate.hpp"
 #include "src/drum/scene_writer.hpp"
 #include "src/drum/stop_signals.hpp"
@@ -29,8 +30,11 @@ namespace fs = std::filesystem;
 Checkpoint checkpoint_to_resume(const RunOptions& opt, const std::string& resolved, std::string& path) {
   path = (fs::path(opt.resume_dir) / checkpoint_file_name).string();
   Checkpoint c = read_checkpoint(path);
-  if (c.scene_toml != resolved) {
-    const SceneDifference d = first_scene_difference(c.scene_toml, resolved);
+  // Compared in today's resolved form: a checkpoint written before a key existed holds that key's
+  // default (its scene text lacks it), so it resumes unless the given scene sets another value.
+  const std::string checkpoint_scene = to_toml(parse_scene(c.scene_toml, "checkpoint " + path));
+  if (checkpoint_scene != resolved) {
+    const SceneDifference d = first_scene_difference(checkpoint_scene, resolved);
     throw InputError("--resume " + opt.resume_dir + ": the scene differs from the checkpoint's at " +
                      (d.key.empty() ? std::string("(formatting)") : d.key) + " (checkpoint " + d.checkpoint_value +
                      ", given " + d.given_value +
