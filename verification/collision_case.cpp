@@ -1,6 +1,7 @@
 #include "verification/collision_case.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -208,6 +209,8 @@ std::vector<CollisionCase> parse_cases(const std::string& text, const std::strin
 }
 
 std::vector<CollisionCase> load_cases(const std::string& path) {
+  if (std::error_code ec; std::filesystem::is_directory(path, ec))  // an ifstream would read it as empty
+    reject("--cases", path, "is a folder, not a case file; allowed: a case file (JSON)");
   std::ifstream in(path);
   if (!in) reject("--cases", path, "the file cannot be read");
   std::stringstream ss;

@@ -3,6 +3,7 @@
 #include "verification/collision_run.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <numbers>
 #include <vector>
@@ -11,7 +12,14 @@
 #include "src/system.hpp"
 
 namespace drumdem::verification {
+
 namespace {
+// Four significant digits: std::to_string's fixed six decimals print a 1e-7 s step as 0.000000.
+std::string significant(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
 
 // Cubic Hermite interpolant of xi over one step, from xi and d(xi)/dt at both ends.
 struct Hermite {
@@ -184,14 +192,13 @@ CollisionOutcome simulate_collision(const CollisionCase& c, const CollisionOptio
       const EnergyLedger& led = sys.ledger();
       const double unaccounted = e.total() + led.damping_J + led.friction_J - led.wall_work_J - e0.total();
       if (unaccounted > 0.1 * e0.total())
-        throw InstabilityError("t = " + std::to_string(sys.time()) +
-                               " s: the energy of disc 0 and its partner grew by " +
+        throw InstabilityError("t = " + significant(sys.time()) + " s: the energy of disc 0 and its partner grew by " +
                                std::to_string(100 * unaccounted / e0.total()) + " % beyond the wall's work");
       if (t_end && cur.xi < 0) break;  // apart: every output is now final
     }
   } catch (const InstabilityError& e) {
-    throw InstabilityError(std::string(e.what()) + " (case " + c.id + ", dt = " + std::to_string(dt) +
-                           " s = " + std::to_string(dt / t_hertz) + " t_c)");
+    throw InstabilityError(std::string(e.what()) + " (case " + c.id + ", dt = " + significant(dt) +
+                           " s = " + significant(dt / t_hertz) + " t_c)");
   }
 
   CollisionOutcome out;

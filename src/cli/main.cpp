@@ -26,6 +26,18 @@ int main(int argc, char** argv) {
   drumdem::cli::add_stress(app);
   drumdem::cli::add_bench(app);
   drumdem::cli::add_sweep(app);
+  // An unknown first word: CLI11 2.1 would say only "A subcommand is required".
+  std::string allowed;
+  bool known = false;
+  for (CLI::App* s : app.get_subcommands({})) {
+    allowed += (allowed.empty() ? "" : ", ") + s->get_name();
+    known = known || (argc > 1 && s->check_name(argv[1]));
+  }
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::cerr << "drumdem: error: unknown subcommand '" << argv[1] << "'; allowed: " << allowed
+              << " (drumdem --help lists them)\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -31,6 +31,9 @@ void add_run(CLI::App& app) {
   sub->add_option("--resume", args->options.resume_dir,
                   "continue the run whose checkpoint.bin is in DIR (the scene comes from the checkpoint; a scene "
                   "file or --set given as well must agree with it); see docs/checkpoint.md");
+  sub->add_flag("--overwrite", args->options.overwrite,
+                "start afresh in an --out folder that holds an earlier run's results (checkpoint, time series, "
+                "summary, snapshots, vtk/), deleting them first; without it such a folder is refused");
   sub->add_flag("--quiet", args->quiet, "print errors, warnings and the final one-line result only");
   sub->add_option("--integrator", args->integrator, "time integrator (same as --set integrator=NAME)");
   sub->add_option("--threads", args->threads, "OpenMP threads (default: OMP_NUM_THREADS, else every core)")

@@ -17,6 +17,9 @@ add_library(drumdem_drum
   drum_run.cpp
   stop_signals.cpp
   checkpoint.cpp
+  output_folder.cpp
+  derived_checks.cpp
+  fill_memory.cpp
 )
 target_include_directories(drumdem_drum PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumdem_drum

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "src/drum/derived_checks.hpp"
 #include "src/drum/drum_setup.hpp"
 #include "src/drum/scene_validate.hpp"
 #include "src/drum/stop_signals.hpp"
@@ -40,6 +41,7 @@ DrumRun::DrumRun(const Scene& scene_, const RunOptions& options_, std::string re
       smallest_tc_s([&] {
         const double tc = smallest_contact_time_s(scene_, setup);
         check_time_step(scene_, dt_s, tc);
+        check_run_length(scene_, dt_s, tc);  // before the fill is placed
         return tc;
       }()),
       counts(disc_counts(scene_)),
@@ -109,7 +111,8 @@ void DrumRun::step() {
   } catch (const InstabilityError& e) {
     std::ostringstream os;
     os << e.what() << " (dt = " << dt_s << " s is " << dt_s / smallest_tc_s
-       << " x the smallest contact time t_c = " << smallest_tc_s << " s; try a smaller time_step.fraction_of_tc)";
+       << " x the smallest contact time t_c = " << smallest_tc_s << " s; try a smaller "
+       << (scene.time_step.dt_s ? "time_step.dt_s" : "time_step.fraction_of_tc") << ")";
     throw InstabilityError(os.str());
   }
 }

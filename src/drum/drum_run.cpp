@@ -6,13 +6,17 @@
 
 #include <chrono>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "src/drum/checkpoint.hpp"
+#include "src/drum/derived_checks.hpp"
 #include "src/drum/drum_context.hpp"
 #include "src/drum/drum_phases.hpp"
 #include "src/drum/drum_samples.hpp"
+#include "src/drum/output_folder.hpp"
 #include "src/drum/scene_validate.hpp"
 #include "src/drum/scene_writer.hpp"
 #include "src/drum/stop_signals.hpp"
@@ -62,6 +66,15 @@ void announce(const DrumRun& run) {
       << " thread(s), output " << run.options.out_dir << "\n"
       << "---- resolved scene ----\n"
       << run.resolved_scene << "------------------------\n";
+  // A long run says so up front, even with --quiet (derived_checks.hpp: a lower bound).
+  const RunLength len = run_length(scene, run.dt_s);
+  if (len.estimated_wall_s > kLongRunWarningS) {
+    std::ostringstream os;
+    os << std::setprecision(3) << "drumdem run: note: up to " << len.steps << " steps of " << len.discs
+       << " discs, estimated " << len.estimated_wall_s / 3600 << " h or more (" << kNsPerParticleStep
+       << " ns per disc and step, one thread, docs/performance.md)\n";
+    std::cerr << os.str();
+  }
 }
 
 void report_resume(const DrumRun& run, const std::string& path) {
@@ -76,6 +89,14 @@ void report_resume(const DrumRun& run, const std::string& path) {
                  "resumed run is not bit-identical to an uninterrupted one\n";
 }
 
+// True unless the run continues in its own folder (--resume DIR without another --out): then
+// out_dir is a new home for the results and must not hold another run's (output_folder.hpp).
+bool writes_a_new_folder(const RunOptions& opt) {
+  if (opt.resume_dir.empty()) return true;
+  std::error_code ec;
+  return !fs::exists(opt.out_dir, ec) || !fs::equivalent(opt.out_dir, opt.resume_dir, ec);
+}
+
 }  // namespace
 
 RunResult run_drum(const Scene& scene, const RunOptions& opt) {
@@ -85,8 +106,16 @@ RunResult run_drum(const Scene& scene, const RunOptions& opt) {
   std::string resume_path;
   std::optional<Checkpoint> resumed;
   if (!opt.resume_dir.empty()) resumed = checkpoint_to_resume(opt, resolved, resume_path);
+  const bool new_folder = writes_a_new_folder(opt);
+  if (!new_folder && opt.overwrite)
+    throw InputError("--overwrite with --resume " + opt.resume_dir +
+                     ": the resumed run's results are its own; allowed: one of them, or --out ANOTHER_FOLDER");
+  if (new_folder && !opt.overwrite) refuse_or_clear_output_folder(opt.out_dir, false);
 
   DrumRun run(scene, opt, resolved);
+  if (new_folder && opt.overwrite)  // only now: a scene the run refuses leaves the old results alone
+    for (const std::string& f : refuse_or_clear_output_folder(opt.out_dir, true))
+      std::cerr << "drumdem run: --overwrite: removed " << f << "\n";
   announce(run);
   if (resumed) {
     run.resume(*resumed, resume_path);

@@ -30,6 +30,9 @@ struct RunOptions {
   // run_drum must equal the checkpoint's (else InputError naming the first differing key); with
   // the same thread count the continued run is bit-identical to one that never stopped.
   std::string resume_dir;
+  // A fresh run (or a resume into another --out folder) refuses an out_dir that already holds a
+  // run's results (src/drum/output_folder.hpp) unless overwrite, which deletes them first.
+  bool overwrite = false;
   // Stop after this many steps of the rotating phase of this invocation, writing a checkpoint
   // (tests of restart); 0 = run to the end.
   std::uint64_t stop_after_steps = 0;

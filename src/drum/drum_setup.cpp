@@ -7,6 +7,7 @@
 
 #include "src/calibration.hpp"
 #include "src/contact_law.hpp"
+#include "src/drum/derived_checks.hpp"
 #include "src/error.hpp"
 #include "src/packing.hpp"
 #include "src/pair_table.hpp"
@@ -54,13 +55,11 @@ double solve_a(const Scene& s, std::size_t material) {
 }  // namespace
 
 KernelSetup kernel_setup(const Scene& s) {
+  check_species_masses(s);  // the masses and stiffnesses the calibration below divides by
   KernelSetup k;
   k.thickness_m = s.drum.thickness_m;
-  for (std::size_t i = 0; i < s.materials.size(); ++i) {
-    const MaterialSpec& m = s.materials[i];
-    k.materials.push_back(
-        Material{m.name, m.youngs_modulus_pa, m.poisson_ratio, m.dissipation_a_s ? *m.dissipation_a_s : solve_a(s, i)});
-  }
+  for (const MaterialSpec& m : s.materials)
+    k.materials.push_back(Material{m.name, m.youngs_modulus_pa, m.poisson_ratio, 0});
   for (std::size_t i = 0; i < s.species.size(); ++i) {
     const SpeciesSpec& sp = s.species[i];
     k.species.push_back(Species{sp.name, sp.radius_m, sp.density_kg_m3,
@@ -73,6 +72,11 @@ KernelSetup kernel_setup(const Scene& s) {
   wall.omega_rad_s = 0;  // at rest while the fill settles; the run starts the spin-up
   k.drums.push_back(wall);
   k.gravity_y_m_s2 = -s.gravity_m_s2;
+  check_pair_laws(s, k, /*damping=*/false);
+  for (std::size_t i = 0; i < s.materials.size(); ++i) {
+    const MaterialSpec& m = s.materials[i];
+    k.materials[i].dissipation_a_s = m.dissipation_a_s ? *m.dissipation_a_s : solve_a(s, i);
+  }
   return k;
 }
 
@@ -110,6 +114,7 @@ std::vector<Disc> initial_placement(const Scene& s, const std::vector<std::size_
 }
 
 double smallest_contact_time_s(const Scene& s, const KernelSetup& k) {
+  check_pair_laws(s, k, /*damping=*/true);
   const PairTable t(k.materials, k.species, k.thickness_m, k.contact, k.flat_walls, k.drums);
   double tc = std::numeric_limits<double>::infinity();
   const double v = s.time_step.tc_impact_speed_m_s;

@@ -2,6 +2,7 @@
 #include "src/drum/scene_reader.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -257,6 +258,9 @@ toml::table parse_scene_table(const std::string& text, const std::string& origin
 namespace {
 
 std::string read_file(const std::string& path) {
+  // An ifstream opens a folder on Linux and reads nothing: it would pass for an empty scene.
+  if (std::error_code ec; std::filesystem::is_directory(path, ec))
+    reject("scene file", quoted(path), "is a folder, not a scene file; allowed: a scene file (TOML, docs/scenes.md)");
   std::ifstream in(path, std::ios::binary);
   if (!in) reject("scene file", quoted(path), "cannot be opened for reading");
   std::ostringstream os;

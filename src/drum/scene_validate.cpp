@@ -10,6 +10,7 @@
 
 #include "integrators/integrator.hpp"
 #include "src/drum/drum_setup.hpp"
+#include "src/drum/fill_memory.hpp"
 #include "src/drum/scene_text.hpp"
 #include "src/error.hpp"
 
@@ -186,6 +187,7 @@ void validate(const Scene& s) {
   validate(s.contact, "contact.");
   validate_fill(s);
   validate_fill_fits(s);
+  check_fill_memory(s);  // before anything is allocated (fill_memory.hpp)
   validate_time_step(s);
   validate_integrator(s);
   validate_output(s);

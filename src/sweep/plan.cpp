@@ -92,6 +92,9 @@ void flatten(const toml::table& t, const std::string& prefix,
 std::string quoted_key(const std::string& table, const std::string& key) { return table + ".\"" + key + "\""; }
 
 std::string read_file(const std::string& path) {
+  if (std::error_code ec; fs::is_directory(path, ec))  // an ifstream would read it as empty
+    throw InputError("plan " + path +
+                     ": is a folder, not a plan file; allowed: a sweep plan file (TOML, docs/sweep.md)");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw InputError(

@@ -23,7 +23,9 @@ struct Running {
   std::chrono::steady_clock::time_point started;
 };
 
-// The arguments of `drumdem run` for point k: a fresh start, or a resume from its checkpoint.
+// The arguments of `drumdem run` for point k: a fresh start, or a resume from its checkpoint. A
+// fresh start passes --overwrite: the folder has no checkpoint and no summary (folder_state), so
+// whatever results it holds are an earlier failed attempt's, to be cleared rather than mixed in.
 std::vector<std::string> run_arguments(const SweepContext& ctx, std::size_t k, const std::string& folder, bool resume) {
   std::vector<std::string> args{"run"};
   if (resume) {
@@ -31,7 +33,7 @@ std::vector<std::string> run_arguments(const SweepContext& ctx, std::size_t k, c
   } else {
     if (const std::string base = point_base(*ctx.plan, k); !base.empty()) args.push_back(base);
     for (const std::string& o : point_overrides(*ctx.plan, k)) args.insert(args.end(), {"--set", o});
-    args.insert(args.end(), {"--out", folder});
+    args.insert(args.end(), {"--out", folder, "--overwrite"});
   }
   args.insert(args.end(), {"--quiet", "--threads", std::to_string(ctx.threads_per_point)});
   return args;
