@@ -53,8 +53,10 @@ void expect_refused(const std::string& name, const std::vector<std::string>& set
 TEST(HostileInput, SceneFileThatIsAFolderIsRefusedByRunAndBench) {
   const std::string dir = fresh_dir("hostile", "folder_scene"), scene_dir = dir + "/scene.toml";
   fs::create_directories(scene_dir);
-  for (const char* command : {"run", "bench"}) {
-    const auto r = run_drumdem({command, scene_dir, "--out", dir + "/out"}, dir + "/log");
+  for (const std::string command : {"run", "bench"}) {
+    std::vector<std::string> args = {command, scene_dir};
+    if (command == "run") args.insert(args.end(), {"--out", dir + "/out"});
+    const auto r = run_drumdem(args, dir + "/log");
     EXPECT_EQ(r.status, 2) << command << ": " << r.output;
     EXPECT_NE(r.output.find(scene_dir), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("is a folder, not a scene file"), std::string::npos) << r.output;
