@@ -198,6 +198,18 @@ TEST(HostileInput, LongRunPrintsItsEstimatedTimeUpFront) {
   EXPECT_NE(log.find(" h or more (20 ns per disc and step"), std::string::npos) << log;
 }
 
+// A step set by time_step.dt_s that passes the 0.2 t_c check only because t_c is taken at a tiny
+// impact speed: the run breaks down (exit 3) and the advice names dt_s, not fraction_of_tc.
+TEST(HostileInput, InstabilityAdviceNamesDtSWhenDtSSetTheStep) {
+  const std::string dir = fresh_dir("hostile", "advice");
+  const auto r = run_drumdem({"run", small_scene, "--set", "time_step.tc_impact_speed_m_s=1e-6", "--set",
+                              "time_step.dt_s=3e-4", "--quiet", "--threads", "1", "--out", dir + "/out"},
+                             dir + "/log");
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("try a smaller time_step.dt_s"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("fraction_of_tc"), std::string::npos) << r.output;
+}
+
 TEST(HostileInput, UnknownSubcommandIsNamedWithTheAllowedOnes) {
   const std::string dir = fresh_dir("hostile", "subcommand");
   const auto r = run_drumdem({"rnu", "scene.toml"}, dir + "/log");

@@ -22,6 +22,21 @@ bool matches(const std::string& pattern, const std::string& name) {
   return name.size() >= prefix.size() + suffix.size() && name.starts_with(prefix) && name.ends_with(suffix);
 }
 
+// A result of a run, not merely something of that name: a regular file, or a vtk/ folder with a
+// frame or the .pvd index in it (a folder where checkpoint.bin should be, or a vtk/ holding only a
+// killed run's temporaries, is no result to keep; the run reports the first with status 4 and
+// sweeps the second, src/output/atomic_output.hpp).
+bool is_result(const fs::directory_entry& e) {
+  std::error_code ec;
+  if (e.path().filename() != "vtk") return e.is_regular_file(ec);
+  if (!e.is_directory(ec)) return false;
+  for (const fs::directory_entry& f : fs::directory_iterator(e.path(), ec)) {
+    const std::string ext = f.path().extension().string();
+    if (ext == ".vtu" || ext == ".pvd") return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 const std::vector<std::string>& run_output_names() {
@@ -41,7 +56,7 @@ std::vector<std::string> run_outputs_in(const std::string& folder) {
   for (const fs::directory_entry& e : fs::directory_iterator(folder, ec)) {
     const std::string name = e.path().filename().string();
     for (const std::string& p : run_output_names())
-      if (matches(p, name)) found.push_back(e.path().string());
+      if (matches(p, name) && is_result(e)) found.push_back(e.path().string());
   }
   std::sort(found.begin(), found.end());
   return found;
