@@ -4,7 +4,7 @@ file(GLOB DRUMDEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 foreach(src IN LISTS DRUMDEM_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE drumdem_drum drumdem_verification drumdem_integrators drumdem_output drumdem_core
+  target_link_libraries(${name} PRIVATE drumdem_gate drumdem_drum drumdem_verification drumdem_integrators drumdem_output drumdem_core
                         GTest::gtest_main drumdem_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE

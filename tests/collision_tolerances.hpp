@@ -1,7 +1,7 @@
 #pragma once
-// Issue #10's tolerances on a simulated 2-D collision, and the bound on its energy residual that
-// the booking of friction at truncations allows; shared by test_collisions.cpp and
-// test_collisions_2d.cpp.
+// Issue #10's tolerances on a simulated 2-D collision as test expectations, and the bound on its
+// energy residual that the booking of friction at truncations allows; shared by
+// test_collisions.cpp and test_collisions_2d.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,32 +10,21 @@
 #include <string>
 
 #include "verification/collision_run.hpp"
+#include "verification/collision_tolerances.hpp"
 
 namespace drumdem::verification {
 
-// The tolerances of issue #10 on the values `against` (the reference, or the published outputs).
+// The tolerances of issue #10 (verification/collision_tolerances.hpp, one copy shared with the
+// gate) on the values `against` (the reference, or the published outputs).
 inline void expect_2d_tolerances(const CollisionCase& c, const std::map<std::string, double>& m,
                                  const std::map<std::string, double>& against, const char* what) {
   SCOPED_TRACE(c.id + " against the " + what);
-  const double v = c.impact_speed_m_s, w = v / c.radius_i_m;
-  auto rel = [&](const char* k) { return std::abs(m.at(k) / against.at(k) - 1); };
-  EXPECT_LT(rel("t_c"), 5e-4);
-  EXPECT_LT(rel("xi_max"), 5e-4);
-  EXPECT_LT(std::abs(m.at("e_n") - against.at("e_n")), 3e-4);
-  if (against.count("e_t")) {
-    EXPECT_LT(std::abs(m.at("e_t") - against.at("e_t")), 2e-3);
-  }
   int velocities = 0;
-  for (const char* k : {"v_i_final_x", "v_i_final_y", "v_j_final_x", "v_j_final_y"})
-    if (against.count(k)) {
-      EXPECT_LT(std::abs(m.at(k) - against.at(k)) / v, 1e-3) << k;
-      ++velocities;
-    }
+  for (const ToleranceCheck& t : tolerance_checks(c, m, against)) {
+    EXPECT_LT(t.error, t.tolerance) << t.quantity;
+    if (t.quantity.starts_with("v_")) ++velocities;
+  }
   EXPECT_GE(velocities, 2);
-  for (const char* k : {"omega_i_final", "omega_j_final"})
-    if (against.count(k)) {
-      EXPECT_LT(std::abs(m.at(k) - against.at(k)) / w, 1e-3) << k;
-    }
 }
 
 // The friction booked at the truncations at step ends exceeds the continuous-time loss by about

@@ -92,6 +92,7 @@ inline nlohmann::json summary_without_timings(const std::string& dir) {
   nlohmann::json j = nlohmann::json::parse(slurp(dir + "/summary.json"));
   j.erase("wall_seconds");
   j.erase("particle_steps_per_s");
+  if (j.contains("verification")) j["verification"].erase("seconds");  // the gate's own wall time
   return j;
 }
 

@@ -275,7 +275,8 @@ TEST(Checkpoint, IntegratorWithoutExactRestoreRestarts) {
 // with status 0 and the time series of the uninterrupted run.
 TEST(Checkpoint, SigintWritesCheckpointAndResumeFinishes) {
   const std::string dir = fresh_dir("sigint"), whole = fresh_dir("sigint_whole");
-  const std::vector<std::string> scene_args = {"run", small_scene, "--set", "output.rotations=3", "--quiet"};
+  const std::vector<std::string> scene_args = {"run",     small_scene,  "--set", "output.rotations=3",
+                                               "--quiet", "--no-verify"};
   std::vector<std::string> args = scene_args;
   args.insert(args.end(), {"--out", dir});
   const pid_t pid = spawn_drumdem(args, dir + "/../drumdem_test_checkpoint_sigint.log");
@@ -294,7 +295,7 @@ TEST(Checkpoint, SigintWritesCheckpointAndResumeFinishes) {
   EXPECT_LT(c.run.rotations, 3.0);
   EXPECT_EQ(fs::file_size(dir + "/timeseries.csv"), c.run.csv_bytes);
 
-  const pid_t resume = spawn_drumdem({"run", "--resume", dir, "--quiet"}, dir + "/resume.log");
+  const pid_t resume = spawn_drumdem({"run", "--resume", dir, "--quiet", "--no-verify"}, dir + "/resume.log");
   EXPECT_EQ(wait_status(resume), 0) << slurp(dir + "/resume.log");
   EXPECT_EQ(read_checkpoint(dir + "/checkpoint.bin").run.phase, RunPhase::finished);
   EXPECT_TRUE(fs::exists(dir + "/summary.json"));

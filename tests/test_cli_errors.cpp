@@ -117,12 +117,13 @@ TEST(Cli, JsonOutputHasTheSchemaNames) {
 
 // ---- run: threads, --quiet, progress -------------------------------------------------------
 
-// A run of a few milliseconds of simulated time: no settling, 0.02 rotations sampled every 0.005.
+// A run of a few milliseconds of simulated time: no settling, 0.02 rotations sampled every 0.005,
+// at t_c/100, a step that passes the gate (test_gate.cpp) that `run` runs first.
 std::string quick_run(const std::string& name) {
   const std::string out = ::testing::TempDir() + "quick_run_" + name;
   std::filesystem::remove_all(out);
   return "run " + std::string(DRUMDEM_SCENES) +
-         "/small_test.toml --set fill.settle_max_s=0 --set output.rotations=0.02 " +
+         "/small_test.toml --set fill.settle_max_s=0 --set output.rotations=0.02 --set time_step.fraction_of_tc=0.01 " +
          "--set output.sample_every_rotations=0.005 --set output.summary_last_rotations=0.01 --out " + out;
 }
 

@@ -23,48 +23,33 @@ std::string fresh(const std::string& name) { return fresh_dir("drumdem_test_dete
 
 // The small test scene (227 discs, below the threshold), made short: 0.05 rotations.
 std::vector<std::string> small_run(const std::string& out, int threads) {
-  return {"run",
-          std::string(DRUMDEM_SCENES) + "/small_test.toml",
+  return {"run",         std::string(DRUMDEM_SCENES) + "/small_test.toml",
           "--quiet",
-          "--threads",
-          std::to_string(threads),
-          "--set",
-          "fill.settle_max_s=0.02",
-          "--set",
-          "drum.spin_up_s=0.02",
-          "--set",
-          "output.rotations=0.05",
-          "--set",
-          "output.sample_every_rotations=0.01",
-          "--set",
-          "output.summary_last_rotations=0.05",
-          "--out",
-          out};
+          "--no-verify",  // the gate is not what this tests
+          "--threads",   std::to_string(threads),
+          "--set",       "fill.settle_max_s=0.02",
+          "--set",       "drum.spin_up_s=0.02",
+          "--set",       "output.rotations=0.05",
+          "--set",       "output.sample_every_rotations=0.01",
+          "--set",       "output.summary_last_rotations=0.05",
+          "--out",       out};
 }
 
 // The S-type scene (3,620 discs in the 200 mm drum: above the threshold, the step is shared) under
 // 100 g, so that the bed packs within ~2,800 steps (1,100 contacts, overlaps below 0.2 of a radius):
 // force sums with many terms from the first steps.
 std::vector<std::string> large_run(const std::string& out, int threads) {
-  return {"run",
-          std::string(DRUMDEM_SCENES) + "/s_type.toml",
+  return {"run",         std::string(DRUMDEM_SCENES) + "/s_type.toml",
           "--quiet",
-          "--threads",
-          std::to_string(threads),
-          "--set",
-          "gravity_m_s2=1000",
-          "--set",
-          "fill.settle_max_s=0.004",
-          "--set",
-          "output.rotations=1e-5",
-          "--set",
-          "output.sample_every_rotations=5e-6",
-          "--set",
-          "output.summary_last_rotations=1e-5",
-          "--set",
-          "output.checkpoint_every_rotations=0",
-          "--out",
-          out};
+          "--no-verify",  // the gate is not what this tests
+          "--threads",   std::to_string(threads),
+          "--set",       "gravity_m_s2=1000",
+          "--set",       "fill.settle_max_s=0.004",
+          "--set",       "output.rotations=1e-5",
+          "--set",       "output.sample_every_rotations=5e-6",
+          "--set",       "output.summary_last_rotations=1e-5",
+          "--set",       "output.checkpoint_every_rotations=0",
+          "--out",       out};
 }
 
 std::string run_into(const std::string& name, const std::vector<std::string>& args) {

@@ -37,30 +37,21 @@ std::string fresh(const std::string& name) { return fresh_dir("drumdem_test_faul
 // The fault scene: the small test scene made short (settling 0.02 s, dt = t_c/20, a 0.02 s spin-up,
 // 0.15 rotations), with a checkpoint every 0.01 rotation: 15 checkpoints in about 10^4 steps.
 std::vector<std::string> fault_run(const std::string& out, const std::string& rotations = "0.15") {
-  return {"run",
-          small_scene,
+  return {"run",         small_scene,
           "--quiet",
-          "--threads",
-          "1",
-          "--set",
-          "fill.settle_max_s=0.02",
-          "--set",
-          "time_step.fraction_of_tc=0.05",
-          "--set",
-          "drum.spin_up_s=0.02",
-          "--set",
-          "output.rotations=" + rotations,
-          "--set",
-          "output.sample_every_rotations=0.03",
-          "--set",
-          "output.checkpoint_every_rotations=0.01",
-          "--set",
-          "output.summary_last_rotations=" + rotations,
-          "--out",
-          out};
+          "--no-verify",  // the gate is not what this tests
+          "--threads",   "1",
+          "--set",       "fill.settle_max_s=0.02",
+          "--set",       "time_step.fraction_of_tc=0.05",
+          "--set",       "drum.spin_up_s=0.02",
+          "--set",       "output.rotations=" + rotations,
+          "--set",       "output.sample_every_rotations=0.03",
+          "--set",       "output.checkpoint_every_rotations=0.01",
+          "--set",       "output.summary_last_rotations=" + rotations,
+          "--out",       out};
 }
 std::vector<std::string> resume(const std::string& dir) {
-  return {"run", "--resume", dir, "--quiet", "--threads", "1"};
+  return {"run", "--resume", dir, "--quiet", "--no-verify", "--threads", "1"};
 }
 
 // The uninterrupted run of the fault scene, and how long it took.

@@ -52,9 +52,9 @@ TEST(StopSignals, CatchSighupSigtermSigintAndRestoreTheHandlers) {
 // phase with timeseries.csv complete to it, and a resume that finishes.
 TEST(StopSignals, SighupWritesACheckpointAndTheRunResumes) {
   const std::string dir = fresh_test_dir("sighup"), log = dir + ".log";
-  const pid_t pid = spawn_drumdem(
-      {"run", small_scene, "--set", "fill.settle_max_s=0.02", "--set", "output.rotations=0.5", "--quiet", "--out", dir},
-      log);
+  const pid_t pid = spawn_drumdem({"run", small_scene, "--set", "fill.settle_max_s=0.02", "--set",
+                                   "output.rotations=0.5", "--quiet", "--no-verify", "--out", dir},
+                                  log);
   ASSERT_GT(pid, 0);
   // The first checkpoint is written when the rotation starts.
   ASSERT_TRUE(testing::wait_until([&] { return fs::exists(dir + "/checkpoint.bin"); })) << slurp(log);
@@ -66,7 +66,7 @@ TEST(StopSignals, SighupWritesACheckpointAndTheRunResumes) {
   EXPECT_LT(c.run.rotations, 0.5);
   EXPECT_EQ(fs::file_size(dir + "/timeseries.csv"), c.run.csv_bytes);
 
-  const pid_t resume = spawn_drumdem({"run", "--resume", dir, "--quiet"}, dir + "/resume.log");
+  const pid_t resume = spawn_drumdem({"run", "--resume", dir, "--quiet", "--no-verify"}, dir + "/resume.log");
   EXPECT_EQ(exit_status(resume), 0) << slurp(dir + "/resume.log");
   EXPECT_EQ(read_checkpoint(dir + "/checkpoint.bin").run.phase, RunPhase::finished);
 }
@@ -86,9 +86,9 @@ TEST(StopSignals, AnIgnoredSighupStaysIgnored) {
 // `nohup drumdem run`: a hang-up leaves the run going; SIGTERM still stops it with a checkpoint.
 TEST(StopSignals, UnderNohupSighupDoesNotStopTheRun) {
   const std::string dir = fresh_test_dir("nohup"), log = dir + ".log";
-  const pid_t pid = spawn_drumdem(
-      {"run", small_scene, "--set", "fill.settle_max_s=0.02", "--set", "output.rotations=1", "--quiet", "--out", dir},
-      log, {SIGHUP});
+  const pid_t pid = spawn_drumdem({"run", small_scene, "--set", "fill.settle_max_s=0.02", "--set", "output.rotations=1",
+                                   "--quiet", "--no-verify", "--out", dir},
+                                  log, {SIGHUP});
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(testing::wait_until([&] { return fs::exists(dir + "/checkpoint.bin"); })) << slurp(log);
   ASSERT_EQ(::kill(pid, SIGHUP), 0);

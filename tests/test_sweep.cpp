@@ -94,7 +94,8 @@ fs::path test_dir() {
 std::string tiny_set(double rotations) {
   return "[set]\n\"drum.diameter_m\" = 0.03\n\"output.rotations\" = " + std::to_string(rotations) +
          "\n\"fill.settle_max_s\" = 0.02\n\"drum.spin_up_s\" = 0.02\n\"output.sample_every_rotations\" = 0.05\n"
-         "\"output.summary_last_rotations\" = 0.1\n\"output.checkpoint_every_rotations\" = 0.05\n";
+         "\"output.summary_last_rotations\" = 0.1\n\"output.checkpoint_every_rotations\" = 0.05\n"
+         "\"time_step.fraction_of_tc\" = 0.01\n";  // a step that passes the gate each point's run runs first
 }
 
 // A plan on the small test scene with the given [axes] lines.

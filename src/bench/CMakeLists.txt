@@ -3,6 +3,7 @@
 add_library(drumdem_bench_harness
   bench_harness.cpp
   prepared_state.cpp
+  step_timing.cpp
 )
 target_include_directories(drumdem_bench_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumdem_bench_harness PUBLIC drumdem_drum PRIVATE drumdem_warnings)

@@ -10,4 +10,6 @@ void add_workprecision(CLI::App& app);
 void add_stress(CLI::App& app);
 void add_bench(CLI::App& app);
 void add_sweep(CLI::App& app);
+void add_verify(CLI::App& app);
+void add_advise(CLI::App& app);
 }  // namespace drumdem::cli

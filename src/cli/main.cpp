@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   drumdem::cli::add_stress(app);
   drumdem::cli::add_bench(app);
   drumdem::cli::add_sweep(app);
+  drumdem::cli::add_verify(app);
+  drumdem::cli::add_advise(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -14,6 +14,7 @@ add_library(drumdem_drum
   drum_rotate.cpp
   drum_samples.cpp
   drum_summary.cpp
+  block_average.cpp
   drum_run.cpp
   stop_signals.cpp
   checkpoint.cpp

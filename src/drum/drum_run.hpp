@@ -33,6 +33,9 @@ struct RunOptions {
   // Stop after this many steps of the rotating phase of this invocation, writing a checkpoint
   // (tests of restart); 0 = run to the end.
   std::uint64_t stop_after_steps = 0;
+  // The gate's results (JSON text of verification::to_json) for summary.json, "verified": true;
+  // empty: the gate was not run (--no-verify, or a run from code), "verified": false.
+  std::string verification_json;
 };
 
 // A run stopped by SIGINT, SIGTERM or SIGHUP after writing its checkpoint.

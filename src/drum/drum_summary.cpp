@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "src/drum/block_average.hpp"
 #include "src/drum/drum_phases.hpp"
 #include "src/output/atomic_output.hpp"
 #include "src/output/timeseries_plot.hpp"
@@ -16,27 +17,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct MeanSe {
-  double mean = 0, standard_error = 0;
-  std::size_t samples = 0;
-};
-
-MeanSe mean_se(const std::vector<double>& v) {
-  MeanSe m;
-  m.samples = v.size();
-  if (v.empty()) return m;
-  for (double x : v) m.mean += x;
-  m.mean /= static_cast<double>(v.size());
-  if (v.size() > 1) {
-    double ss = 0;
-    for (double x : v) ss += (x - m.mean) * (x - m.mean);
-    m.standard_error = std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
-  }
-  return m;
-}
-
-nlohmann::json to_json(const MeanSe& m) {
-  return nlohmann::json{{"mean", m.mean}, {"standard_error", m.standard_error}, {"samples", m.samples}};
+// A time average with its block-averaged standard error (src/drum/block_average.hpp).
+nlohmann::json to_json(const BlockAverage& b) {
+  auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); };
+  nlohmann::json j = {{"mean", opt(b.mean)},   {"standard_error", opt(b.standard_error)}, {"samples", b.samples},
+                      {"n_eff", opt(b.n_eff)}, {"block_size_samples", b.block_size},      {"plateau", b.plateau}};
+  if (!b.reason.empty()) j["reason"] = b.reason;
+  return j;
 }
 
 }  // namespace
@@ -86,21 +73,30 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
     }
   }
   summary["window_rotations"] = window;
-  summary["chi"] = to_json(mean_se(chi));
+  summary["chi"] = to_json(block_average(chi));
   for (std::size_t k = 0; k < names.size(); ++k) {
-    summary["h_m"][names[k]] = to_json(mean_se(h[k]));
-    summary["omega_rad_s"][names[k]] = to_json(mean_se(spin[k]));
-    summary["orbital_rad_s"][names[k]] = to_json(mean_se(orbital[k]));
+    summary["h_m"][names[k]] = to_json(block_average(h[k]));
+    summary["omega_rad_s"][names[k]] = to_json(block_average(spin[k]));
+    summary["orbital_rad_s"][names[k]] = to_json(block_average(orbital[k]));
   }
-  summary["standard_error_note"] = "standard error of the samples in the window, treated as independent";
+  // The gate (drumdem verify --quick) that `drumdem run` passes first, or why there was none.
+  summary["verified"] = !run.options.verification_json.empty();
+  summary["verification"] = run.options.verification_json.empty()
+                                ? nlohmann::json{{"skipped", "the gate was not run (--no-verify, or a run from code)"}}
+                                : nlohmann::json::parse(run.options.verification_json);
+  summary["standard_error_note"] =
+      "standard errors by block averaging (Flyvbjerg & Petersen, J. Chem. Phys. 91, 461 (1989)) of the samples in the "
+      "window (the last window_rotations, sampled every output.sample_every_rotations and output.fine_sample_s); "
+      "block_size_samples is the chosen block, n_eff = samples (naive SE / SE)^2; a single sample has none (null)";
   output::write_text_atomically((fs::path(out_dir) / "summary.json").string(), summary.dump(2) + "\n");
 
   const IntegratorStats st = run.integrator->stats();
   run.log << "drumdem run: integrator " << run.integrator->info().name << ": " << st.steps << " steps, "
           << st.rejected_steps << " rejected, " << st.force_evaluations << " force evaluations; "
           << run.neighbours.builds() << " neighbour-list builds\n";
-  std::cerr << "drumdem run: " << rot << " rotations in " << wall_seconds << " s; chi = " << mean_se(chi).mean
-            << " (mixed-fill baseline " << rc.chi_baseline << "); outputs in " << out_dir << "\n";
+  std::cerr << "drumdem run: " << rot << " rotations in " << wall_seconds
+            << " s; chi = " << block_average(chi).mean.value_or(NAN) << " (mixed-fill baseline " << rc.chi_baseline
+            << "); outputs in " << out_dir << "\n";
   return wall_seconds;
 }
 
