@@ -79,6 +79,7 @@ nlohmann::json results_of(const fs::path& summary) {
   nlohmann::json j = read_json(summary);
   j.erase("wall_seconds");
   j.erase("particle_steps_per_s");
+  if (j.contains("verification")) j["verification"].erase("seconds");  // the gate's own wall time
   return j;
 }
 

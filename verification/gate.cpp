@@ -92,15 +92,12 @@ nlohmann::json recommend(const std::vector<SceneCollision>& set, const std::stri
                          double tc_1_s) {
   nlohmann::json r;
   const std::optional<double> bound = stability_bound_dt_over_tc(integrator);
-  std::optional<double> best;
   nlohmann::json tried = nlohmann::json::array();
-  const auto& fr = tried_fractions();
-  for (auto it = fr.rbegin(); it != fr.rend(); ++it) {  // fine to coarse
-    const bool ok = all_passed(judge_collisions(set, integrator, *it * tc_s));
-    tried.push_back({{"dt_over_tc", *it}, {"collisions_passed", ok}});
-    if (!ok) break;
-    best = *it;
-  }
+  const std::optional<double> best = coarsest_passing(tried_fractions(), [&](double f) {
+    const bool ok = all_passed(judge_collisions(set, integrator, f * tc_s));
+    tried.push_back({{"dt_over_tc", f}, {"collisions_passed", ok}});
+    return ok;
+  });
   r["tried"] = tried;
   r["rule"] =
       "largest tried dt/t_c at which it and every finer tried step pass every collision check, capped by the "
@@ -228,6 +225,16 @@ std::optional<double> stability_bound_dt_over_tc(const std::string& integrator) 
 const std::vector<double>& tried_fractions() {
   static const std::vector<double> f = {0.2, 0.15, 0.1, 0.07, 0.05, 0.035, 0.025, 0.02, 0.015, 0.01, 0.007, 0.005};
   return f;
+}
+
+std::optional<double> coarsest_passing(const std::vector<double>& coarse_to_fine,
+                                       const std::function<bool(double)>& passes) {
+  std::optional<double> best;
+  for (auto it = coarse_to_fine.rbegin(); it != coarse_to_fine.rend(); ++it) {
+    if (!passes(*it)) break;
+    best = *it;
+  }
+  return best;
 }
 
 GateResult run_gate(const drum::Scene& scene, const GateOptions& options) {

@@ -6,6 +6,7 @@
 // suite's tolerances (verification/collision_tolerances.hpp); the step against the integrator's
 // stability bound; and a short momentum budget of a colliding cloud (verification/momentum_cloud.hpp).
 // It also derives, per integrator, the largest step at which the collision checks pass.
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -64,6 +65,11 @@ std::optional<double> stability_bound_dt_over_tc(const std::string& integrator);
 
 // The steps tried for recommended_dt_over_tc, as fractions of the scene's t_c, coarse to fine.
 const std::vector<double>& tried_fractions();
+// The ladder rule of the gate and the advisor: walking `coarse_to_fine` from its fine end, the
+// coarsest control value at which `passes` holds for it and every finer one (a single coarse rung
+// can pass by the phase of the onset in the step, docs/integrators.md). Empty if the finest fails.
+std::optional<double> coarsest_passing(const std::vector<double>& coarse_to_fine,
+                                       const std::function<bool(double)>& passes);
 
 struct GateOptions {
   bool quick = true;                       // quick: the momentum cloud with 100 discs over 40 t_c (else 300 over 150)

@@ -112,23 +112,20 @@ void add_advise(CLI::App& app) {
       Worst at_best;
       IntegratorOptions io;
       if (!info.adaptive) {
-        const auto& fr = tried_fractions();
-        for (auto it = fr.rbegin(); it != fr.rend(); ++it) {
-          const Worst w = worst_errors(judge_collisions(set, info.name, *it * tc));
-          if (!meets(w, *args)) break;
-          best = *it;
-          at_best = w;
-        }
+        best = coarsest_passing(tried_fractions(), [&](double f) {
+          const Worst w = worst_errors(judge_collisions(set, info.name, f * tc));
+          if (meets(w, *args)) at_best = w;
+          return meets(w, *args);
+        });
       } else {
-        for (auto it = kRelTols.rbegin(); it != kRelTols.rend(); ++it) {
+        best = coarsest_passing(kRelTols, [&](double tol) {
           IntegratorOptions o;
-          o.rel_tol = *it;
-          o.abs_tol = 1e-3 * *it;
+          o.rel_tol = tol;
+          o.abs_tol = 1e-3 * tol;
           const Worst w = worst_errors(judge_collisions(set, info.name, dt_scene, o));
-          if (!meets(w, *args)) break;
-          best = *it;
-          at_best = w;
-        }
+          if (meets(w, *args)) at_best = w;
+          return meets(w, *args);
+        });
         if (best) {
           io.rel_tol = *best;
           io.abs_tol = 1e-3 * *best;
