@@ -79,6 +79,7 @@ nlohmann::json results_of(const fs::path& summary) {
   nlohmann::json j = read_json(summary);
   j.erase("wall_seconds");
   j.erase("particle_steps_per_s");
+  if (j.contains("verification")) j["verification"].erase("seconds");  // the gate's own wall time
   return j;
 }
 
@@ -94,7 +95,8 @@ fs::path test_dir() {
 std::string tiny_set(double rotations) {
   return "[set]\n\"drum.diameter_m\" = 0.03\n\"output.rotations\" = " + std::to_string(rotations) +
          "\n\"fill.settle_max_s\" = 0.02\n\"drum.spin_up_s\" = 0.02\n\"output.sample_every_rotations\" = 0.05\n"
-         "\"output.summary_last_rotations\" = 0.1\n\"output.checkpoint_every_rotations\" = 0.05\n";
+         "\"output.summary_last_rotations\" = 0.1\n\"output.checkpoint_every_rotations\" = 0.05\n"
+         "\"time_step.fraction_of_tc\" = 0.01\n";  // a step that passes the gate each point's run runs first
 }
 
 // A plan on the small test scene with the given [axes] lines.

@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   drumdem::cli::add_stress(app);
   drumdem::cli::add_bench(app);
   drumdem::cli::add_sweep(app);
+  drumdem::cli::add_verify(app);
+  drumdem::cli::add_advise(app);
   // An unknown first word: CLI11 2.1 would say only "A subcommand is required".
   std::string allowed;
   bool known = false;
