@@ -118,9 +118,10 @@ TEST(Kernel2d, OnsetPhaseErrorOfTheSpringIsSecondOrder) {
       }
     }
     const double order = std::log2(worst[0] / worst[1]);
-    std::printf("[ kernel 2-D ] %s: largest e_t error over the onset phase %.2e at t_c/200, %.2e at t_c/400 "
-                "(order %.2f; issue #10: 2e-3)\n",
-                id, worst[0], worst[1], order);
+    std::printf(
+        "[ kernel 2-D ] %s: largest e_t error over the onset phase %.2e at t_c/200, %.2e at t_c/400 "
+        "(order %.2f; issue #10: 2e-3)\n",
+        id, worst[0], worst[1], order);
     EXPECT_LT(worst[0], 2e-3) << id;
     EXPECT_GE(order, 1.8) << id;
   }
