@@ -54,17 +54,25 @@ BenchResult run_bench(const Scene& scene, const BenchOptions& o) {
   std::vector<std::uint32_t> species;
   for (const Disc& d : discs) species.push_back(static_cast<std::uint32_t>(d.species));
   const double dt = time_step_s(scene, setup);
-  std::vector<double> rates, force, commit, neighbour, observer;
+  std::vector<double> rates, force, commit, neighbour, observer, evaluations, internal_steps, rejected;
   for (int rep = 0; rep < std::max(1, o.repeats); ++rep) {
     const double heap0 = heap_in_use();
     System sys(ForceKernel(setup, species), discs, PairList{});
     sys.restore(ck.system);
     NeighbourList nl(ck.neighbour_skin_m);
     nl.restore(ck.neighbours);
-    auto integrator = make_integrator(ck.integrator);
-    if (!integrator->restore_state(sys, ck.integrator_state)) maintain_neighbours(sys, nl);
+    // The preparation ran Verlet (prepared_state.hpp); another integrator starts afresh from its state.
+    auto integrator = make_integrator(scene.integrator);
+    if (ck.integrator != scene.integrator || !integrator->restore_state(sys, ck.integrator_state))
+      maintain_neighbours(sys, nl);
+    for (std::uint64_t k = 0; k < o.warm_up_steps; ++k) {
+      integrator->advance(sys, dt);
+      maintain_neighbours(sys, nl);
+    }
     const MechanicalEnergy e0 = sys.kernel().energy(sys.state().view(), sys.pairs(), sys.history());
     const EnergyLedger l0 = sys.ledger();
+    const std::uint64_t evaluations0 = sys.evaluations();
+    const IntegratorStats stats0 = integrator->stats();
     double t_neighbour = 0;
     const auto t0 = Clock::now();
     for (std::uint64_t k = 0; k < o.steps; ++k) {
@@ -74,6 +82,11 @@ BenchResult run_bench(const Scene& scene, const BenchOptions& o) {
       t_neighbour += seconds_since(tn);
     }
     const double total = seconds_since(t0);
+    const double steps = static_cast<double>(o.steps);
+    evaluations.push_back(static_cast<double>(sys.evaluations() - evaluations0) / steps);
+    const IntegratorStats stats1 = integrator->stats();
+    internal_steps.push_back(static_cast<double>(stats1.steps - stats0.steps) / steps);
+    rejected.push_back(static_cast<double>(stats1.rejected_steps - stats0.rejected_steps) / steps);
     const double ps = static_cast<double>(o.steps) * static_cast<double>(sys.state().layout().discs);
     rates.push_back(ps / total);
     neighbour.push_back(1e9 * t_neighbour / ps);
@@ -117,6 +130,10 @@ BenchResult run_bench(const Scene& scene, const BenchOptions& o) {
   r.neighbour_ns = median(neighbour);
   r.observer_ns = median(observer);
   r.integrate_ns = std::max(0.0, r.ns_per_particle_step - r.force_ns - r.commit_ns - r.neighbour_ns);
+  r.evaluations_per_step = median(evaluations);
+  r.internal_steps_per_step = median(internal_steps);
+  r.rejected_per_step = median(rejected);
+  r.overhead_ns = r.ns_per_particle_step - r.evaluations_per_step * r.force_ns;
   return r;
 }
 

@@ -62,6 +62,10 @@ std::string default_cache_folder() {
 
 drum::Scene preparation_scene(const drum::Scene& scene) {
   drum::Scene prep = scene;
+  // Every integrator is timed from the same established flow, prepared with velocity Verlet: the
+  // flow is the scene's, not the integrator's, and an integrator that is slow (or, adaptive, at
+  // its tightest in a dense bed) would otherwise spend most of a benchmark preparing it.
+  prep.integrator = "verlet";
   // turns during the linear spin-up of duration T to omega: omega T / (2 (2 pi))
   const double spin_rotations = std::abs(drum::drum_omega_rad_s(scene)) * scene.drum.spin_up_s / (4 * std::numbers::pi);
   prep.output.rotations = spin_rotations + 1.0;

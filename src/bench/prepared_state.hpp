@@ -22,8 +22,8 @@ struct PreparedState {
   Preparation how = Preparation::fresh;
 };
 
-// The preparation scene of a benchmark scene: output.rotations = spin-up rotations + 1, one
-// sample, no snapshots, VTK or periodic checkpoints.
+// The preparation scene of a benchmark scene: integrator = verlet (whatever the benchmark times),
+// output.rotations = spin-up rotations + 1, one sample, no snapshots, VTK or periodic checkpoints.
 drum::Scene preparation_scene(const drum::Scene& scene);
 
 // The prepared state of `scene` from the cache folder (cached, resumed or prepared afresh). A stop

@@ -58,7 +58,14 @@ void add_bench(CLI::App& app) {
                           {"commit_ns_per_particle_step", r.commit_ns},
                           {"integrate_ns_per_particle_step", r.integrate_ns},
                           {"neighbour_ns_per_particle_step", r.neighbour_ns},
-                          {"observer_ns_per_particle_step", r.observer_ns}}}};
+                          {"observer_ns_per_particle_step", r.observer_ns}}},
+                        {"integrator_cost",
+                         {{"force_evaluations_per_step", r.evaluations_per_step},
+                          {"ns_per_force_evaluation", r.force_ns},
+                          {"overhead_ns_per_particle_step", r.overhead_ns},
+                          {"overhead_in_force_passes", r.overhead_ns / r.force_ns},
+                          {"internal_steps_per_step", r.internal_steps_per_step},
+                          {"rejected_internal_steps_per_step", r.rejected_per_step}}}};
     if (a->json) {
       std::cout << j.dump(1) << "\n";
       return;
@@ -73,6 +80,15 @@ void add_bench(CLI::App& app) {
         "  breakdown [ns/particle-step]: force %.2f, commit %.2f, integrate %.2f, neighbours %.2f, "
         "observers %.3f\n",
         r.force_ns, r.commit_ns, r.integrate_ns, r.neighbour_ns, r.observer_ns);
+    std::printf(
+        "  integrator [ns/particle-step]: %.2f force evaluations per step x %.2f = %.2f, overhead %.2f (%.2f force "
+        "passes; target <= 1)",
+        r.evaluations_per_step, r.force_ns, r.evaluations_per_step * r.force_ns, r.overhead_ns,
+        r.overhead_ns / r.force_ns);
+    if (r.internal_steps_per_step != 1.0 || r.rejected_per_step != 0.0)
+      std::printf("; %.3g accepted and %.3g rejected internal steps per step", r.internal_steps_per_step,
+                  r.rejected_per_step);
+    std::printf("\n");
     std::printf("  memory %.0f bytes per disc; energy residual of the timed run %.2e; prepared state %s (%s)\n",
                 r.bytes_per_disc, r.energy_residual, r.cache_file.c_str(), bench::to_string(r.prepared));
   });
