@@ -5,6 +5,7 @@ add_library(drumdem_integrators
   verlet_step.cpp
   gear.cpp
   arkode_erk.cpp
+  arkode_vector_ops.cpp
   odeint_steppers.cpp
 )
 target_include_directories(drumdem_integrators PUBLIC ${PROJECT_SOURCE_DIR})

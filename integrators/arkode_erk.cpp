@@ -19,6 +19,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "integrators/arkode_vector_ops.hpp"
 #include "integrators/factories.hpp"
 #include "src/error.hpp"
 
@@ -73,9 +74,10 @@ TablePtr classical_rk4() {
   return t;
 }
 
-// Any inf or nan makes the sum nan (x * 0 is nan for x = inf); one branch-free pass.
+// Any inf or nan makes the sum nan (x * 0 is nan for x = inf); one branch-free, vectorised pass.
 bool all_finite(const double* v, std::size_t n) {
   double acc = 0.0;
+#pragma omp simd reduction(+ : acc)
   for (std::size_t k = 0; k < n; ++k) acc += v[k] * 0.0;
   return acc == 0.0;
 }
@@ -91,6 +93,9 @@ struct ArkodeErk::Impl {
   VectorPtr y_state;  // wraps sys.state()'s buffer (N_VMake_Serial: the data is not owned)
   VectorPtr y_out;    // ERKStepEvolve's output; unused, the post-step hook keeps sys.state()
   VectorPtr atol;
+  arkode_ops::ErrorWeightData weights;  // atol and rel_tol, for error_weights
+  N_Vector weights_set_for = nullptr;   // fixed step: the weight vector error_weights last filled
+  sunindextype weights_length = 0;
   StepperPtr mem;
 
   System* sys = nullptr;
@@ -140,14 +145,14 @@ struct ArkodeErk::Impl {
         return 1;
       }
       const ConstStateView s{l, yd};
-      const double worst = self.sys->max_overlap_fraction(s, t);
+      std::copy(yd + 2 * n, yd + 4 * n, d);  // dx/dt = vx, dy/dt = vy
+      // The overlap check rides on the force pass (the same measure as max_overlap_fraction).
+      const double worst = self.sys->evaluate_watching_overlap(s, t, RatesView{l, d + 2 * n});
+      ++self.evaluations;
       if (worst > self.overlap_limit) {
         self.flag_rejection("trial overlap beyond max_overlap_fraction", t, worst);
         return 1;
       }
-      std::copy(yd + 2 * n, yd + 4 * n, d);  // dx/dt = vx, dy/dt = vy
-      self.sys->evaluate(s, t, RatesView{l, d + 2 * n});
-      ++self.evaluations;
       if (!all_finite(d + 2 * n, size - 2 * n)) {
         self.flag_rejection("non-finite rates", t, 0);
         return 1;
@@ -169,10 +174,14 @@ struct ArkodeErk::Impl {
         self.flag_rejection("non-finite accepted state", t, 0);
         return 1;
       }
-      const double worst = self.sys->max_overlap_fraction(ConstStateView{l, yd}, t);
-      if (worst > self.overlap_limit) {
-        self.flag_rejection("accepted overlap beyond max_overlap_fraction", t, worst);
-        return 1;
+      // Adaptive: an accepted state too deep is a recoverable rejection. Fixed step: any rejection is
+      // an instability, and commit() below throws one naming the pair, so no pass is spent here.
+      if (!self.fixed()) {
+        const double worst = self.sys->max_overlap_fraction(ConstStateView{l, yd}, t);
+        if (worst > self.overlap_limit) {
+          self.flag_rejection("accepted overlap beyond max_overlap_fraction", t, worst);
+          return 1;
+        }
       }
       State& st = self.sys->state();
       std::copy(yd, yd + l.size(), st.buffer().data());
@@ -187,6 +196,17 @@ struct ArkodeErk::Impl {
       self.error = std::current_exception();
       return -1;
     }
+  }
+
+  // The error weights of ERKStepSVtolerances (rel_tol, the per-component atol), in one pass.
+  // Fixed step: the weights enter only ARKODE's "too much accuracy" check (no error test, no step
+  // estimate), so they are computed once per weight vector, not at every step.
+  static int error_weights(N_Vector y, N_Vector w, void* user_data) {
+    Impl& self = *static_cast<Impl*>(user_data);
+    if (self.fixed() && w == self.weights_set_for && N_VGetLength(w) == self.weights_length) return 0;
+    self.weights_set_for = w;
+    self.weights_length = N_VGetLength(w);
+    return arkode_ops::error_weights(y, w, self.weights);
   }
 
   static void on_error(int, const char*, const char* function, char* msg, void* user_data) {
@@ -205,6 +225,10 @@ struct ArkodeErk::Impl {
     y_out.reset(N_VNew_Serial(len, ctx.get()));
     atol.reset(N_VNew_Serial(len, ctx.get()));
     if (!y_state || !y_out || !atol) throw std::runtime_error("arkode: N_Vector allocation failed");
+    // drumdem's vectorised operations (arkode_vector_ops.hpp); ARKODE's clones of y_state inherit them.
+    for (N_Vector v : {y_state.get(), y_out.get(), atol.get()}) arkode_ops::install_fast_serial_ops(v);
+    weights = {atol.get(), cfg.options.rel_tol};
+    weights_set_for = nullptr;  // ARKODE's vectors are new (create, resize): fill the weights again
     // Per-component absolute tolerances (arkode_erk.hpp): a length for x, y, zeta, a speed for v.
     const auto& radius = s.kernel().discs().radius_m;
     const double L = radius.empty() ? 1.0 : *std::min_element(radius.begin(), radius.end());
@@ -246,7 +270,7 @@ struct ArkodeErk::Impl {
       check(ERKStepSetTableNum(m, static_cast<ARKODE_ERKTableID>(id)), "ERKStepSetTableNum");
       if (cfg.first_step_s > 0) check(ERKStepSetInitStep(m, cfg.first_step_s), "ERKStepSetInitStep");
     }
-    check(ERKStepSVtolerances(m, cfg.options.rel_tol, atol.get()), "ERKStepSVtolerances");
+    check(ERKStepWFtolerances(m, &Impl::error_weights), "ERKStepWFtolerances");
     check(ERKStepSetMaxNumSteps(m, kMaxStepsPerAdvance), "ERKStepSetMaxNumSteps");
     dt_fixed = 0;
     sys = &s;
@@ -275,7 +299,7 @@ struct ArkodeErk::Impl {
       if (s.state().layout().size() != layout.size()) {  // neighbour rebuild: new length
         make_vectors(s);
         check(ERKStepResize(mem.get(), y_state.get(), 1.0, s.time(), nullptr, nullptr), "ERKStepResize");
-        check(ERKStepSVtolerances(mem.get(), cfg.options.rel_tol, atol.get()), "ERKStepSVtolerances");
+        check(ERKStepWFtolerances(mem.get(), &Impl::error_weights), "ERKStepWFtolerances");
       } else {
         layout = s.state().layout();
         N_VSetArrayPointer(s.state().buffer().data(), y_state.get());
@@ -332,7 +356,11 @@ struct ArkodeErk::Impl {
       dt_fixed = dt;
     }
     if (!fixed() && cfg.max_travel_fraction > 0) check(ERKStepSetMaxStep(m, travel_limit(s)), "ERKStepSetMaxStep");
-    check(ERKStepSetStopTime(m, target), "ERKStepSetStopTime");
+    // Adaptive: t + dt is a stop time. Fixed: one internal step of exactly dt in ARK_ONE_STEP mode
+    // lands on t + dt by itself (tn + h) and returns ARKODE's own state, where a stop time would
+    // shorten the step by 4 ulp and evaluate the interpolant at the stop time, a pass over
+    // four vectors per step.
+    if (!fixed()) check(ERKStepSetStopTime(m, target), "ERKStepSetStopTime");
     steps_this_advance = 0;
     int consecutive = 0;
     std::uint64_t steps_at_last_failure = 0;
@@ -340,7 +368,7 @@ struct ArkodeErk::Impl {
       rejected = false;
       last_message.clear();
       double t_ret = 0;
-      const int flag = ERKStepEvolve(m, target, y_out.get(), &t_ret, ARK_NORMAL);
+      const int flag = ERKStepEvolve(m, target, y_out.get(), &t_ret, fixed() ? ARK_ONE_STEP : ARK_NORMAL);
       if (error) std::rethrow_exception(std::exchange(error, nullptr));
       if (flag >= 0) break;
       if (!rejected) check(flag, "ERKStepEvolve");

@@ -16,15 +16,21 @@ constexpr double kSecond6[6] = {3.0 / 20.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0
 constexpr double kFirst5[5] = {251.0 / 720.0, 1.0, 11.0 / 12.0, 1.0 / 3.0, 1.0 / 24.0};
 constexpr double kFirst6[6] = {95.0 / 288.0, 1.0, 25.0 / 24.0, 35.0 / 72.0, 5.0 / 48.0, 1.0 / 120.0};
 
-// Nordsieck predictor on `values` blocks of length m: r_j <- sum_{k>=j} C(k,j) r_k, by repeated
-// summation (the Pascal triangle; A&T 1987 program F.2).
-void predict(double* r, int values, std::size_t m) {
-  for (int j = 0; j < values - 1; ++j)
-    for (int k = values - 1; k > j; --k) {
-      double* lo = r + (k - 1) * m;
-      const double* hi = r + k * m;
-      for (std::size_t i = 0; i < m; ++i) lo[i] += hi[i];
-    }
+// The Nordsieck predictor of one variable, r_j <- sum_{k>=j} C(k,j) r_k, by repeated summation
+// (the Pascal triangle; A&T 1987 program F.2), on K values held in registers. The same additions in
+// the same order as the textbook's K(K-1)/2 passes over whole blocks, in one pass over the data.
+template <int K>
+[[gnu::always_inline]] inline void pascal(double (&v)[K]) {
+  for (int j = 0; j < K - 1; ++j)
+    for (int k = K - 1; k > j; --k) v[k - 1] += v[k];
+}
+
+// Value i of K blocks of length m (block k at r + k m), predicted in place; the predicted values in w.
+template <int K>
+[[gnu::always_inline]] inline void predict_at(double* __restrict r, std::size_t m, std::size_t i, double (&w)[K]) {
+  for (int k = 0; k < K; ++k) w[k] = r[k * m + i];
+  pascal<K>(w);
+  for (int k = 0; k < K; ++k) r[k * m + i] = w[k];
 }
 
 }  // namespace
@@ -33,8 +39,6 @@ std::unique_ptr<Integrator> make_gear(int values) { return std::make_unique<Gear
 
 Gear::Gear(int values) : values_(values) {
   if (values != 5 && values != 6) reject("gear values", values, "allowed: 5 or 6");
-  c_ = values == 5 ? kSecond5 : kSecond6;
-  d_ = values == 5 ? kFirst5 : kFirst6;
 }
 
 IntegratorInfo Gear::info() const {
@@ -170,61 +174,79 @@ StepReport Gear::advance(System& sys, double dt) {
       prime(sys, dt);
     }
   }
+  if (values_ == 5) return step<5>(sys, dt);
+  return step<6>(sys, dt);
+}
 
+// One step with K values: every loop is one pass over the data with the K values of an entry in
+// registers (predict, then the trial state; correct, then the state), none over whole blocks.
+template <int K>
+StepReport Gear::step(System& sys, double dt) {
+  constexpr const double* c = K == 5 ? kSecond5 : kSecond6;
+  constexpr const double* d = K == 5 ? kFirst5 : kFirst6;
   const std::size_t n = n_, p = p_, m = 3 * n;
-  const int K = values_;
-  predict(r_.data(), K, m);
-  predict(z_.data(), K, p);
-
+  double* __restrict r = r_.data();
+  double* __restrict z = z_.data();
   // The predicted state is the trial state of the one force evaluation.
   const auto s = sys.state().view();
-  double* x = s.x().data();   // [x | y]
-  double* v = s.vx().data();  // [vx | vy | spin]
-  double* zeta = s.zeta().data();
+  double* __restrict x = s.x().data();   // [x | y]
+  double* __restrict v = s.vx().data();  // [vx | vy | spin]
+  double* __restrict zeta = s.zeta().data();
   const double inv_dt = 1.0 / dt;
-  std::copy_n(r_.data(), 2 * n, x);
-  for (std::size_t i = 0; i < m; ++i) v[i] = r_[m + i] * inv_dt;
-  std::copy_n(z_.data(), p, zeta);
+  double w[K];
+  for (std::size_t i = 0; i < 2 * n; ++i) {
+    predict_at<K>(r, m, i, w);
+    x[i] = w[0];
+    v[i] = w[1] * inv_dt;
+  }
+  for (std::size_t i = 2 * n; i < m; ++i) {  // theta: the State has no angle
+    predict_at<K>(r, m, i, w);
+    v[i] = w[1] * inv_dt;
+  }
+  for (std::size_t q = 0; q < p; ++q) {
+    predict_at<K>(z, p, q, w);
+    zeta[q] = w[0];
+  }
   const double t1 = sys.time() + dt;
   const RatesView rates = rates_.view();
   sys.evaluate(s, t1, rates);
   ++stats_.force_evaluations;
 
   // Corrector, second order: D = dt^2/2 a - r2 (A&T 1987 program F.2).
-  const double* acc = rates.ax().data();  // [ax | ay | alpha]
+  const double* __restrict acc = rates.ax().data();  // [ax | ay | alpha]
   const double half_dt2 = 0.5 * dt * dt;
   for (std::size_t i = 0; i < m; ++i) {
-    const double delta = half_dt2 * acc[i] - r_[2 * m + i];
-    for (int k = 0; k < K; ++k) r_[k * m + i] += c_[k] * delta;
+    const double delta = half_dt2 * acc[i] - r[2 * m + i];
+    for (int k = 0; k < K; ++k) r[k * m + i] += c[k] * delta;
+    v[i] = r[m + i] * inv_dt;
   }
+  for (std::size_t i = 0; i < 2 * n; ++i) x[i] = r[i];
   // Corrector, first order: D = dt slip - z1; a pair at rest whose slip switches on starts with
   // the trapezoid (see gear.hpp).
-  const double* slip = rates.slip().data();
+  const double* __restrict slip = rates.slip().data();
   for (std::size_t q = 0; q < p; ++q) {
     const double rate = dt * slip[q];
     bool at_rest = true;
-    for (int k = 0; k < K && at_rest; ++k) at_rest = z_[k * p + q] == 0.0;
+    for (int k = 0; k < K; ++k) at_rest = at_rest && z[k * p + q] == 0.0;
     if (at_rest) {
-      if (rate == 0.0) continue;
-      z_[q] = 0.5 * rate;
-      z_[p + q] = rate;
-      continue;
+      if (rate != 0.0) {
+        z[q] = 0.5 * rate;
+        z[p + q] = rate;
+      }
+    } else {
+      const double delta = rate - z[p + q];
+      for (int k = 0; k < K; ++k) z[k * p + q] += d[k] * delta;
     }
-    const double delta = rate - z_[p + q];
-    for (int k = 0; k < K; ++k) z_[k * p + q] += d_[k] * delta;
+    zeta[q] = z[q];
   }
-
-  std::copy_n(r_.data(), 2 * n, x);
-  for (std::size_t i = 0; i < m; ++i) v[i] = r_[m + i] * inv_dt;
-  std::copy_n(z_.data(), p, zeta);
   sys.commit(t1);
 
   // Reflect the kernel's history rules (projection, clearing) into the Nordsieck values.
   for (std::size_t q = 0; q < p; ++q) {
-    if (zeta[q] == z_[q]) continue;
-    z_[q] = zeta[q];
-    for (int k = 2; k < K; ++k) z_[k * p + q] = 0.0;
-    if (zeta[q] == 0.0) z_[p + q] = 0.0;
+    if (zeta[q] == z[q]) continue;
+    z[q] = zeta[q];
+    for (int k = 2; k < K; ++k) z[k * p + q] = 0.0;
+    if (zeta[q] == 0.0) z[p + q] = 0.0;
   }
   ++stats_.steps;
   return {t1, 1};

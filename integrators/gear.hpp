@@ -79,12 +79,12 @@ class Gear final : public Integrator {
   void prime(System& system, double dt);          // restart everything (three evaluations)
   void restart_pairs(System& system, double dt);  // restart the pair part (one evaluation)
   void rescale(double dt);
+  template <int K>
+  StepReport step(System& system, double dt);  // predict, evaluate, correct, commit: K = values_
   bool discs_in_sync(const System& system) const;
   bool pairs_in_sync(const System& system) const;
 
   int values_;
-  const double* c_;  // second-order corrector, values_ entries
-  const double* d_;  // first-order corrector, values_ entries
   std::size_t n_ = 0, p_ = 0;
   std::vector<double> r_;  // values_ blocks of 3n: [x | y | theta], block k at k * 3n
   std::vector<double> z_;  // values_ blocks of p: zeta

@@ -123,13 +123,23 @@ class LayoutErrorChecker {
   template <class State, class Deriv, class Err, class Time>
   value_type error(algebra_type& /*algebra*/, const State& x, const Deriv& dxdt, Err& err, Time dt) const {
     const double h = dt < 0 ? -dt : dt;
-    double worst = 0;
-    for (std::size_t i = 0; i < err.size(); ++i) {
-      const double scale = (i < positions_ ? 0.0 : abs_value(x[i])) + h * abs_value(dxdt[i]);
-      const double e = abs_value(err[i]) / (abs_ + rel_ * scale);
-      if (e != e) return std::numeric_limits<double>::infinity();  // NaN: reject, retry at dt/5
+    // Two vectorised passes (positions, then the rest), no branch: a NaN error makes `nan` NaN.
+    const double *xd = x.data(), *fd = dxdt.data(), *ed = err.data();
+    const std::size_t size = err.size(), split = positions_ < size ? positions_ : size;
+    double worst = 0, nan = 0;
+#pragma omp simd reduction(max : worst) reduction(+ : nan)
+    for (std::size_t i = 0; i < split; ++i) {
+      const double e = abs_value(ed[i]) / (abs_ + rel_ * (h * abs_value(fd[i])));
       worst = e > worst ? e : worst;
+      nan += 0.0 * e;
     }
+#pragma omp simd reduction(max : worst) reduction(+ : nan)
+    for (std::size_t i = split; i < size; ++i) {
+      const double e = abs_value(ed[i]) / (abs_ + rel_ * (abs_value(xd[i]) + h * abs_value(fd[i])));
+      worst = e > worst ? e : worst;
+      nan += 0.0 * e;
+    }
+    if (nan != 0.0) return std::numeric_limits<double>::infinity();  // NaN: reject, retry at dt/5
     return worst;
   }
 

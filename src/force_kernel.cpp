@@ -2,7 +2,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "src/error.hpp"
@@ -26,6 +28,18 @@ struct EvaluatePass {
   [[gnu::always_inline]] void contact(std::size_t p, const PairLaw&, const pair::Geometry& g, const pair::NormalForce&,
                                       bool, double, double) const {
     slip[p] = Friction ? g.vs_m_s : 0.0;
+  }
+};
+
+// The same, keeping the largest xi / min(r_i, r_j) over the touching pairs (max_overlap_fraction's
+// measure) on the way. A pass of its own, so that the plain evaluation is not changed by it.
+struct WatchingEvaluatePass : EvaluatePass {
+  double worst = 0.0;
+  template <bool Friction, bool Damping>
+  [[gnu::always_inline]] void contact(std::size_t p, const PairLaw& law, const pair::Geometry& g,
+                                      const pair::NormalForce& f, bool wall, double spring, double v_floor) {
+    EvaluatePass::contact<Friction, Damping>(p, law, g, f, wall, spring, v_floor);
+    worst = std::max(worst, g.xi_m * law.inv_r_min);
   }
 };
 
@@ -141,6 +155,58 @@ void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const Contac
       pair_loop<F, D, C>(in, 0, pairs.size(), mine, ForceOut::whole(out));
     }
   });
+}
+
+double ForceKernel::evaluate_watching_overlap(ConstStateView s, const PairList& pairs, const ContactHistory& h,
+                                              double t_s, RatesView out, PairShares* shares) const {
+  return evaluate_pass<true>(s, pairs, h, t_s, out, shares);  // the only instantiation
+}
+
+// evaluate() with the watching pass: the same pass but for the overlap measure (evaluate() keeps
+// its own body, so that its code is exactly what it was).
+template <bool Watch>
+double ForceKernel::evaluate_pass(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s,
+                                  RatesView out, PairShares* shares) const {
+  const PairLoopInputs in = loop_inputs(s, pairs, t_s);
+  using Pass = std::conditional_t<Watch, WatchingEvaluatePass, EvaluatePass>;
+  const EvaluatePass plain{s.zeta().data(), h.k_t.data(), h.touching.data(), out.slip().data()};
+  const Pass pass = [&]() -> Pass {
+    if constexpr (Watch)
+      return WatchingEvaluatePass{plain};
+    else
+      return plain;
+  }();
+  const int threads = shares ? shares->threads() : 1;
+  double worst = 0.0;
+  with_capabilities(capabilities_, [&]<bool F, bool D, bool C>() {
+    bool shared = threads > 1;
+    if (shared) {
+#pragma omp parallel num_threads(threads)
+      {
+        if (omp_get_num_threads() != threads) {
+          shared = false;  // every thread sees the same count: all skip, no barrier is left waiting
+        } else {
+          const auto t = static_cast<std::size_t>(omp_get_thread_num());
+          initialise_rates(out, shares->disc_begin(t), shares->disc_begin(t + 1));
+          shared_pair_pass(t, *shares, out, [&](std::size_t p0, std::size_t p1, const ForceOut& o) {
+            Pass mine = pass;
+            pair_loop<F, D, C>(in, p0, p1, mine, o);
+            if constexpr (Watch) {
+#pragma omp critical(drumdem_evaluate_worst)
+              worst = std::max(worst, mine.worst);
+            }
+          });
+        }
+      }
+    }
+    if (!shared) {
+      initialise_rates(out, 0, discs_.size());
+      Pass mine = pass;
+      pair_loop<F, D, C>(in, 0, pairs.size(), mine, ForceOut::whole(out));
+      if constexpr (Watch) worst = mine.worst;
+    }
+  });
+  return worst;
 }
 
 }  // namespace drumdem

@@ -61,6 +61,11 @@ class ForceKernel {
   // OpenMP threads (src/thread_partition.hpp); the sums are deterministic for a thread count.
   void evaluate(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s, RatesView out,
                 PairShares* shares = nullptr) const;
+  // evaluate(), and the largest xi / min(r_i, r_j) over the touching pairs (0 when none touch),
+  // measured in the same pass: max_overlap_fraction() at no extra pass over the pairs, for an
+  // integrator that rejects a trial stage beyond the limit.
+  double evaluate_watching_overlap(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s,
+                                   RatesView out, PairShares* shares = nullptr) const;
   // After an accepted step at time t_s. Mutates zeta (projection) and the history.
   // Throws InstabilityError on a non-finite state or an overlap beyond the allowed fraction.
   CommitReport commit(MutableStateView s, const PairList& pairs, ContactHistory& h, double t_s,
@@ -96,6 +101,9 @@ class ForceKernel {
   const PairLaw& law(const PairList& pairs, std::size_t p) const;
 
  private:
+  template <bool Watch>
+  double evaluate_pass(ConstStateView s, const PairList& pairs, const ContactHistory& h, double t_s, RatesView out,
+                       PairShares* shares) const;
   [[noreturn]] void overlap_failure(std::size_t p, const PairList& pairs, double fraction, double t_s) const;
 
   KernelSetup setup_;

@@ -27,6 +27,12 @@ void System::evaluate(ConstStateView s, double t_s, RatesView out) const {
   kernel_.evaluate(s, pairs_, history_, t_s, out, threads > 1 ? &shares(threads) : nullptr);
 }
 
+double System::evaluate_watching_overlap(ConstStateView s, double t_s, RatesView out) const {
+  ++evaluations_;
+  const int threads = pair_pass_threads(pairs_.size());
+  return kernel_.evaluate_watching_overlap(s, pairs_, history_, t_s, out, threads > 1 ? &shares(threads) : nullptr);
+}
+
 PairShares& System::shares(int threads) const {
   if (shares_epoch_ != epoch_ || shares_.threads() != threads) {
     shares_.set(partition_pairs(pairs_, state_.layout().discs, threads), state_.layout().discs);

@@ -54,6 +54,8 @@ class System {
   // Rates at an arbitrary (trial) state: pure, no mutation of history. Shared among the OpenMP
   // threads from kParallelPairs pairs on (shares()).
   void evaluate(ConstStateView s, double t_s, RatesView out) const;
+  // evaluate(), returning max_overlap_fraction(s, t_s) measured in the same pass.
+  double evaluate_watching_overlap(ConstStateView s, double t_s, RatesView out) const;
   // Largest overlap / smaller radius at a (trial) state; pure (see ForceKernel).
   double max_overlap_fraction(ConstStateView s, double t_s) const {
     return kernel_.max_overlap_fraction(s, pairs_, t_s);
