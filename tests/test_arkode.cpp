@@ -132,6 +132,22 @@ double restitution(const System& sys, double v0) {
   return (s.vy()[0] - s.vy()[1]) / v0;  // disc i moves up (+y) after the rebound
 }
 
+// The right-hand side's overlap check rides on the force pass (issue #14): the watching pass gives
+// the rates of evaluate() bit for bit and the measure of max_overlap_fraction() exactly.
+TEST(ArkodeOverheads, OverlapMeasuredInTheForcePassIsTheSeparatePass) {
+  const CollisionCase& c = testing::public_case("P1");
+  System sys = head_on(c, -0.03 * c.radius_i_m);  // overlapping by 3 % of r_i, approaching
+  const auto s = sys.state().view();
+  Rates plain(s.layout), watched(s.layout);
+  sys.evaluate(s, 0.0, plain.view());
+  const double worst = sys.evaluate_watching_overlap(s, 0.0, watched.view());
+  EXPECT_EQ(plain.buffer(), watched.buffer());
+  EXPECT_GT(worst, 0.0);
+  EXPECT_EQ(worst, sys.max_overlap_fraction(s, 0.0));
+  System apart = head_on(c, 0.1 * c.radius_i_m);
+  EXPECT_EQ(apart.evaluate_watching_overlap(apart.state().view(), 0.0, watched.view()), 0.0);
+}
+
 TEST(ArkodeRecovery, HugeFirstStepIsRetriedAndTheRunSucceeds) {
   // P1 (xi_max = 4 % of r) in a scene that calls any overlap beyond 10 % of r absurd. One advance of
   // 20 t_c from just before contact with a first trial step of the whole interval (cut by the
