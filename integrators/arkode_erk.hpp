@@ -13,7 +13,14 @@
 //    embedded error estimate asks for (rel_tol, per-component abs_tol, below); t + dt is an ARKODE
 //    stop time, so every advance ends on an accepted step and nothing is interpolated.
 //  - fixed (options.fixed_step, registry name "arkode-fixed"): exactly one step of dt per advance,
-//    classical 4th-order Runge–Kutta (Kutta 1901) as a user Butcher table, no error control.
+//    classical 4th-order Runge–Kutta (Kutta 1901) as a user Butcher table, no error control, in
+//    ARK_ONE_STEP mode without a stop time (one step of dt lands on t + dt; a stop time would
+//    shorten it by 4 ulp and evaluate the interpolant there).
+//
+// Cost (issue #14, docs/performance.md): ARKODE's vectors carry drumdem's vectorised operations
+// (arkode_vector_ops.hpp: a stage is one pass however many terms it has), the error weights are
+// one pass (ERKStepWFtolerances; the fixed step fills them once), and the overlap check of each
+// stage is measured inside its force pass (System::evaluate_watching_overlap).
 //
 // History: System::commit(t) runs in ARKODE's post-step hook (ERKStepSetPostprocessStepFn), which
 // ARKODE calls only after an accepted step: the hook copies the accepted y into sys.state(),
@@ -36,7 +43,8 @@
 // measured with the installed 6.4.1), so advance() does: it restarts ARKODE from the last committed
 // state with ERKStepReset and a first step of a quarter of the failed one. Each recovery costs the
 // failed stages plus one evaluation at the restart and forgets the step-size history.
-// The same applies to an accepted y that is itself too deep (checked in the post-step hook).
+// The same applies, in adaptive mode, to an accepted y that is itself too deep (checked in the
+// post-step hook); in fixed mode any rejection is an instability, and commit() throws it.
 //
 // Tunnelling: the error estimate cannot see a contact that no stage touches. A trial step long
 // enough to carry two discs through each other has force-free stages, a zero error estimate, and
