@@ -3,9 +3,10 @@
 # see the same load (docs/performance.md). Prints one line per run and the medians and the median
 # of the pairwise new/old ratios.
 # Usage: compare_rates.sh OLD_EXE NEW_EXE [THREADS=1] [ALTERNATIONS=8] [STEPS=4000]
+# BENCH_ARGS (environment): more arguments for both, e.g. "--set time_step.fraction_of_tc=0.02".
 set -euo pipefail
 old=$1 new=$2 threads=${3:-1} n=${4:-8} steps=${5:-4000}
-rate() { "$1" bench --threads "$threads" --steps "$steps" --repeats 3 2>&1 |
+rate() { "$1" bench ${BENCH_ARGS:-} --threads "$threads" --steps "$steps" --repeats 3 2>&1 |
   grep -oE '^ +[0-9.e+]+ particle-steps/s' | awk '{print $1}'; }
 olds=() news=() ratios=()
 for k in $(seq "$n"); do

@@ -5,5 +5,6 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$here/scripts/setup.sh"
-"$here/build/src/cli/drumdem" run --out drumdem-out "$@"
+# --overwrite: a second quick start replaces the first one's results (a fresh run refuses a used folder).
+"$here/build/src/cli/drumdem" run --out drumdem-out --overwrite "$@"
 echo "drumdem: pictures: drumdem-out/final.png, drumdem-out/timeseries.png; numbers: drumdem-out/summary.json"

@@ -35,10 +35,10 @@ struct EvaluatePass {
 // measure) on the way. A pass of its own, so that the plain evaluation is not changed by it.
 struct WatchingEvaluatePass : EvaluatePass {
   double worst = 0.0;
-  template <bool Friction, bool Damping>
+  template <bool Friction, bool Damping, bool Untruncated>
   [[gnu::always_inline]] void contact(std::size_t p, const PairLaw& law, const pair::Geometry& g,
                                       const pair::NormalForce& f, bool wall, double spring, double v_floor) {
-    EvaluatePass::contact<Friction, Damping>(p, law, g, f, wall, spring, v_floor);
+    EvaluatePass::contact<Friction, Damping, Untruncated>(p, law, g, f, wall, spring, v_floor);
     worst = std::max(worst, g.xi_m * law.inv_r_min);
   }
 };

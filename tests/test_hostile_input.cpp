@@ -199,12 +199,22 @@ TEST(HostileInput, LongRunPrintsItsEstimatedTimeUpFront) {
 }
 
 // A step set by time_step.dt_s that passes the 0.2 t_c check only because t_c is taken at a tiny
-// impact speed: the run breaks down (exit 3) and the advice names dt_s, not fraction_of_tc.
+// impact speed: the gate refuses it naming dt_s (exit 2); past the gate (--no-verify) the run breaks
+// down (exit 3) and the advice names dt_s, not fraction_of_tc.
 TEST(HostileInput, InstabilityAdviceNamesDtSWhenDtSSetTheStep) {
   const std::string dir = fresh_dir("hostile", "advice");
-  const auto r = run_drumdem({"run", small_scene, "--set", "time_step.tc_impact_speed_m_s=1e-6", "--set",
-                              "time_step.dt_s=3e-4", "--quiet", "--threads", "1", "--out", dir + "/out"},
-                             dir + "/log");
+  const std::vector<std::string> args = {"run",       small_scene,
+                                         "--set",     "time_step.tc_impact_speed_m_s=1e-6",
+                                         "--set",     "time_step.dt_s=3e-4",
+                                         "--quiet",   "--threads",
+                                         "1",         "--out",
+                                         dir + "/out"};
+  const auto gated = run_drumdem(args, dir + "/gated.log");
+  EXPECT_EQ(gated.status, 2) << gated.output;
+  EXPECT_NE(gated.output.find("time_step.dt_s = 0.0003: the scene fails the gate"), std::string::npos) << gated.output;
+  std::vector<std::string> past_gate = args;
+  past_gate.push_back("--no-verify");
+  const auto r = run_drumdem(past_gate, dir + "/log");
   EXPECT_EQ(r.status, 3) << r.output;
   EXPECT_NE(r.output.find("try a smaller time_step.dt_s"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("fraction_of_tc"), std::string::npos) << r.output;

@@ -310,7 +310,7 @@ TEST(SceneIo, TimeStepAgainstContactTime) {
   EXPECT_EQ(input_error([&] { check_time_step(s, 2.4e-5, 1.25e-4); }), "");
   Scene by_fraction;
   const std::string msg = input_error([&] { check_time_step(by_fraction, 3e-5, 1.25e-4); });
-  EXPECT_NE(msg.find("time_step.fraction_of_tc = 0.02"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("time_step.fraction_of_tc = 0.01"), std::string::npos) << msg;
 }
 
 }  // namespace

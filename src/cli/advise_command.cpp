@@ -13,6 +13,7 @@
 #include "src/bench/prepared_state.hpp"
 #include "src/bench/step_timing.hpp"
 #include "src/cli/commands.hpp"
+#include "src/cli/gate_call.hpp"
 #include "src/drum/drum_setup.hpp"
 #include "src/drum/scene_io.hpp"
 #include "src/error.hpp"
@@ -81,6 +82,7 @@ void add_advise(CLI::App& app) {
     if (args->target_tc < 0 || !std::isfinite(args->target_tc))
       reject("--target-tc-error", args->target_tc, "must be a finite number > 0");
     const drum::Scene scene = drum::load_scene(args->scene_path, args->overrides);
+    check_step_before_gate(scene);
     omp_set_num_threads(1);
     const double tc = scene_contact_time_s(scene), dt_scene = drum::time_step_s(scene, drum::kernel_setup(scene));
     const double rotation_s = 2 * std::numbers::pi / std::abs(drum::drum_omega_rad_s(scene));

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "src/drum/derived_checks.hpp"
 #include "src/drum/drum_setup.hpp"
 #include "src/drum/scene_validate.hpp"
 #include "src/error.hpp"
@@ -30,10 +31,15 @@ void refuse_scene(const drum::Scene& scene, const verification::GateResult& r) {
   reject("time_step.fraction_of_tc", scene.time_step.fraction_of_tc, allowed);
 }
 
+void check_step_before_gate(const drum::Scene& scene) {
+  const auto setup = drum::kernel_setup(scene);
+  const double dt_s = drum::time_step_s(scene, setup), tc_s = drum::smallest_contact_time_s(scene, setup);
+  drum::check_time_step(scene, dt_s, tc_s);
+  drum::check_run_length(scene, dt_s, tc_s);
+}
+
 std::string gate_before_run(const drum::Scene& scene, bool quiet) {
-  // The hard bound of scene validation first (dt <= 0.2 t_c), with its own message.
-  drum::check_time_step(scene, drum::time_step_s(scene, drum::kernel_setup(scene)),
-                        drum::smallest_contact_time_s(scene, drum::kernel_setup(scene)));
+  check_step_before_gate(scene);
   verification::GateOptions o;
   o.quick = true;
   o.recommend_for = {scene.integrator};

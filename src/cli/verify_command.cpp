@@ -29,6 +29,7 @@ void add_verify(CLI::App& app) {
   sub->add_option("--json", args->json_out, "also write the gate's results as JSON to this file");
   sub->callback([args] {
     const drum::Scene scene = drum::load_scene(args->scene_path, args->overrides);
+    check_step_before_gate(scene);
     verification::GateOptions o;
     o.quick = args->quick;
     const verification::GateResult r = verification::run_gate(scene, o);

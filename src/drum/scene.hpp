@@ -52,8 +52,9 @@ struct FillSpec {
 };
 
 struct TimeStepSpec {
-  std::optional<double> dt_s;    // explicit step, or:
-  double fraction_of_tc = 0.02;  // dt = fraction * smallest t_c at impact speed below (t_c/50)
+  std::optional<double> dt_s;  // explicit step, or:
+  double fraction_of_tc =
+      0.01;  // dt = fraction * smallest t_c at impact speed below (t_c/100: the gate, docs/verification.md)
   double tc_impact_speed_m_s = 1.0;
 };
 
