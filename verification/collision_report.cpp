@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <string>
+#include <vector>
 
 namespace drumdem::verification {
 
@@ -11,24 +13,8 @@ double relative_error(double measured, double reference) {
 }
 
 namespace {
-const char* const kOrder[] = {"t_c",
-                              "xi_max",
-                              "t_xi_max",
-                              "e_n",
-                              "xi_end",
-                              "e_t",
-                              "v_i_final_x",
-                              "v_i_final_y",
-                              "omega_i_final",
-                              "v_j_final_x",
-                              "v_j_final_y",
-                              "omega_j_final",
-                              "line_of_centres_turn_rad",
-                              "wall_work_J",
-                              "v_s0",
-                              "v_s_final",
-                              "v_t_final",
-                              "omega_final"};
+// The table's rows after the reference outputs: the slips and the fixed-normal schema's names.
+const char* const kSchemaOutputs[] = {"v_s0", "v_s_final", "v_t_final", "omega_final"};
 // Shown only where the case file publishes them (the fixed-normal schema's names of v_i_final_x, omega_i_final).
 bool schema_alias(const std::string& k) { return k == "v_t_final" || k == "omega_final"; }
 const char* unit(const std::string& k) {
@@ -60,7 +46,9 @@ void print_collision_table(std::ostream& os, const CollisionCase& c, const Colli
     os << "   tangential law " << to_string(c.tangential_law)
        << (c.partner == Partner::concave_wall ? std::string(", wall geometry ") + to_string(c.wall_geometry) : "")
        << " (kernel and references alike)\n";
-  for (const char* k : kOrder) {
+  std::vector<const char*> rows(std::begin(kReferenceOutputs), std::end(kReferenceOutputs));
+  rows.insert(rows.end(), std::begin(kSchemaOutputs), std::end(kSchemaOutputs));
+  for (const char* k : rows) {
     if (!o.measured.count(k) || (schema_alias(k) && !o.published.count(k))) continue;
     const double m = o.measured.at(k), r = o.reference.count(k) ? o.reference.at(k) : NAN;
     std::string pub = "-", rp = "-";

@@ -37,6 +37,23 @@ struct EnergyBudget {
   double residual_relative = 0;  // residual / initial kinetic
 };
 
+// The outputs a reference solution gives a case, in the order the case files list them (the
+// "outputs" that --write-reference writes, and the rows of the collision table).
+inline constexpr const char* kReferenceOutputs[] = {"t_c",
+                                                    "xi_max",
+                                                    "t_xi_max",
+                                                    "e_n",
+                                                    "xi_end",
+                                                    "e_t",
+                                                    "v_i_final_x",
+                                                    "v_i_final_y",
+                                                    "omega_i_final",
+                                                    "v_j_final_x",
+                                                    "v_j_final_y",
+                                                    "omega_j_final",
+                                                    "line_of_centres_turn_rad",
+                                                    "wall_work_J"};
+
 // Output names (measured and reference): t_c, xi_max, t_xi_max, xi_end, e_n (normal relative speed
 // along the line of centres at the end over that at the start), e_t (minus the slip along
 // t = z x n at the end over that at the start), v_s0 and v_s_final (slip along -t, the +x of the

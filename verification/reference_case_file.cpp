@@ -16,25 +16,11 @@ std::string with_reference_outputs(const std::string& json_text, const std::stri
       "solver: they pin the reference (regression) and test the force kernel on kinds of contact that the "
       "independent public files lack. Same schema and geometry as public_cases_2d.json (README \"Case files\"). "
       "Regenerate: drumdem collide --cases FILE --write-reference FILE.";
-  static const char* const kOutputs[] = {"t_c",
-                                         "xi_max",
-                                         "t_xi_max",
-                                         "e_n",
-                                         "xi_end",
-                                         "e_t",
-                                         "v_i_final_x",
-                                         "v_i_final_y",
-                                         "omega_i_final",
-                                         "v_j_final_x",
-                                         "v_j_final_y",
-                                         "omega_j_final",
-                                         "line_of_centres_turn_rad",
-                                         "wall_work_J"};
   for (std::size_t k = 0; k < cases.size(); ++k) {
     CollisionOutcome o;
     attach_reference(cases[k], o);
     nlohmann::json out = nlohmann::json::object();
-    for (const char* name : kOutputs)
+    for (const char* name : kReferenceOutputs)
       if (o.reference.count(name)) out[name] = o.reference.at(name);
     doc["cases"][k]["outputs"] = out;
   }
