@@ -11,7 +11,9 @@
 
 #include "src/drum/drum_run.hpp"
 #include "src/drum/drum_setup.hpp"
+#include "src/drum/scene_validate.hpp"
 #include "src/drum/scene_writer.hpp"
+#include "src/error.hpp"
 
 namespace drumdem::bench {
 namespace {
@@ -28,16 +30,44 @@ bool finished(const Checkpoint& c, const std::string& scene_toml) {
 }
 
 // The checkpoint at path if it is readable and of this scene, else nullopt (a note on stderr for
-// an unreadable one).
+// an unreadable one or one of another scene: a checkpoint of an older format, a hash collision).
 std::optional<Checkpoint> checkpoint_of_scene(const std::string& path, const std::string& scene_toml) {
-  if (!fs::exists(path)) return std::nullopt;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return std::nullopt;
   try {
     Checkpoint c = drum::read_checkpoint(path);
     if (c.scene_toml == scene_toml) return c;
+    std::cerr << "drumdem bench: ignoring " << path << ": it holds another scene\n";
   } catch (const std::exception& e) {
-    std::cerr << "drumdem bench: cached state unusable (" << e.what() << "), preparing it again\n";
+    std::cerr << "drumdem bench: ignoring an unusable cached state: " << e.what() << "\n";
   }
   return std::nullopt;
+}
+
+// The preparation run in dir, resumed from its checkpoint or from the start; its checkpoint at the
+// end. A stop signal propagates as RunInterrupted, saying that the next call resumes.
+void run_preparation(const drum::Scene& prep, const fs::path& dir, bool resume, bool quiet) {
+  drum::RunOptions ro;
+  ro.out_dir = dir.string();
+  ro.quiet = quiet;
+  if (resume) ro.resume_dir = ro.out_dir;
+  try {
+    drum::run_drum(prep, ro);
+  } catch (const drum::RunInterrupted& e) {  // "interrupted by SIGTERM at t = ... steps; checkpoint ..."
+    const std::string what = e.what();
+    throw drum::RunInterrupted(e.signal_number(), what.substr(0, what.find(';')) +
+                                                      "; the preparation's checkpoint is in " + dir.string() +
+                                                      ": the next drumdem bench of this scene resumes it");
+  }
+}
+
+// Empties the cache entry dir for a preparation from the start: a killed or older drumdem may have
+// left results there (an unreadable checkpoint, a time series without its checkpoint) that a fresh
+// drum run would refuse to overwrite. Everything in dir is the cache's own.
+void clear_entry(const fs::path& dir) {
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  if (ec) throw OutputError("drumdem bench: cannot clear the cache entry " + dir.string() + " (" + ec.message() + ")");
 }
 
 }  // namespace
@@ -79,47 +109,48 @@ drum::Scene preparation_scene(const drum::Scene& scene) {
 
 PreparedState prepared_state(const drum::Scene& scene, const std::string& cache_dir, bool quiet) {
   const drum::Scene prep = preparation_scene(scene);
+  drum::validate(prep);  // first: an InputError below is then the cache's, not the scene's
   const std::string key = drum::to_toml(prep);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(drum::fnv1a64(key.data(), key.size())));
   const fs::path dir = fs::path(cache_dir.empty() ? default_cache_folder() : cache_dir) / ("bench-" + std::string(hex));
   PreparedState out;
   out.file = (dir / kPreparedFile).string();
-  if (auto c = checkpoint_of_scene(out.file, key); c && finished(*c, key)) {
-    out.checkpoint = std::move(*c);
+  std::optional<Checkpoint> entry = checkpoint_of_scene(out.file, key);
+  if (entry && finished(*entry, key)) {
+    out.checkpoint = std::move(*entry);
     out.how = Preparation::cached;
     return out;
   }
+  std::error_code ec;
+  fs::remove(out.file, ec);  // not a finished preparation of this scene: the cache holds no other
 
-  // The preparation run in dir: resumed from its checkpoint when one of this scene is there.
+  // The preparation run in dir: resumed (or, already finished, taken over) from its checkpoint when
+  // one of this scene is there, else from the start in an emptied folder.
   const std::string work = (dir / drum::checkpoint_file_name).string();
   std::optional<Checkpoint> last = checkpoint_of_scene(work, key);
-  if (!last || !finished(*last, key)) {
-    drum::RunOptions ro;
-    ro.out_dir = dir.string();
-    ro.quiet = quiet;
-    if (last) {
-      ro.resume_dir = ro.out_dir;
-      out.how = Preparation::resumed;
-      if (!quiet)
-        std::cerr << "drumdem bench: resuming the interrupted preparation in " << dir.string()
-                  << " at t = " << last->system.t_s << " s\n";
-    } else if (!quiet) {
-      std::cerr << "drumdem bench: preparing established flow (cached in " << dir.string() << ")\n";
-    }
-    last.reset();
+  if (last && !finished(*last, key)) {
+    if (!quiet)
+      std::cerr << "drumdem bench: resuming the interrupted preparation in " << dir.string()
+                << " at t = " << last->system.t_s << " s\n";
     try {
-      drum::run_drum(prep, ro);
-    } catch (const drum::RunInterrupted& e) {  // "interrupted by SIGTERM at t = ... steps; checkpoint ..."
-      const std::string what = e.what();
-      throw drum::RunInterrupted(e.signal_number(), what.substr(0, what.find(';')) +
-                                                        "; the preparation's checkpoint is in " + dir.string() +
-                                                        ": the next drumdem bench of this scene resumes it");
+      run_preparation(prep, dir, true, quiet);
+    } catch (const InputError& e) {  // e.g. its timeseries.csv is gone or cut short: prepared afresh
+      std::cerr << "drumdem bench: the preparation in " << dir.string() << " cannot be resumed (" << e.what()
+                << "); preparing it from the start\n";
+      last.reset();
     }
-    last = drum::read_checkpoint(work);
-    if (!finished(*last, key))
-      throw std::runtime_error("drumdem bench: the preparation in " + dir.string() + " did not finish");
   }
+  if (last) {
+    out.how = Preparation::resumed;
+  } else {
+    if (!quiet) std::cerr << "drumdem bench: preparing established flow (cached in " << dir.string() << ")\n";
+    clear_entry(dir);
+    run_preparation(prep, dir, false, quiet);
+  }
+  last = drum::read_checkpoint(work);
+  if (!finished(*last, key))
+    throw std::runtime_error("drumdem bench: the preparation in " + dir.string() + " did not finish");
   drum::write_checkpoint(out.file, *last);  // atomic: a prepared.bin is always a whole, finished one
   out.checkpoint = std::move(*last);
   return out;

@@ -2,10 +2,13 @@
 // The prepared states of drumdem bench: a scene run through settling, spin-up and one rotation of
 // flow, so that the benchmark times established flow. Cached per resolved preparation scene in
 // CACHE/bench-<hash>/, where the preparation runs as an ordinary drum run (checkpoint.bin,
-// timeseries.csv, ...) and, once it has finished, leaves prepared.bin: its final checkpoint,
-// written atomically (temporary file, fsync, rename). Only a prepared.bin of the same scene whose
-// run is finished is a cache hit. An interrupted preparation (SIGINT, SIGTERM, SIGHUP, a time
-// limit, a kill) leaves no prepared.bin; the next call resumes it from its last checkpoint.
+// timeseries.csv, ...) and, once it has finished, leaves prepared.bin, the cache entry: its final
+// checkpoint, written atomically (temporary file, fsync, rename). Only a prepared.bin of the same
+// scene whose run is finished (phase and rotations) is a cache hit; any other prepared.bin is
+// removed. An interrupted preparation (SIGINT, SIGTERM, SIGHUP, a time limit, a kill) leaves no
+// prepared.bin; the next call resumes it from its last checkpoint. A preparation that cannot be
+// resumed (an unreadable checkpoint, one of an older format, its time series gone) is run again
+// from the start in the emptied folder.
 #include <string>
 
 #include "src/drum/checkpoint.hpp"
@@ -13,6 +16,8 @@
 
 namespace drumdem::bench {
 
+// cached: prepared.bin was there; resumed: an earlier call's preparation was continued (or, found
+// finished, taken over); fresh ("new"): prepared from the start by this call.
 enum class Preparation { cached, resumed, fresh };
 const char* to_string(Preparation p);
 
