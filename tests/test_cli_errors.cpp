@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/terminal_helpers.hpp"
 #include "tests/test_helpers.hpp"
 
 namespace {
@@ -166,6 +167,26 @@ TEST(Cli, QuietRunPrintsTheResultLineOnly) {
   ASSERT_EQ(lines.size(), 1u) << r.output;
   EXPECT_EQ(lines[0].rfind("drumdem run: 0.02", 0), 0u) << r.output;
   EXPECT_NE(lines[0].find("rotations in"), std::string::npos) << r.output;
+}
+
+// --quiet on a terminal as well: no bar, no scene, the result line only.
+TEST(Cli, QuietRunOnATerminalPrintsTheResultLineOnly) {
+  const auto r =
+      drumdem::testing::run_on_terminal(std::string(DRUMDEM_EXE) + " " + quick_run("quiet_tty") + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+  const std::vector<std::string> lines = lines_of(r.err);
+  ASSERT_EQ(lines.size(), 1u) << r.err;
+  EXPECT_EQ(lines[0].rfind("drumdem run: 0.02", 0), 0u) << r.err;
+}
+
+// Without --quiet on a terminal: the scene, then the live bar redrawn in place, no plain lines.
+TEST(Cli, RunOnATerminalDrawsTheLiveBar) {
+  const auto r = drumdem::testing::run_on_terminal(std::string(DRUMDEM_EXE) + " " + quick_run("tty"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("---- resolved scene ----"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("\r[########################] 0.0200/0.02 rotations"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("elapsed"), std::string::npos) << r.err;  // a plain progress line's word
 }
 
 // Without --quiet and with stderr not a terminal (here a pipe): the resolved scene, then at most

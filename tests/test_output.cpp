@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +21,7 @@
 #include "src/output/snapshot_png.hpp"
 #include "src/output/timeseries_plot.hpp"
 #include "src/output/vtk_writer.hpp"
+#include "tests/terminal_helpers.hpp"
 
 namespace fs = std::filesystem;
 using namespace drumdem::output;
@@ -348,6 +350,23 @@ TEST(Progress, PlainModePrintsAtMostOneLinePerSample) {
   EXPECT_EQ(got[1].rfind("0.5/1 rotations  t = 0.740 s", 0), 0u) << got[1];
   EXPECT_EQ(got[2].rfind("0.75/1 rotations  t = 0.760 s", 0), 0u) << got[2];
   EXPECT_EQ(got[3].rfind("1/1 rotations  t = 1.000 s", 0), 0u) << got[3];
+}
+
+// On a terminal: one live bar, redrawn in place (\r, at most 5 times a second), ended by one
+// newline, never the plain lines; the count as fine as the total (0.050/0.05, not 0.1/0.05).
+TEST(Progress, TerminalModeRedrawsOneLiveBar) {
+  const std::string out = drumdem::testing::stderr_on_terminal([] {
+    Progress p(0.05, "rotations", /*force_plain=*/false, /*line_every_units=*/0.01);
+    for (const double done : {0.01, 0.02, 0.03, 0.04, 0.05}) p.update(done, done, 1.5e5);
+    p.finish();
+  });
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out.front(), '\r') << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  EXPECT_EQ(out.back(), '\n') << out;
+  EXPECT_EQ(out.find("elapsed"), std::string::npos) << out;  // a plain line's word
+  const std::string last = out.substr(out.rfind('\r'));
+  EXPECT_EQ(last.rfind("\r[########################] 0.050/0.05 rotations  t = 0.050 s", 0), 0u) << last;
 }
 
 TEST(Progress, DurationsReadAsAPersonWritesThem) {

@@ -91,10 +91,14 @@ void Progress::finish() {
 }
 
 void Progress::draw_terminal_line() {
+  // Decimals for two significant digits of the smaller of the total and the line interval, so that
+  // 0.05 of 0.05 rotations reads 0.050/0.05, not 0.1/0.05; at least one, as in 4.2/10.
+  const double finest = std::min(total_ > 0 ? total_ : 1.0, line_every_);
+  const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(finest))) + 1, 1, 6);
   char buf[256];
-  std::snprintf(buf, sizeof buf, "\r%s %5.1f/%g %s  t = %.3f s  %.3g steps/s  ETA %s\x1b[K",
-                bar(total_ > 0 ? done_ / total_ : 0).c_str(), done_, total_, unit_.c_str(), sim_time_s_, steps_per_s_,
-                format_duration_s(eta_s()).c_str());
+  std::snprintf(buf, sizeof buf, "\r%s %5.*f/%g %s  t = %.3f s  %.3g steps/s  ETA %s\x1b[K",
+                bar(total_ > 0 ? done_ / total_ : 0).c_str(), decimals, done_, total_, unit_.c_str(), sim_time_s_,
+                steps_per_s_, format_duration_s(eta_s()).c_str());
   write_stderr(buf);
   drawn_ = true;
 }

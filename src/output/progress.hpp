@@ -2,7 +2,8 @@
 // Progress of long work (a drum run, a sweep) on stderr.
 //  - stderr is a terminal: one line redrawn in place (\r) at most 5 times a second:
 //      [#########...........]  4.2/10 rotations  t = 0.840 s  2.1e+05 steps/s  ETA 1m12s
-//    the ETA from the average rate since the Progress was made.
+//    the ETA from the average rate since the Progress was made; the count to two significant
+//    digits of the smaller of the total and line_every_units (0.050/0.05 rotations).
 //  - otherwise (a log file, a pipe, a batch job) or force_plain: nothing but one line each time
 //    another line_every_units complete (a drum run: one line a sample):
 //      4/10 rotations  t = 0.800 s  2.1e+05 steps/s  elapsed 53s  ETA 1m19s
