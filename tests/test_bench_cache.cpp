@@ -46,13 +46,18 @@ std::string entry_of(const std::string& cache) {
   return "";
 }
 
+// The JSON result a benchmark printed to `log` (stderr's notes, if any, come first).
+nlohmann::json json_of(const std::string& log) {
+  const std::string out = slurp(log);
+  const auto brace = out.find('{');
+  if (brace == std::string::npos) return nlohmann::json::object();
+  return nlohmann::json::parse(out.substr(brace), nullptr, false);
+}
+
 // Runs the benchmark to its end; its JSON result.
 nlohmann::json bench(const std::string& cache, const std::string& log, const std::string& threads = "1") {
   EXPECT_EQ(wait_status(spawn_drumdem(bench_args(cache, threads), log)), 0) << slurp(log);
-  const std::string out = slurp(log);
-  const auto brace = out.find('{');  // stderr's notes (if any) come first
-  if (brace == std::string::npos) return nlohmann::json::object();
-  return nlohmann::json::parse(out.substr(brace), nullptr, false);
+  return json_of(log);
 }
 
 // Starts a benchmark in an empty cache and sends `signal` once its preparation has written its
@@ -159,6 +164,22 @@ TEST(BenchCache, AnUnusableEntryIsNeverACacheHit) {
   EXPECT_EQ(again.value("prepared_state", ""), "resumed") << again;
   expect_finished_entry(entry);
   EXPECT_EQ(bench(cache, cache + "_cached.log").value("prepared_state", ""), "cached");
+}
+
+// Two benchmarks of one scene at once (as one per integrator would be: both time the same
+// Verlet-prepared flow): one prepares, the other waits for it and takes the finished entry.
+TEST(BenchCache, TwoBenchesOfOneSceneAtOnceRunOnePreparation) {
+  const std::string cache = fresh_test_dir("bench_cache_two");
+  const pid_t first = spawn_drumdem(bench_args(cache), cache + "_first.log");
+  std::vector<std::string> arkode = bench_args(cache);
+  arkode.insert(arkode.end(), {"--set", "integrator=arkode"});
+  ASSERT_TRUE(testing::wait_until([&] { return !entry_of(cache).empty(); }));  // the first is preparing
+  const pid_t second = spawn_drumdem(arkode, cache + "_second.log");
+  EXPECT_EQ(wait_status(first), 0) << slurp(cache + "_first.log");
+  EXPECT_EQ(wait_status(second), 0) << slurp(cache + "_second.log");
+  EXPECT_EQ(json_of(cache + "_first.log").value("prepared_state", ""), "new") << slurp(cache + "_first.log");
+  EXPECT_EQ(json_of(cache + "_second.log").value("prepared_state", ""), "cached") << slurp(cache + "_second.log");
+  expect_finished_entry(entry_of(cache));
 }
 
 // As the README says: every core unless --threads N or OMP_NUM_THREADS says otherwise.

@@ -2,6 +2,7 @@
 # states it times (used by src/cli/bench_command.cpp; the Google Benchmark programs are in bench/).
 add_library(drumdem_bench_harness
   bench_harness.cpp
+  entry_lock.cpp
   prepared_state.cpp
   step_timing.cpp
 )

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <optional>
 
+#include "src/bench/entry_lock.hpp"
 #include "src/drum/drum_run.hpp"
 #include "src/drum/drum_setup.hpp"
 #include "src/drum/scene_validate.hpp"
@@ -114,6 +115,7 @@ PreparedState prepared_state(const drum::Scene& scene, const std::string& cache_
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(drum::fnv1a64(key.data(), key.size())));
   const fs::path dir = fs::path(cache_dir.empty() ? default_cache_folder() : cache_dir) / ("bench-" + std::string(hex));
+  const EntryLock lock(dir.string(), quiet);  // one preparation of an entry at a time
   PreparedState out;
   out.file = (dir / kPreparedFile).string();
   std::optional<Checkpoint> entry = checkpoint_of_scene(out.file, key);
