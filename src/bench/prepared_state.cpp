@@ -45,8 +45,8 @@ std::optional<Checkpoint> checkpoint_of_scene(const std::string& path, const std
   return std::nullopt;
 }
 
-// The preparation run in dir, resumed from its checkpoint or from the start; its checkpoint at the
-// end. A stop signal propagates as RunInterrupted, saying that the next call resumes.
+// The preparation run in dir, resumed from its checkpoint or from the start; it leaves its final
+// checkpoint in dir. A stop signal propagates as RunInterrupted, saying that the next call resumes.
 void run_preparation(const drum::Scene& prep, const fs::path& dir, bool resume, bool quiet) {
   drum::RunOptions ro;
   ro.out_dir = dir.string();
