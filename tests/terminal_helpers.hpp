@@ -64,6 +64,18 @@ class PseudoTerminal {
   int master_ = -1, slave_ = -1;
 };
 
+// Whether this machine gives pseudo-terminals (a container without devpts does not): the tests
+// that need one skip, saying so, rather than fail on the host.
+inline bool pseudo_terminals_available() {
+  const int fd = ::posix_openpt(O_RDWR | O_NOCTTY);
+  if (fd < 0) return false;
+  ::close(fd);
+  return true;
+}
+#define DRUMDEM_REQUIRE_PSEUDO_TERMINAL()                                                                        \
+  if (!drumdem::testing::pseudo_terminals_available()) GTEST_SKIP() << "no pseudo-terminal (/dev/ptmx) on this " \
+                                                                       "machine"
+
 // Runs `command` (sh -c) with stderr on a pseudo-terminal (stdout to /dev/null); its exit status
 // and its stderr. The master side is read while it runs, so the terminal's buffer never fills.
 struct TerminalRun {

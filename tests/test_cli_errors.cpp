@@ -171,6 +171,7 @@ TEST(Cli, QuietRunPrintsTheResultLineOnly) {
 
 // --quiet on a terminal as well: no bar, no scene, the result line only.
 TEST(Cli, QuietRunOnATerminalPrintsTheResultLineOnly) {
+  DRUMDEM_REQUIRE_PSEUDO_TERMINAL();
   const auto r =
       drumdem::testing::run_on_terminal(std::string(DRUMDEM_EXE) + " " + quick_run("quiet_tty") + " --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -182,6 +183,7 @@ TEST(Cli, QuietRunOnATerminalPrintsTheResultLineOnly) {
 
 // Without --quiet on a terminal: the scene, then the live bar redrawn in place, no plain lines.
 TEST(Cli, RunOnATerminalDrawsTheLiveBar) {
+  DRUMDEM_REQUIRE_PSEUDO_TERMINAL();
   const auto r = drumdem::testing::run_on_terminal(std::string(DRUMDEM_EXE) + " " + quick_run("tty"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("---- resolved scene ----"), std::string::npos) << r.err;

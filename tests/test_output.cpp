@@ -355,6 +355,7 @@ TEST(Progress, PlainModePrintsAtMostOneLinePerSample) {
 // On a terminal: one live bar, redrawn in place (\r, at most 5 times a second), ended by one
 // newline, never the plain lines; the count as fine as the total (0.050/0.05, not 0.1/0.05).
 TEST(Progress, TerminalModeRedrawsOneLiveBar) {
+  DRUMDEM_REQUIRE_PSEUDO_TERMINAL();
   const std::string out = drumdem::testing::stderr_on_terminal([] {
     Progress p(0.05, "rotations", /*force_plain=*/false, /*line_every_units=*/0.01);
     for (const double done : {0.01, 0.02, 0.03, 0.04, 0.05}) p.update(done, done, 1.5e5);
