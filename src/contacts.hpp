@@ -45,17 +45,15 @@ struct ContactHistory {
 struct CommitSums {
   double damping_power_W = 0;  // (F_n - k_n xi^1.5) V_n over the contacts
   double wall_power_W = 0;     // power of the moving walls on the discs
-  double friction_J = 0;       // spring energy removed by the truncations
-  // untruncated law only (0 otherwise): the power -F_t v_s the capped forces take from the motion,
-  // and the energy F_t^2 / (2 k_t) their springs store
-  double capped_power_W = 0, tangential_elastic_J = 0;
+  // the power -F_t v_s the tangential forces of the committed springs take from the motion, and the
+  // energy F_t^2 / (2 k_t) those springs store (pair::commit_contact)
+  double tangential_power_W = 0, tangential_elastic_J = 0;
   double worst_fraction = 0;  // largest xi / min(r_i, r_j)
   std::size_t contacts = 0;   // touching pairs after the commit
   void add(const CommitSums& o) {
     damping_power_W += o.damping_power_W;
     wall_power_W += o.wall_power_W;
-    friction_J += o.friction_J;
-    capped_power_W += o.capped_power_W;
+    tangential_power_W += o.tangential_power_W;
     tangential_elastic_J += o.tangential_elastic_J;
     worst_fraction = worst_fraction > o.worst_fraction ? worst_fraction : o.worst_fraction;
     contacts += o.contacts;
@@ -65,32 +63,28 @@ struct CommitSums {
 // Energy that leaves or enters through dissipation and moving walls, accumulated at commits.
 struct EnergyLedger {
   double damping_J = 0;    // dissipated in the normal dashpot (and the lost spring energy of a force-criterion release)
-  double friction_J = 0;   // dissipated by Cundall–Strack truncation of tangential springs (or the capped forces)
+  double friction_J = 0;   // dissipated by the tangential forces (Coulomb sliding)
   double wall_work_J = 0;  // work done on the discs by moving walls
-  // power at the last commit, for the trapezoid rule
+  // at the last commit, for the trapezoid rule: the powers, and the tangential springs' stored energy
   double damping_power_W = 0, wall_power_W = 0, last_t_s = 0;
-  // untruncated law: the capped forces' power and stored energy at the last commit
-  double capped_power_W = 0, tangential_elastic_J = 0;
+  double tangential_power_W = 0, tangential_elastic_J = 0;
   bool started = false;
-  // Books a commit at t_s: the friction loss as it is, the powers by the trapezoid rule since the
-  // last commit (docs/model.md "Energy and momentum budgets"). Under the untruncated law friction is
-  // the work the capped forces took from the motion (trapezoid rule) less the growth of their stored
-  // energy F_t^2 / (2 k_t); under the truncated law those sums are 0 and nothing of this is booked.
+  // Books a commit at t_s: the powers by the trapezoid rule since the last commit, and as friction
+  // the work the tangential forces took from the motion (trapezoid rule) less the growth of their
+  // springs' stored energy (docs/model.md "Energy and momentum budgets"). Both are second order in
+  // the step for a second-order integrator; the energy a Cundall–Strack truncation removes, booked as
+  // it happens, over-books by 1/2 k_t (v_s dt)^2 per sliding step (first order).
   void book(const CommitSums& sums, double t_s) {
-    friction_J += sums.friction_J;
-    const bool capped =
-        sums.capped_power_W != 0 || sums.tangential_elastic_J != 0 || capped_power_W != 0 || tangential_elastic_J != 0;
     if (started) {
       const double dt = t_s - last_t_s;
       damping_J += 0.5 * dt * (damping_power_W + sums.damping_power_W);
       wall_work_J += 0.5 * dt * (wall_power_W + sums.wall_power_W);
-      if (capped)
-        friction_J +=
-            0.5 * dt * (capped_power_W + sums.capped_power_W) - (sums.tangential_elastic_J - tangential_elastic_J);
+      friction_J += 0.5 * dt * (tangential_power_W + sums.tangential_power_W) -
+                    (sums.tangential_elastic_J - tangential_elastic_J);
     }
     damping_power_W = sums.damping_power_W;
     wall_power_W = sums.wall_power_W;
-    capped_power_W = sums.capped_power_W;
+    tangential_power_W = sums.tangential_power_W;
     tangential_elastic_J = sums.tangential_elastic_J;
     last_t_s = t_s;
     started = true;

@@ -159,12 +159,13 @@ struct HistoryArrays {
 //  - at the onset the contact's k_t is fixed from the impact normal speed;
 //  - the dissipated power (F_n - k_n xi^1.5) V_n is summed: the dashpot, or the spring released by
 //    the force criterion's clamp;
-//  - truncated law: the spring is truncated to the Coulomb cap (Cundall & Strack 1979), the spring
-//    energy that removes is summed as friction, and the power of a moving wall through the spring
-//    is summed;
-//  - untruncated law (the study's literal reading): the spring is kept as it is; the power the
-//    capped force takes from the motion, -F_t v_s, and the energy it stores, F_t^2 / (2 k_t), are
-//    summed (the ledger books their difference as friction), and the moving wall's power -F_t R Omega.
+//  - truncated law: the spring is truncated to the Coulomb cap (Cundall & Strack 1979);
+//  - both laws: the power the tangential force of the committed spring takes from the motion,
+//    -F_t v_s, and the energy that spring stores, F_t^2 / (2 k_t), are summed (the ledger books the
+//    work less the growth of the stored energy as friction: second order, where booking the energy a
+//    truncation removes is first order), and the moving wall's power -F_t R Omega. Truncated, the
+//    committed force is -k_t zeta after the truncation; untruncated (the study's literal reading)
+//    the spring is kept as it is and the force capped.
 template <bool Friction, bool Damping, bool Untruncated>
 [[gnu::always_inline]] inline void commit_contact(const PairLaw& law, const Geometry& g, const NormalForce& f,
                                                   bool wall, double zeta_m, double v_floor_m_s, const HistoryArrays& h,
@@ -179,14 +180,15 @@ template <bool Friction, bool Damping, bool Untruncated>
   if constexpr (Damping)  // without a dashpot F_n is its elastic part (the clamp never acts): nothing dissipated
     sums.damping_power_W += (f.f_n_N - contact::normal_elastic_force(law.k_n, g.xi_m, f.sqrt_xi)) * g.vn_m_s;
   if constexpr (Friction && !Untruncated) {
-    const double k_t = h.k_t[p], truncated = contact::truncate_spring(h.inv_k_t[p], zeta_m, law.mu, f.f_n_N);
-    // 1/2 k_t (zeta^2 - truncated^2), factored: exactly 0 in stick, whatever the compiler fuses
-    sums.friction_J += 0.5 * k_t * ((zeta_m - truncated) * (zeta_m + truncated));
+    const double truncated = contact::truncate_spring(h.inv_k_t[p], zeta_m, law.mu, f.f_n_N);
+    const double minus_f_t = h.k_t[p] * truncated;  // F_t = -k_t zeta, within the cap
+    sums.tangential_power_W += minus_f_t * g.vs_m_s;
+    sums.tangential_elastic_J += 0.5 * minus_f_t * truncated;
     h.zeta[p] = truncated;
-    if (wall) sums.wall_power_W += k_t * truncated * g.wall_speed_m_s;  // -F_t R Omega, F_t = -k_t zeta
+    if (wall) sums.wall_power_W += minus_f_t * g.wall_speed_m_s;
   } else if constexpr (Friction) {
     const double f_t = contact::tangential_force(h.k_t[p], zeta_m, law.mu, f.f_n_N);
-    sums.capped_power_W -= f_t * g.vs_m_s;
+    sums.tangential_power_W -= f_t * g.vs_m_s;
     sums.tangential_elastic_J += 0.5 * f_t * f_t * h.inv_k_t[p];
     h.zeta[p] = zeta_m;
     if (wall) sums.wall_power_W -= f_t * g.wall_speed_m_s;

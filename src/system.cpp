@@ -161,6 +161,15 @@ void System::reorder_discs(const std::vector<std::uint32_t>& order) {
   ++epoch_;
 }
 
+void System::rebook_tangential() {
+  State state = state_;
+  ContactHistory history = history_;
+  EnergyLedger fresh;
+  kernel_.commit(state.view(), pairs_, history, t_s_, fresh);
+  ledger_.tangential_power_W = fresh.tangential_power_W;
+  ledger_.tangential_elastic_J = fresh.tangential_elastic_J;
+}
+
 void System::restore(const SystemSnapshot& s) {
   const Layout l = s.state.layout();
   auto mismatch = [](const std::string& what) { throw std::invalid_argument("System::restore: " + what); };

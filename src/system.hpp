@@ -126,6 +126,10 @@ class System {
   // exactly as it would have.
   SystemSnapshot snapshot() const;
   void restore(const SystemSnapshot& snapshot);
+  // The ledger's tangential power and stored spring energy at the last commit, booked afresh from the
+  // state (a commit of a committed state changes no contact), for a snapshot that lacks them: one of
+  // a checkpoint older than format 5 under the truncated law (src/drum/checkpoint.hpp).
+  void rebook_tangential();
 
  private:
   ForceKernel kernel_;

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -224,6 +225,65 @@ TEST(Checkpoint, AFormatTwoCheckpointIsReadAndGoesOn) {
   }
   EXPECT_GT(sys.time(), t0);
   EXPECT_LT(sys.last_commit().max_overlap_fraction, 0.2);
+}
+
+// A checkpoint older than format 5 under the truncated law has no tangential terms in its ledger
+// (that law then booked friction at the truncations): System::rebook_tangential books them from the
+// state, so that the first steps after the resume do not book the springs' whole stored energy as
+// negative friction (DrumRun::resume calls it for such a checkpoint).
+TEST(Checkpoint, AnOlderCheckpointsLedgerGetsItsTangentialTermsFromTheState) {
+  const Checkpoint c = read_checkpoint(std::string(DRUMDEM_TEST_DATA) + "/checkpoint_v2_small_test.bin");
+  ASSERT_LT(c.format_version, 5u);
+  const Scene scene = parse_scene(c.scene_toml, "checkpoint");
+  const std::vector<Disc> discs = initial_placement(scene, disc_counts(scene));
+  std::vector<std::uint32_t> species;
+  for (const Disc& d : discs) species.push_back(static_cast<std::uint32_t>(d.species));
+  // the budget's change over the first 100 steps after the restore, and over the 100 after those
+  auto budget_changes = [&](bool rebook, double& stored_J) {
+    System sys(ForceKernel(kernel_setup(scene), species), discs, PairList{});
+    sys.restore(c.system);
+    EXPECT_EQ(sys.ledger().tangential_elastic_J, 0.0);
+    if (rebook) sys.rebook_tangential();
+    stored_J = sys.kernel().energy(sys.state().view(), sys.pairs(), sys.history()).tangential_elastic_J;
+    // the springs' energy as the commit at this state sums it: that of the state, but for springs a
+    // hair beyond the cap that the commit truncates (measured 5.8e-6 of it on this file, written by an
+    // older drumdem; asserted at 2x)
+    if (rebook) {
+      EXPECT_NEAR(sys.ledger().tangential_elastic_J, stored_J, 1.2e-5 * stored_J);
+    }
+    NeighbourList nl(c.neighbour_skin_m);
+    nl.restore(c.neighbours);
+    auto verlet = make_integrator(c.integrator);
+    EXPECT_TRUE(verlet->restore_state(sys, c.integrator_state));
+    auto budget = [&] {
+      const MechanicalEnergy e = sys.kernel().energy(sys.state().view(), sys.pairs(), sys.history());
+      const EnergyLedger& l = sys.ledger();
+      return e.total() + l.damping_J + l.friction_J - l.wall_work_J;
+    };
+    std::pair<double, double> changes;
+    for (double* change : {&changes.first, &changes.second}) {
+      const double b0 = budget();
+      for (int k = 0; k < 100; ++k) {
+        verlet->advance(sys, time_step_s(scene, kernel_setup(scene)));
+        maintain_neighbours(sys, nl);
+      }
+      *change = budget() - b0;
+    }
+    return changes;
+  };
+  double stored_J = 0;
+  const auto without = budget_changes(false, stored_J), with = budget_changes(true, stored_J);
+  std::printf(
+      "format-2 checkpoint: stored spring energy %.3e J; budget change over the first 100 steps %.3e J "
+      "without the rebooking, %.3e J with it (%.3e J over the next 100)\n",
+      stored_J, without.first, with.first, with.second);
+  ASSERT_GT(stored_J, 0);
+  // Measured: stored 4.56e-8 J; without -4.550e-8 J, with 7.6e-10 J (1.7e-2 of the stored energy; the
+  // next 100 steps 1.0e-11 J: the integrator's error comes in bursts as contacts begin and end).
+  // Without, the stored energy is booked as negative friction, beside that error; with, only the
+  // error is left (asserted at 3x its measured share).
+  EXPECT_NEAR(without.first, -stored_J, 5 * std::abs(with.first));
+  EXPECT_LT(std::abs(with.first), 0.05 * stored_J);
 }
 
 // (e) A scene that differs from the checkpoint's, given as --set or as a file.

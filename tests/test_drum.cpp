@@ -2,6 +2,8 @@
 // filling, settling, observables, the sign of segregation, and the files a person looks at.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -131,22 +133,79 @@ TEST(DrumRun, HeavierBigDiscsSitFurtherOut) {
   EXPECT_LT(sum_delta / 2, -0.05);
 }
 
-TEST(DrumRun, DiscCountIsConservedAndNothingOverlapsDeeply) {
-  run_small("drum_count", {"output.rotations=0.5", "output.sample_every_rotations=0.1"});
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+  return cells;
+}
+
+// The disc count, the overlaps and the energy budget of every sample (docs/scenes.md "The outputs'
+// columns"). The budget's residual since the first sample, relative to the wall's work since, and
+// summary.json's over its window meet issue #10's target, 1e-3 per rotation at the recommended step
+// t_c/100; measured on this half rotation 4.72e-5 (worst sample) and 1.09e-4 (window), asserted at
+// 5x those (docs/verification.md "The drum's energy budget").
+TEST(DrumRun, DiscCountIsConservedNothingOverlapsDeeplyAndTheEnergyBudgetCloses) {
+  const nlohmann::json sum = run_small("drum_count", {"output.rotations=0.5", "output.sample_every_rotations=0.1"});
   std::ifstream in(::testing::TempDir() + "drum_count/timeseries.csv");
   std::string header, row;
   std::getline(in, header);
+  const std::vector<std::string> names = csv_cells(header);
+  auto column = [&](const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    return static_cast<std::size_t>(it - names.begin());
+  };
+  const std::size_t big = column("count_big"), small = column("count_small"), overlap = column("max_overlap_fraction");
+  const std::size_t residual = column("energy_residual_over_wall_work"), work = column("wall_work_since_start_J");
   int rows = 0;
+  double worst = 0;
   while (std::getline(in, row)) {
     ++rows;
-    // columns: t_s,rotations,chi,count_big,h_big_m,...,count_small,...,max_overlap_fraction,...
-    std::vector<std::string> cells;
-    std::stringstream ss(row);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    EXPECT_EQ(std::stoi(cells[3]) + std::stoi(cells[8]), 227);
-    EXPECT_LT(std::stod(cells[13]), 0.05);  // overlaps stay a few per cent of a radius
+    const std::vector<std::string> cells = csv_cells(row);
+    ASSERT_EQ(cells.size(), names.size());
+    EXPECT_EQ(std::stoi(cells[big]) + std::stoi(cells[small]), 227);
+    EXPECT_LT(std::stod(cells[overlap]), 0.05);  // overlaps stay a few per cent of a radius
+    for (const char* energy :
+         {"kinetic_J", "gravitational_J", "elastic_J", "damping_J", "friction_J", "wall_work_J", "energy_residual_J"})
+      EXPECT_TRUE(std::isfinite(std::stod(cells[column(energy)]))) << energy << " in row " << rows;
+    if (rows > 1) {
+      EXPECT_GT(std::stod(cells[work]), 0) << "the turning wall drives the discs";
+    }
+    worst = std::max(worst, std::abs(std::stod(cells[residual])));
   }
   EXPECT_GE(rows, 5);
+  std::printf(
+      "small scene, half a rotation at t_c/100: |energy residual| / wall work <= %.2e per sample, %.2e over "
+      "the summary's window\n",
+      worst, double(sum["energy"]["residual_over_wall_work"]));
+  EXPECT_LT(worst, 2.4e-4);
+  EXPECT_GT(double(sum["energy"]["wall_work_J"]), 0);
+  EXPECT_LT(std::abs(double(sum["energy"]["residual_over_wall_work"])), 5.5e-4);
+}
+
+// The budget's residual over a rotation of established flow (after the 0.25 rotations of spin-up),
+// relative to the wall's work over it, at t_c/25 and t_c/50: velocity Verlet is second order, and
+// so is the booking (friction by the trapezoid rule of its work, docs/model.md "Energy and momentum
+// budgets"), so the order is 2. The runs' trajectories differ (the flow is chaotic), which scatters
+// the two-step estimate: measured 2.04, 2.06, 2.02 for fill seeds 1, 2, 3 (and 1.71-2.28 for t_c/50
+// to t_c/200, docs/verification.md "The drum's energy budget"), so the band is 2 +- 0.3. The former
+// booking at the truncations was first order (docs/model.md) and fails it.
+TEST(DrumRun, EnergyResidualConvergesAtVerletsOrder) {
+  double relative[2];
+  for (const int k : {0, 1}) {
+    const std::string fraction = k == 0 ? "0.04" : "0.02";
+    const nlohmann::json sum =
+        run_small("drum_energy_" + fraction, {"time_step.fraction_of_tc=" + fraction, "output.rotations=1.25",
+                                              "output.sample_every_rotations=0.25", "output.summary_last_rotations=1"});
+    relative[k] = double(sum["energy"]["residual_over_wall_work"]);
+    EXPECT_GT(double(sum["energy"]["wall_work_J"]), 0);
+  }
+  const double order = std::log2(std::abs(relative[0] / relative[1]));
+  std::printf("small scene, one rotation: energy residual / wall work %.3e at t_c/25, %.3e at t_c/50: order %.2f\n",
+              relative[0], relative[1], order);
+  EXPECT_GT(order, 1.7);
+  EXPECT_LT(order, 2.3);
 }
 
 TEST(DrumRun, TooLargeStepStopsWithItsRatioToTc) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "verification/many_disc.hpp"
 
@@ -20,17 +21,18 @@ ManyDiscRun run_gas(TangentialLaw law, const std::string& integrator, double ste
   return run_many_disc(gas, integrator, IntegratorOptions{}, gas.contact_time_s / steps_per_tc, 0.01);
 }
 
+// Both laws book friction as the tangential force's work by the trapezoid rule less the growth of
+// the springs' stored energy (src/contacts.hpp EnergyLedger, docs/model.md "Energy and momentum
+// budgets"), a second-order booking. Theory: the residual converges at the integrator's order on
+// these contacts, 2 for Verlet; Gear's is capped at 1.5-2.5 by the non-analytic force at contact
+// onset (docs/integrators.md "Why no integrator reaches its nominal order") and by the booking's 2.
 // Measured (150 discs, 0.01 s, residual / energy scale at t_c/50 and t_c/100):
-//   truncated   verlet 8.46e-3, 4.24e-3 (order 1.00)   gear5 1.05e-2, 4.97e-3 (1.09)
+//   truncated   verlet 1.37e-3, 3.60e-4 (order 1.93)   gear5 9.71e-4, 2.69e-4 (1.85)
 //   untruncated verlet 1.41e-3, 3.74e-4 (1.92)         gear5 9.44e-4, 2.70e-4 (1.81)
-// The truncated law's booking at the step-end truncations over-books friction by 1/2 k_t (v_s dt)^2
-// per sliding step, first order (docs/model.md "Energy and momentum budgets"); the untruncated law's
-// work by the trapezoid rule less the stored F_t^2/(2 k_t) has no such term and closes at second
-// order. Asserted: the orders (truncated 0.8-1.3, untruncated >= 1.6) and that the untruncated
-// budget closes better than the truncated one at the same step.
+// (booked at the truncations, the truncated law gave verlet 8.46e-3, 4.24e-3, order 1.00). Asserted:
+// Verlet 2 +- 0.3 (the scatter of a two-step estimate, as tests/test_drum.cpp), Gear 1.5-2.3.
 TEST(TangentialLaw, EnergyBudgetClosesUnderBothLawsAndConvergesWithTheStep) {
   for (const char* integrator : {"verlet", "gear5"}) {
-    double coarse_residual[2] = {0, 0};
     for (const TangentialLaw law : {TangentialLaw::truncated, TangentialLaw::untruncated}) {
       const ManyDiscRun coarse = run_gas(law, integrator, 50), fine = run_gas(law, integrator, 100);
       ASSERT_EQ(coarse.failure, "") << to_string(law) << " " << integrator;
@@ -38,15 +40,10 @@ TEST(TangentialLaw, EnergyBudgetClosesUnderBothLawsAndConvergesWithTheStep) {
       const double order = std::log2(std::abs(coarse.energy_residual_relative / fine.energy_residual_relative));
       std::printf("[ tangential law ] %-11s %-6s energy residual %.2e at t_c/50, %.2e at t_c/100 (order %.2f)\n",
                   to_string(law), integrator, coarse.energy_residual_relative, fine.energy_residual_relative, order);
-      coarse_residual[law == TangentialLaw::untruncated] = std::abs(coarse.energy_residual_relative);
-      if (law == TangentialLaw::truncated) {
-        EXPECT_GT(order, 0.8) << integrator;
-        EXPECT_LT(order, 1.3) << integrator;
-      } else {
-        EXPECT_GT(order, 1.6) << integrator;
-      }
+      const bool verlet = std::string(integrator) == "verlet";
+      EXPECT_GT(order, verlet ? 1.7 : 1.5) << to_string(law) << " " << integrator;
+      EXPECT_LT(order, 2.3) << to_string(law) << " " << integrator;
     }
-    EXPECT_LT(coarse_residual[1], 0.5 * coarse_residual[0]) << integrator;
   }
 }
 

@@ -153,9 +153,13 @@ void put_observables(Writer& w, const Observables& o) {
     w.put(s.orbital_rad_s);
     w.put(s.kinetic_J);
   }
+  const EnergySample& e = o.energy;  // format 5
+  for (double v : {e.kinetic_J, e.gravitational_J, e.elastic_J, e.damping_J, e.friction_J, e.wall_work_J,
+                   o.energy_residual_J, o.wall_work_since_start_J})
+    w.put(v);
 }
 
-Observables get_observables(Reader& r) {
+Observables get_observables(Reader& r, std::uint32_t version) {
   Observables o;
   o.t_s = r.get<double>();
   o.rotations = r.get<double>();
@@ -174,6 +178,10 @@ Observables get_observables(Reader& r) {
     s.orbital_rad_s = r.get<double>();
     s.kinetic_J = r.get<double>();
   }
+  EnergySample& e = o.energy;
+  for (double* v : {&e.kinetic_J, &e.gravitational_J, &e.elastic_J, &e.damping_J, &e.friction_J, &e.wall_work_J,
+                    &o.energy_residual_J, &o.wall_work_since_start_J})
+    *v = version >= 5 ? r.get<double>() : std::numeric_limits<double>::quiet_NaN();  // not recorded before
   return o;
 }
 
@@ -203,7 +211,7 @@ Writer run_section(const RunCounters& c) {
   return w;
 }
 
-RunCounters get_run(Reader& r) {
+RunCounters get_run(Reader& r, std::uint32_t version) {
   RunCounters c;
   const auto phase = r.get<std::uint32_t>();
   if (phase > static_cast<std::uint32_t>(RunPhase::finished))
@@ -232,7 +240,7 @@ RunCounters get_run(Reader& r) {
   }
   const auto samples = r.get<std::uint64_t>();
   if (samples > r.remaining()) r.fail(std::to_string(samples) + " samples cannot fit");
-  for (std::uint64_t k = 0; k < samples; ++k) c.samples.push_back(get_observables(r));
+  for (std::uint64_t k = 0; k < samples; ++k) c.samples.push_back(get_observables(r, version));
   r.expect_end();
   return c;
 }
@@ -267,7 +275,7 @@ Writer system_section(const SystemSnapshot& s) {
   w.put(s.carry.to_epoch);
   std::vector<std::uint64_t> old_of_new(s.carry.old_of_new.begin(), s.carry.old_of_new.end());
   w.put_vector(old_of_new);
-  w.put(l.capped_power_W);  // format 4: the untruncated law's ledger terms
+  w.put(l.tangential_power_W);  // format 4: the untruncated law's ledger terms
   w.put(l.tangential_elastic_J);
   return w;
 }
@@ -329,7 +337,7 @@ SystemSnapshot get_system(Reader& r, std::uint32_t version) {
       r.fail("pair map entry " + std::to_string(q) + " beyond any pair list");
   s.carry.old_of_new.assign(old_of_new.begin(), old_of_new.end());
   if (version >= 4) {
-    l.capped_power_W = r.get<double>();
+    l.tangential_power_W = r.get<double>();
     l.tangential_elastic_J = r.get<double>();
   }
   r.expect_end();
@@ -433,6 +441,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
     whole.fail("checksum mismatch (stored " + hex(stored) + ", computed " + hex(computed) + "): the file is corrupt");
 
   Checkpoint c;
+  c.format_version = version;
   Reader body(bytes.data() + kHeaderSize, bytes.size() - kHeaderSize - kChecksumSize, origin, "");
   std::map<std::string, bool> seen;
   while (body.remaining() > 0) {
@@ -445,7 +454,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
       c.scene_toml = r.get_string();
       r.expect_end();
     } else if (tag == "RUN_") {
-      c.run = get_run(r);
+      c.run = get_run(r, version);
     } else if (tag == "SYST") {
       c.system = get_system(r, version);
     } else if (tag == "NBRS") {

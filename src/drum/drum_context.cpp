@@ -9,6 +9,7 @@
 
 #include "src/drum/derived_checks.hpp"
 #include "src/drum/drum_setup.hpp"
+#include "src/drum/observables.hpp"
 #include "src/drum/scene_validate.hpp"
 #include "src/drum/stop_signals.hpp"
 #include "src/error.hpp"
@@ -71,6 +72,7 @@ void DrumRun::resume(Checkpoint& c, const std::string& path) {
   } catch (const std::invalid_argument& e) {
     refuse(e.what());
   }
+  if (c.format_version < 5 && setup.contact.tangential_law == TangentialLaw::truncated) sys.rebook_tangential();
   neighbours.restore(c.neighbours);
   resumed = true;
   resumed_exactly = integrator->restore_state(sys, c.integrator_state);
@@ -84,11 +86,7 @@ void DrumRun::start() {
   budget0_J_ = budget_J();
 }
 
-double DrumRun::budget_J() const {
-  const MechanicalEnergy e = sys.kernel().energy(sys.state().view(), sys.pairs(), sys.history());
-  const EnergyLedger& l = sys.ledger();
-  return e.total() + l.damping_J + l.friction_J - l.wall_work_J;
-}
+double DrumRun::budget_J() const { return energy_sample(sys).budget_J(); }
 
 double DrumRun::energy_in_play_J() const {
   const auto v = sys.state().view();

@@ -113,8 +113,14 @@ void SampleRecorder::open_pvd() {
   for (const PvdEntry& e : run_.rc.pvd) pvd_->add(e.t_s, e.file);
 }
 
-void SampleRecorder::write(const Observables& o) {
+void SampleRecorder::write(const Observables& sample) {
   RunCounters& rc = run_.rc;
+  Observables o = sample;
+  if (!rc.samples.empty()) {  // the budget since the first sample, where the drum starts turning
+    const EnergySample& first = rc.samples.front().energy;
+    o.energy_residual_J = o.energy.budget_J() - first.budget_J();
+    o.wall_work_since_start_J = o.energy.wall_work_J - first.wall_work_J;
+  }
   std::ostringstream row;
   write_csv_row(row, o);
   const std::string text = row.str();

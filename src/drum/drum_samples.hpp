@@ -30,8 +30,9 @@ class SampleRecorder {
   // place, or copied from the resume folder when --out is another one), and the VTK frames so far.
   void reopen(const std::string& resume_checkpoint_path);
 
-  // One sample: a CSV row, and a VTK frame when asked.
-  void write(const Observables& o);
+  // One sample: a CSV row, and a VTK frame when asked. The energy residual and the wall's work
+  // since the first sample are filled in here.
+  void write(const Observables& sample);
   // A PNG snapshot for each of output.snapshot_rotations reached by `rotations`.
   void snapshots_up_to(double rotations);
   // final.png, and timeseries.csv closed.

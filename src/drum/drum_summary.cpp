@@ -26,6 +26,24 @@ nlohmann::json to_json(const BlockAverage& b) {
   return j;
 }
 
+// The energy budget over the window, from its first sample to its last (docs/model.md "Energy and
+// momentum budgets"): the change of each term, the wall's work, and the residual (the budget's
+// change) relative to that work.
+nlohmann::json energy_window(const Observables& first, const Observables& last) {
+  const EnergySample &a = first.energy, &b = last.energy;
+  const double wall_work = b.wall_work_J - a.wall_work_J, residual = b.budget_J() - a.budget_J();
+  return {{"from_rotations", first.rotations},
+          {"to_rotations", last.rotations},
+          {"kinetic_change_J", b.kinetic_J - a.kinetic_J},
+          {"gravitational_change_J", b.gravitational_J - a.gravitational_J},
+          {"elastic_change_J", b.elastic_J - a.elastic_J},
+          {"damping_J", b.damping_J - a.damping_J},
+          {"friction_J", b.friction_J - a.friction_J},
+          {"wall_work_J", wall_work},
+          {"residual_J", residual},
+          {"residual_over_wall_work", wall_work != 0 ? nlohmann::json(residual / wall_work) : nlohmann::json(nullptr)}};
+}
+
 }  // namespace
 
 double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
@@ -63,8 +81,11 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
   const double window = std::min(scene.output.summary_last_rotations, rot);
   std::vector<double> chi;
   std::vector<std::vector<double>> h(names.size()), spin(names.size()), orbital(names.size());
+  const Observables* energy_from = nullptr;  // the window's first sample, the mixed fill's included
   for (const Observables& o : rc.samples) {
-    if (o.rotations < rot - window - 1e-9 || o.rotations <= 0) continue;
+    if (o.rotations < rot - window - 1e-9) continue;
+    if (!energy_from) energy_from = &o;
+    if (o.rotations <= 0) continue;
     chi.push_back(o.chi);
     for (std::size_t k = 0; k < names.size(); ++k) {
       h[k].push_back(o.species[k].h_m);
@@ -74,6 +95,7 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
   }
   summary["window_rotations"] = window;
   summary["chi"] = to_json(block_average(chi));
+  if (energy_from) summary["energy"] = energy_window(*energy_from, rc.samples.back());
   for (std::size_t k = 0; k < names.size(); ++k) {
     summary["h_m"][names[k]] = to_json(block_average(h[k]));
     summary["omega_rad_s"][names[k]] = to_json(block_average(spin[k]));

@@ -9,6 +9,13 @@ namespace drumdem::drum {
 
 double segregation_index(double h_b_m, double h_s_m) { return 2.0 * (h_b_m - h_s_m) / (h_b_m + h_s_m); }
 
+EnergySample energy_sample(const System& sys) {
+  const MechanicalEnergy e = sys.kernel().energy(sys.state().view(), sys.pairs(), sys.history());
+  const EnergyLedger& l = sys.ledger();
+  return {e.kinetic_J, e.gravitational_J, e.normal_elastic_J + e.tangential_elastic_J,
+          l.damping_J, l.friction_J,      l.wall_work_J};
+}
+
 Observables observe(const System& sys, double rotations) {
   const ForceKernel& k = sys.kernel();
   const DiscProperties& d = k.discs();
@@ -53,6 +60,7 @@ Observables observe(const System& sys, double rotations) {
     }
   if (o.species.size() >= 2) o.chi = segregation_index(o.species[0].h_m, o.species[1].h_m);
   o.max_overlap_fraction = sys.last_commit().max_overlap_fraction;
+  o.energy = energy_sample(sys);
   return o;
 }
 
@@ -60,7 +68,9 @@ void write_csv_header(std::ostream& os, const std::vector<std::string>& names) {
   os << "t_s,rotations,chi";
   for (const std::string& n : names)
     os << ",count_" << n << ",h_" << n << "_m,omega_" << n << "_rad_s,orbital_" << n << "_rad_s,ke_" << n << "_J";
-  os << ",max_overlap_fraction,wall_torque_N_m,free_flight,contacts\n";
+  os << ",max_overlap_fraction,wall_torque_N_m,free_flight,contacts"
+     << ",kinetic_J,gravitational_J,elastic_J,damping_J,friction_J,wall_work_J,energy_residual_J"
+     << ",wall_work_since_start_J,energy_residual_over_wall_work\n";
 }
 
 void write_csv_row(std::ostream& os, const Observables& o) {
@@ -68,7 +78,14 @@ void write_csv_row(std::ostream& os, const Observables& o) {
   os << o.t_s << ',' << o.rotations << ',' << o.chi;
   for (const SpeciesObservables& sp : o.species)
     os << ',' << sp.count << ',' << sp.h_m << ',' << sp.spin_rad_s << ',' << sp.orbital_rad_s << ',' << sp.kinetic_J;
-  os << ',' << o.max_overlap_fraction << ',' << o.wall_torque_N_m << ',' << o.free_flight << ',' << o.contacts << '\n';
+  os << ',' << o.max_overlap_fraction << ',' << o.wall_torque_N_m << ',' << o.free_flight << ',' << o.contacts;
+  const EnergySample& e = o.energy;
+  os.precision(17);  // the residual is a small difference of these: every digit
+  os << ',' << e.kinetic_J << ',' << e.gravitational_J << ',' << e.elastic_J << ',' << e.damping_J << ','
+     << e.friction_J << ',' << e.wall_work_J << ',' << o.energy_residual_J << ',' << o.wall_work_since_start_J;
+  os.precision(10);
+  // 0 at the first sample, where both are 0
+  os << ',' << (o.wall_work_since_start_J != 0 ? o.energy_residual_J / o.wall_work_since_start_J : 0.0) << '\n';
   os.precision(prec);
 }
 

@@ -18,6 +18,17 @@ struct SpeciesObservables {
   double h_m = 0, spin_rad_s = 0, orbital_rad_s = 0, kinetic_J = 0;
 };
 
+// The drum's energy budget at a sample (docs/model.md "Energy and momentum budgets"): the
+// mechanical energy (gravity's from the drum centre) and the ledger's sums since the run began.
+// budget_J() stays constant but for the integrator's error; its change over a stretch of run, the
+// residual, is compared with the wall's work over that stretch, the energy that drives the drum.
+struct EnergySample {
+  double kinetic_J = 0, gravitational_J = 0, elastic_J = 0;  // elastic: normal and tangential springs
+  double damping_J = 0, friction_J = 0, wall_work_J = 0;
+  double budget_J() const { return kinetic_J + gravitational_J + elastic_J + damping_J + friction_J - wall_work_J; }
+};
+EnergySample energy_sample(const System& sys);
+
 struct Observables {
   double t_s = 0, rotations = 0;
   std::vector<SpeciesObservables> species;
@@ -25,6 +36,10 @@ struct Observables {
   double max_overlap_fraction = 0;
   double wall_torque_N_m = 0;  // about the drum axis, counter-clockwise positive, on the wall
   std::size_t free_flight = 0, contacts = 0;
+  EnergySample energy;
+  // since the first sample (the start of the drum's turning): the budget's change and the wall's
+  // work (SampleRecorder::write; NaN for a sample of a checkpoint older than format 5)
+  double energy_residual_J = 0, wall_work_since_start_J = 0;
 };
 
 Observables observe(const System& sys, double rotations);
