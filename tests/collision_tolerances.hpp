@@ -1,6 +1,6 @@
 #pragma once
-// Issue #10's tolerances on a simulated 2-D collision as test expectations, and the bound on its
-// energy residual that the booking of friction at truncations allows; shared by
+// Issue #10's tolerances on a simulated 2-D collision as test expectations, and the tolerance of its
+// energy residual; shared by
 // test_collisions.cpp and test_collisions_2d.cpp.
 #include <gtest/gtest.h>
 
@@ -27,17 +27,12 @@ inline void expect_2d_tolerances(const CollisionCase& c, const std::map<std::str
   EXPECT_GE(velocities, 2);
 }
 
-// The friction booked at the truncations at step ends exceeds the continuous-time loss by about
-// 1/2 k_t (v_s dt)^2 per sliding step (docs/model.md "Energy and momentum budgets"): at most
-// 1/2 k_t (v_s,max dt)^2 t_c/dt over a contact, with |v_s| <= |v_s0| + 2 M_t m_eff mu v_n0 (the slip
-// changes by M_t times the tangential impulse, |P_t| <= mu P_n <= 2 mu m_eff v_n0). The dashpot's
-// trapezoid booking adds up to 1.1e-5 (measured on the head-on cases P1-P6), so 5e-5 is added.
-inline double friction_booking_bound(const CollisionCase& c, const CollisionOutcome& o) {
-  const ReferenceInputs in = reference_inputs(c);
-  const double v_s_max =
-      std::abs(o.reference.at("v_s0")) + 2 * in.tangential_inverse_mass_per_kg * in.m_eff_kg * c.mu * in.v_n0_m_s;
-  const double per_step = 0.5 * in.k_t * (v_s_max * o.dt_s) * (v_s_max * o.dt_s);
-  return per_step * (o.reference.at("t_c") / o.dt_s) / o.energy.initial_kinetic_J + 5e-5;
-}
+// The energy residual of a simulated collision at t_c/200 (|E_end + dissipated - wall work - E_0| /
+// initial kinetic energy). Friction is booked as the tangential force's work by the trapezoid rule
+// (docs/model.md "Energy and momentum budgets"), second order like Verlet (P8: order 1.93 from
+// t_c/25 to t_c/1600, docs/integrators.md), so no O(dt) term is left to bound from the slip as the
+// former booking at the truncations needed. Measured at t_c/200: 1-D public cases P1-P8 at most
+// 1.08e-5 (P6), 2-D cases at most 7.1e-5 (Q4); asserted at 5x the worst, for every case at that step.
+inline constexpr double kCollisionEnergyResidualAtTc200 = 3.5e-4;
 
 }  // namespace drumdem::verification

@@ -2,8 +2,8 @@
 // Tolerances: the foundation issue's (test_helpers.hpp: head-on t_c and xi_max 5e-4 relative, e_n
 // 3e-4 absolute; oblique e_t and v_s_final/v_s0 1e-2; linear momentum 1e-12 in disc–disc cases), and
 // issue #10's tighter ones on the same cases (tests/collision_tolerances.hpp: e_t 2e-3, final
-// velocities 1e-3 of the impact speed, spins 1e-3 of v/r_i). Energy: the friction over-booking bound
-// of collision_tolerances.hpp; the elastic head-on P5 closes to 1.3e-8 (measured), asserted at 5e-8.
+// velocities 1e-3 of the impact speed, spins 1e-3 of v/r_i). Energy: kCollisionEnergyResidualAtTc200
+// of collision_tolerances.hpp (5x the measured worst); the elastic head-on P5 closes to 1.3e-8 (measured), asserted at 5e-8.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,7 +29,7 @@ TEST_P(PublicCase, VerletMatchesTheReference) {
     EXPECT_LT(std::abs(o.energy.residual_relative), 5e-8);  // measured 1.3e-8 (P5)
   }
   // Every dissipated joule is booked: the budget closes to the integrator's accuracy.
-  EXPECT_LT(std::abs(o.energy.residual_relative), friction_booking_bound(c, o));
+  EXPECT_LT(std::abs(o.energy.residual_relative), kCollisionEnergyResidualAtTc200);
   // Not quantised to dt: the interpolated contact time differs from a whole number of steps.
   EXPECT_GT(std::abs(m.at("t_c") / o.dt_s - std::round(m.at("t_c") / o.dt_s)), 1e-6);
 }

@@ -54,7 +54,7 @@ TEST_P(Kernel2d, VerletMatchesTheReferenceAndThePublishedValues) {
   } else if (c.partner == Partner::concave_wall) {
     EXPECT_EQ(o.measured.at("wall_work_J"), 0.0);
   }
-  EXPECT_LT(std::abs(o.energy.residual_relative), friction_booking_bound(c, o));
+  EXPECT_LT(std::abs(o.energy.residual_relative), kCollisionEnergyResidualAtTc200);
   if (c.partner == Partner::disc) {
     EXPECT_LT(*o.linear_momentum_error, 1e-12);
   }
