@@ -3,7 +3,8 @@
 // 3e-4 absolute; oblique e_t and v_s_final/v_s0 1e-2; linear momentum 1e-12 in disc–disc cases), and
 // issue #10's tighter ones on the same cases (tests/collision_tolerances.hpp: e_t 2e-3, final
 // velocities 1e-3 of the impact speed, spins 1e-3 of v/r_i). Energy: kCollisionEnergyResidualAtTc200
-// of collision_tolerances.hpp (5x the measured worst); the elastic head-on P5 closes to 1.3e-8 (measured), asserted at 5e-8.
+// of collision_tolerances.hpp (5x the measured worst); the elastic head-on P5 closes to 1.3e-8 (measured), asserted at
+// 5e-8.
 #include <gtest/gtest.h>
 
 #include <cmath>
