@@ -48,14 +48,17 @@ TEST_P(ArkodePublicCase, AdaptiveMeetsFoundationTolerances) {
   const CollisionOutcome o = run_collision(c, adaptive_options());
   const auto& m = o.measured;
   const auto& r = o.reference;
-  std::printf("arkode %s: steps %lu rejected %lu force evaluations %lu, e_n error %.2e\n", c.id.c_str(),
-              static_cast<unsigned long>(o.stats.steps), static_cast<unsigned long>(o.stats.rejected_steps),
-              static_cast<unsigned long>(o.stats.force_evaluations), std::abs(m.at("e_n") - r.at("e_n")));
+  std::printf("arkode %s: steps %lu rejected %lu force evaluations %lu, e_n error %.2e, energy residual %.2e\n",
+              c.id.c_str(), static_cast<unsigned long>(o.stats.steps),
+              static_cast<unsigned long>(o.stats.rejected_steps), static_cast<unsigned long>(o.stats.force_evaluations),
+              std::abs(m.at("e_n") - r.at("e_n")), o.energy.residual_relative);
   EXPECT_TRUE(o.integrator.adaptive);
   EXPECT_EQ(o.integrator.nominal_order, 4);
   testing::expect_foundation_tolerances(c, o);
+  // Energy residual, measured (rel_tol 1e-6, outputs every t_c/10): elastic P5 4.9e-8, asserted at 5x;
+  // worst P2 7.4e-4 (the rest <= 8.2e-5), asserted at 1e-3
   if (c.dissipation_a_s == 0 && c.mu == 0) {
-    EXPECT_LT(std::abs(o.energy.residual_relative), 1e-6);
+    EXPECT_LT(std::abs(o.energy.residual_relative), 2.5e-7);
   }
   EXPECT_LT(std::abs(o.energy.residual_relative), 1e-3);
   EXPECT_GT(o.stats.steps, 0u);
@@ -86,6 +89,13 @@ OrderFit fixed_order(const std::string& id, const std::string& output) {
   return f;
 }
 
+// RK4 at a fixed step, t_c/10 ... t_c/160. Theory (docs/integrators.md "Why no integrator reaches
+// its nominal order"): the t^(3/2) Hertz onset limits t_c and xi_max to 2.5 (bands 1.9-2.8 and
+// 2.2-2.9 around it: measured 2.40 and 2.50 over the longer ladder of docs/integrators.md, the short
+// ladder's fit scatters by ~0.3); e_n of the elastic case is not limited by it and converges above
+// the nominal 4 (measured 5.40: the onset errors cancel between onset and end), band 4.5-6.0. Damped:
+// the t^(1/2) dashpot onset limits everything to 1.5 (bands 1.1-1.8, 1.2-2.0, 1.3-2.0 around it; the
+// e_n error changes sign on this ladder, r^2 0.90).
 TEST(ArkodeFixedOrder, ElasticHeadOn) {
   const OrderFit en = fixed_order("P5", "e_n");
   EXPECT_GT(en.order, 4.5);

@@ -98,7 +98,10 @@ TEST(Kernel2d, StartGeometryDoesNotDependOnTheStep) {
 // now starts a contact with the slip over the time in contact, tau = xi/V_n (pair::onset_spring,
 // src/pair_evaluator.hpp): asserted, every 2-D tolerance at every onset phase at t_c/200 on the three
 // cases that missed, and an observed order of the worst e_t error over the phases >= 1.8 between
-// t_c/200 and t_c/400 (the measured numbers are printed).
+// t_c/200 and t_c/400 (the measured numbers are printed: 2.27, 2.25, 2.01). Theory: 2, the spring's
+// error at onset being O(dt^2) (pair::onset_spring) and Verlet's second order elsewhere; the lower
+// side 0.2 below it for the two-step estimate's scatter, the upper side open because the worst phase
+// may change between the steps.
 TEST(Kernel2d, OnsetPhaseErrorOfTheSpringIsSecondOrder) {
   for (const char* id : {"Q1", "Q2", "R1"}) {
     const CollisionCase& c = case_of("", id);

@@ -14,8 +14,10 @@
 //   near t_c/50.
 //  public cases P1..P8 at t_c/50 (gear5 and gear6): the foundation tolerances, t_c and xi_max 5e-4
 //   relative, e_n 3e-4 absolute, e_t and v_s_final/v_s0 1e-2, xi_end 1e-3 relative, linear momentum
-//   1e-12; the energy budget closes to 1e-3 [worst P7 9.3e-4]; Gear is not symplectic, so the elastic
-//   P5 residual is 3e-5 at t_c/50 [3.1e-5 / 5.6e-5] rather than Verlet's 1e-8.
+//   1e-12; the energy budget closes to 7e-4, 5x the worst measured [gear6 P6 1.4e-4; P7 1.3e-4 / 9.9e-5
+//   since friction is booked by its work, docs/model.md "Energy and momentum budgets"; 9.3e-4 when it
+//   was booked at the truncations]; Gear is not symplectic, so the elastic P5 residual is 3e-5 at
+//   t_c/50 [3.1e-5 / 5.6e-5] rather than Verlet's 1e-8 (asserted 1e-4, 1.8x).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -262,7 +264,7 @@ TEST_P(GearPublicCase, MeetsTheFoundationTolerancesAtFiftyStepsPerContact) {
     if (c.dissipation_a_s == 0 && c.mu == 0) {
       EXPECT_LT(std::abs(o.energy.residual_relative), 1e-4) << g;
     }
-    EXPECT_LT(std::abs(o.energy.residual_relative), 1e-3) << g;
+    EXPECT_LT(std::abs(o.energy.residual_relative), 7e-4) << g;
     EXPECT_EQ(o.stats.force_evaluations, o.stats.steps + 3) << g;  // the start, then one per step
   }
 }

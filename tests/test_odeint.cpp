@@ -1,7 +1,9 @@
 // Boost.Odeint steppers (integrators/odeint_steppers.hpp): measured orders, public cases, adapter.
 //
 // Measured (least-squares slope over t_c/25 ... t_c/1600, fit_order), relative errors against the
-// built-in reference; the bands asserted below bracket these numbers:
+// built-in reference. The bands asserted below are around the orders theory gives, 2.5 where the
+// t^(3/2) Hertz onset limits (P5), 1.5 for the t^(1/2) dashpot onset (P1, P2), and 1 for odeint-rkn
+// with a velocity-dependent force (its Euler kicks), each +- the fit's scatter (0.2-0.3) over this ladder:
 //   odeint-rkn (SB3A, nominal 4)         P5 elastic: t_c 2.40, xi_max 2.50 (e_n at round-off, 1e-11)
 //                                        P1, P2 damped: t_c 1.01, xi_max 0.93  -> ORDER ONE: the dashpot
 //                                        makes g depend on p and each kick is an explicit Euler step
@@ -16,11 +18,11 @@
 // Public cases P1..P8 reach the foundation tolerances (t_c, xi_max 5e-4 relative, e_n 3e-4, e_t and
 // v_s_final/v_s0 1e-2, xi_end 1e-3) with odeint-rkn at t_c/400 (worst: e_t error 3.5e-3, P7) and with
 // odeint-adaptive at its defaults (rel_tol 1e-6, abs_tol 1e-10 m) and outputs every t_c/50.
-// The energy budget of the friction cases P7, P8 closes only to ~1e-3 of the initial kinetic energy
-// (adaptive at t_c/50: -1.1e-3, P7; verlet at t_c/200: -2.6e-4): the Coulomb projection at each commit
-// books about 1/2 k_t (slip h)^2 of extra friction work per sliding step, so the residual falls with
-// the NUMBER of accepted steps, not with the tolerance. odeint-rkn's residual there is positive
-// (+5.6e-4 at t_c/400, +1.1e-3 at t_c/200): its Euler-type kicks of the (zeta, v) spring oscillator.
+// The energy budget (friction booked as the tangential force's work by the trapezoid rule, docs/model.md
+// "Energy and momentum budgets"): worst over P1..P8 odeint-rkn 2.8e-4 (P7, t_c/400; its Euler-type
+// kicks of the (zeta, v) spring oscillator), odeint-adaptive 1.5e-4 (P1, t_c/50); asserted at 1.4e-3,
+// 5x the worst. Booked at the truncations it was -1.1e-3 (adaptive, P7): first order in the number of
+// accepted steps. Elastic P5: odeint-rkn 8.6e-12, odeint-adaptive 3.1e-6, asserted at 1e-5.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -157,7 +159,7 @@ TEST_P(OdeintPublicCase, MatchesTheReference) {
   if (c.dissipation_a_s == 0 && c.mu == 0) {
     EXPECT_LT(std::abs(o.energy.residual_relative), 1e-5);
   }
-  EXPECT_LT(std::abs(o.energy.residual_relative), 2e-3);  // see the header comment (P7, P8)
+  EXPECT_LT(std::abs(o.energy.residual_relative), 1.4e-3);  // see the header comment
   if (integrator == "odeint-rkn") {
     EXPECT_EQ(o.stats.steps, o.steps);  // one step per advance
   } else {

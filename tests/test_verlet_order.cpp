@@ -1,9 +1,15 @@
-// Measured order of velocity Verlet on the public cases over a dt ladder (t_c/25 ... t_c/1600).
-// Bands established by measurement and documented in docs/model.md "Time integration (velocity Verlet)":
-//  elastic head-on (P5): t_c and xi_max converge at order 2; e_n at order 3.5 (the error of the
-//   rebound speed is set by the t^(3/2) force onset);
-//  damped head-on (P1, P2): t_c at order ~2; e_n at order 1.5–2 (the sqrt(xi) dashpot term is
-//   non-analytic at contact onset; Danby et al. 2013, Comput. Chem. Eng. 58, 211).
+// Measured order of velocity Verlet on the public cases over a dt ladder (t_c/25 ... t_c/1600),
+// against the orders theory gives (docs/model.md "Time integration", docs/integrators.md "Why no
+// integrator reaches its nominal order"):
+//  elastic head-on (P5): t_c and xi_max at 2, Verlet's global order (the t^(3/2) onset of the Hertz
+//   force costs a step O(dt^(5/2)), above it); band 2 +- 0.1, the least-squares slope's scatter over
+//   this ladder (measured 1.99, 1.98). e_n at 3.5: not derived here, measured (3.51) and explained by
+//   the t^(3/2) onset setting the conservative scheme's rebound error; band 3.5 +- 0.3.
+//  damped head-on (P1, P2): t_c at 2 (measured 2.13); band 1.9-2.4, the upper side wider because
+//   the dashpot's onset term adds a decaying dt^(3/2) part that steepens the fit over coarse rungs.
+//   e_n between 1.5 (the sqrt(xi) dashpot term, t^(1/2) at onset: the onset step's error is
+//   O(dt^(3/2)); Danby et al. 2013, Comput. Chem. Eng. 58, 211) and 2; its error changes sign
+//   between t_c/50 and t_c/100 (r^2 0.89, measured 1.67), so the band is widened to 1.3-2.5.
 #include <gtest/gtest.h>
 
 #include <cstdio>
