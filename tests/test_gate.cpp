@@ -65,16 +65,17 @@ TEST(Gate, CollisionsOfTheSmallSceneFollowTheStep) {
 }
 
 TEST(Gate, StabilityBoundRefusesAStepTheDrumDoesNotSurvive) {
-  // verlet blew up while settling the small scene at 0.12-0.15 t_c (docs/verification.md): the
-  // bound is 0.1 / 2; 0.15 is within the hard bound 0.2 but fails the gate's stability check.
-  const drum::Scene s = drum::load_scene(small_scene, {"time_step.fraction_of_tc=0.15"});
+  // verlet blew up while settling the small scene at 0.2 t_c and ran through at 0.15
+  // (docs/verification.md): the bound is 0.15 / 2; 0.1 is within the hard bound 0.2 but fails the
+  // gate's stability check.
+  const drum::Scene s = drum::load_scene(small_scene, {"time_step.fraction_of_tc=0.1"});
   const verification::GateResult r = verification::run_gate(s, {true, false, {}});
   EXPECT_FALSE(r.passed);
   bool stability_failed = false;
   for (const verification::GateCheck& g : r.checks)
     if (g.kind == "stability") {
       stability_failed = !g.passed;
-      EXPECT_DOUBLE_EQ(g.tolerance, 0.05);
+      EXPECT_DOUBLE_EQ(g.tolerance, 0.075);
     }
   EXPECT_TRUE(stability_failed);
 }

@@ -207,10 +207,13 @@ bool all_passed(const std::vector<CollisionVerdict>& v) {
 std::optional<double> measured_stable_dt_over_tc(const std::string& integrator) {
   // docs/verification.md "Stability in the drum": the largest dt/t_c(1 m/s) of the ladder 0.05,
   // 0.07, 0.1, 0.12, 0.15, 0.2 at which the small test scene (settling, spin-up, half a rotation)
-  // ran through for fill seeds 1 and 2; every failure came while settling. In a 300-disc pile
-  // (docs/integrators.md "Stability") the same integrators survived 2-10x larger steps.
+  // ran through for fill seeds 1 and 2 (arkode-fixed: the whole ladder); every failure came while
+  // settling, by the run's energy-gain check. Measured with friction booked by its work (issue #10
+  // item 3); booked at the truncations, the over-booked budget had tripped that check at smaller
+  // steps (0.1, 0.1, 0.07, 0.05, 0.15). In a 300-disc pile (docs/integrators.md "Stability") the
+  // same integrators survived up to 2-7x larger steps.
   static const std::map<std::string, double> drum = {
-      {"verlet", 0.1}, {"gear5", 0.1}, {"gear6", 0.07}, {"odeint-rkn", 0.05}, {"arkode-fixed", 0.15}};
+      {"verlet", 0.15}, {"gear5", 0.15}, {"gear6", 0.12}, {"odeint-rkn", 0.15}, {"arkode-fixed", 0.2}};
   const auto it = drum.find(integrator);
   if (it == drum.end()) return std::nullopt;
   return it->second;
