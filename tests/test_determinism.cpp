@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,50 @@ TEST(Determinism, BelowTheSharingThresholdOneAndTwoThreadsAgreeBitwise) {
 // measured: 679 of 25,966 state values differ, positions by 1.4e-16 of the drum radius, velocities
 // by 9.7e-14 of the largest speed (asserted with a factor 100 to spare); timeseries.csv (10
 // significant digits) is the same.
+// timeseries.csv of a 1- and a 2-thread run: every column equal as text but the ledger's sums, which
+// each thread adds up over its own pairs (src/contacts.hpp CommitSums), and what follows from them:
+// those agree to round-off, 1e-12 of the row's largest energy (of the wall's work for the ratio).
+void expect_timeseries_agree_to_round_off(const std::string& one, const std::string& two) {
+  auto rows = [](const std::string& text) {
+    std::vector<std::vector<std::string>> r;
+    std::stringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+      r.emplace_back();
+      std::stringstream cells(line);
+      for (std::string c; std::getline(cells, c, ',');) r.back().push_back(c);
+    }
+    return r;
+  };
+  const auto a = rows(one), b = rows(two);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_FALSE(a.empty());
+  const std::vector<std::string>& names = a[0];
+  const std::vector<std::string> summed = {"damping_J",
+                                           "friction_J",
+                                           "wall_work_J",
+                                           "energy_residual_J",
+                                           "wall_work_since_start_J",
+                                           "energy_residual_over_wall_work"};
+  auto at = [&](const std::vector<std::string>& row, const std::string& name) {
+    return std::stod(row.at(static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin())));
+  };
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].size(), b[k].size()) << "row " << k;
+    for (std::size_t c = 0; c < a[k].size(); ++c) {
+      if (k == 0 || std::find(summed.begin(), summed.end(), names[c]) == summed.end()) {
+        EXPECT_EQ(a[k][c], b[k][c]) << names[c] << ", row " << k;
+        continue;
+      }
+      double scale = 0;
+      for (const char* e : {"kinetic_J", "gravitational_J", "elastic_J", "damping_J", "friction_J", "wall_work_J"})
+        scale = std::max(scale, std::abs(at(a[k], e)));
+      if (names[c] == "energy_residual_over_wall_work")
+        scale /= std::max(std::abs(at(a[k], "wall_work_since_start_J")), 1e-300);
+      EXPECT_LE(std::abs(std::stod(a[k][c]) - std::stod(b[k][c])), 1e-12 * scale) << names[c] << ", row " << k;
+    }
+  }
+}
+
 TEST(Determinism, AboveTheSharingThresholdTwoThreadsRepeatAndOneThreadAgreesToRoundOff) {
   const std::string a = run_into("l2a", large_run(fresh("l2a"), 2)), b = run_into("l2b", large_run(fresh("l2b"), 2));
   const drum::Checkpoint two = final_checkpoint(a);
@@ -108,7 +153,7 @@ TEST(Determinism, AboveTheSharingThresholdTwoThreadsRepeatAndOneThreadAgreesToRo
   // the round-off agreement is asserted and the count is reported.
   EXPECT_LT(dx / radius, 1e-14);
   EXPECT_LT(dv / vmax, 1e-11);
-  EXPECT_TRUE(slurp(a + "/timeseries.csv") == slurp(c + "/timeseries.csv"));
+  expect_timeseries_agree_to_round_off(slurp(c + "/timeseries.csv"), slurp(a + "/timeseries.csv"));
 }
 
 }  // namespace
