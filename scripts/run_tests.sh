@@ -2,8 +2,7 @@
 # Quick start 2, and CI (.ci/run): set up, build and pass the whole test suite twice: the Release
 # build in ./build, then the same suite built with AddressSanitizer + UndefinedBehaviorSanitizer
 # (and LeakSanitizer) in ./build-asan, which fails on any sanitizer report, in a test or in a
-# drumdem process a test started (docs/reliability.md). The second suite runs with DRUMDEM_SANITIZED=1;
-# it is off by default until a full sanitized run of the merged tree has been verified (docs/reliability.md).
+# drumdem process a test started (docs/reliability.md). DRUMDEM_SANITIZED=0 runs the Release suite only.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -17,7 +16,7 @@ if ! ctest --test-dir "$here/build" --output-on-failure -j "$jobs"; then
   exit 1
 fi
 echo "drumdem tests: Release suite passed ($(seconds "$start") s with setup and build)"
-[ "${DRUMDEM_SANITIZED:-0}" = 1 ] || exit 0
+[ "${DRUMDEM_SANITIZED:-1}" = 1 ] || exit 0
 
 # The sanitized build: -O1 with line tables (fast to build, readable reports), no benchmarks.
 start=$(date +%s)
@@ -36,7 +35,10 @@ export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:strict_string_checks=1:detec
 export LSAN_OPTIONS="suppressions=$here/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan"
 status=0
-ctest --test-dir "$asan" --output-on-failure -j "$jobs" -LE asan_slow || status=1
+# One test is left to the Release suite: DrumRun.HeavierBigDiscsSitFurtherOut, a physics trend over
+# four 6-rotation drum runs (~60 s Release, ~340 s sanitized, alone a third of the sanitized suite); the
+# same code (fill, settling, rotation, samples, summary) runs sanitized in the other DrumRun tests.
+ctest --test-dir "$asan" --output-on-failure -j "$jobs" -E '^DrumRun\.HeavierBigDiscsSitFurtherOut$' || status=1
 if [ -n "$(ls -A "$reports")" ]; then
   for r in "$reports"/*; do
     echo "---- sanitizer report $r"
