@@ -72,9 +72,8 @@ inline bool pseudo_terminals_available() {
   ::close(fd);
   return true;
 }
-#define DRUMDEM_REQUIRE_PSEUDO_TERMINAL()                                                                        \
-  if (!drumdem::testing::pseudo_terminals_available()) GTEST_SKIP() << "no pseudo-terminal (/dev/ptmx) on this " \
-                                                                       "machine"
+#define DRUMDEM_REQUIRE_PSEUDO_TERMINAL() \
+  if (!drumdem::testing::pseudo_terminals_available()) GTEST_SKIP() << "no pseudo-terminal (/dev/ptmx) here"
 
 // Runs `command` (sh -c) with stderr on a pseudo-terminal (stdout to /dev/null); its exit status
 // and its stderr. The master side is read while it runs, so the terminal's buffer never fills.
