@@ -264,18 +264,21 @@ void Gear::save_state(std::vector<double>& out) const {
 
 bool Gear::restore_state(System& sys, const std::vector<double>& in) {
   constexpr std::size_t head = 10;
-  if (in.size() < head || in[0] != 2.0 || in[1] != static_cast<double>(values_) || in[3] < 0 || in[4] < 0) return false;
-  const auto n = static_cast<std::size_t>(in[3]), p = static_cast<std::size_t>(in[4]);
+  std::uint64_t n = 0, p = 0, epoch = 0, steps = 0, rejected = 0, evals = 0;
+  if (in.size() < head || in[0] != 2.0 || in[1] != static_cast<double>(values_) || !saved_count(in[3], n) ||
+      !saved_count(in[4], p) || !std::isfinite(in[5]) || in[5] < 0 || !saved_count(in[6], epoch) ||
+      !saved_count(in[7], steps) || !saved_count(in[8], rejected) || !saved_count(in[9], evals))
+    return false;
   const std::size_t r_size = static_cast<std::size_t>(values_) * 3 * n, z_size = static_cast<std::size_t>(values_) * p;
   if (in.size() != head + r_size + z_size) return false;
   primed_ = in[2] != 0.0;
   n_ = n;
   p_ = p;
   dt_ = in[5];
-  epoch_ = static_cast<std::uint64_t>(in[6]);
-  stats_.steps = static_cast<std::uint64_t>(in[7]);
-  stats_.rejected_steps = static_cast<std::uint64_t>(in[8]);
-  stats_.force_evaluations = static_cast<std::uint64_t>(in[9]);
+  epoch_ = epoch;
+  stats_.steps = steps;
+  stats_.rejected_steps = rejected;
+  stats_.force_evaluations = evals;
   const auto begin = in.begin() + static_cast<std::ptrdiff_t>(head);
   r_.assign(begin, begin + static_cast<std::ptrdiff_t>(r_size));
   z_.assign(begin + static_cast<std::ptrdiff_t>(r_size), in.end());

@@ -3,6 +3,7 @@
 // integrator sees the System's flat state and the calls of src/system.hpp (evaluate at trial
 // states, the overlap check, commit, or an evaluate-and-commit pass of its own), and knows
 // nothing of contacts.
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -50,6 +51,16 @@ class Integrator {
     return false;
   }
 };
+
+// A count that save_state wrote as a double, read back by restore_state: only an exact integer in
+// [0, 2^53] is one. Anything else a damaged checkpoint may hold (NaN, a fraction, a negative or a
+// larger number) is refused, since converting it to an integer type is undefined behaviour (found
+// by fuzz_checkpoint: 5.9e90 as a step count).
+inline bool saved_count(double v, std::uint64_t& out) {
+  if (!(v >= 0.0 && v <= 9007199254740992.0) || v != std::floor(v)) return false;
+  out = static_cast<std::uint64_t>(v);
+  return true;
+}
 
 // Tolerances of the adaptive integrators. The state mixes units (m, m/s, rad/s); each adaptive
 // integrator documents how it scales abs_tol per component.

@@ -79,14 +79,19 @@ bool VelocityVerlet::restore_state(System& sys, const std::vector<double>& in) {
     v = in[at++];
     return true;
   };
-  double tag = 0, primed = 0, current = 0, epoch = 0, steps = 0, rejected = 0, evals = 0;
-  if (!next(tag) || tag != 1.0 || !next(primed) || !next(current) || !next(epoch) || !next(steps) || !next(rejected) ||
-      !next(evals) || (current != 0.0 && current != 1.0))
+  auto next_count = [&](std::uint64_t& v) {
+    double d = 0;
+    return next(d) && saved_count(d, v);
+  };
+  double tag = 0, primed = 0, current = 0;
+  std::uint64_t epoch = 0, steps = 0, rejected = 0, evals = 0;
+  if (!next(tag) || tag != 1.0 || !next(primed) || !next(current) || !next_count(epoch) || !next_count(steps) ||
+      !next_count(rejected) || !next_count(evals) || (current != 0.0 && current != 1.0))
     return false;
   Rates restored[2];
   for (Rates& r : restored) {
-    double discs = 0, pairs = 0;
-    if (!next(discs) || !next(pairs) || discs < 0 || pairs < 0) return false;
+    std::uint64_t discs = 0, pairs = 0;
+    if (!next_count(discs) || !next_count(pairs)) return false;
     const Layout l{static_cast<std::size_t>(discs), static_cast<std::size_t>(pairs)};
     const std::size_t size = RatesView::size(l);
     if (in.size() - at < size) return false;
@@ -99,11 +104,11 @@ bool VelocityVerlet::restore_state(System& sys, const std::vector<double>& in) {
   rates_[1] = std::move(restored[1]);
   primed_ = primed != 0.0;
   current_ = static_cast<int>(current);
-  epoch_ = static_cast<std::uint64_t>(epoch);
+  epoch_ = epoch;
   primed_for_ = primed_ ? &sys : nullptr;
-  stats_.steps = static_cast<std::uint64_t>(steps);
-  stats_.rejected_steps = static_cast<std::uint64_t>(rejected);
-  stats_.force_evaluations = static_cast<std::uint64_t>(evals);
+  stats_.steps = steps;
+  stats_.rejected_steps = rejected;
+  stats_.force_evaluations = evals;
   return true;
 }
 

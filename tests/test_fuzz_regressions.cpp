@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fuzz/checkpoint_input.hpp"
+#include "fuzz/checkpoint_resume.hpp"
 #include "src/drum/checkpoint.hpp"
 #include "src/drum/scene_io.hpp"
 #include "src/drum/toml_guard.hpp"
@@ -48,8 +49,8 @@ void read_scene_input(const std::string& bytes) {
 }
 void read_cases_input(const std::string& bytes) { verification::parse_cases(bytes, "fuzz input"); }
 void read_checkpoint_input(const std::string& bytes) {
-  drum::decode_checkpoint(fuzz::checkpoint_bytes(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()),
-                          "fuzz input");
+  fuzz::resume_from(drum::decode_checkpoint(
+      fuzz::checkpoint_bytes(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()), "fuzz input"));
 }
 
 template <class Read>
