@@ -1,6 +1,6 @@
 set terminal pngcairo enhanced size 900,700 font 'sans,12' linewidth 1.5
 set encoding utf8
-if (!exists("out")) out = '/work/main/docs/figures/workprecision/workprecision_gas.png'
+if (!exists("out")) out = '/tmp/wp/workprecision_gas.png'
 set output out
 set title 'work-precision, granular gas, 300 discs, 1 ms' noenhanced
 set xlabel 'CPU time [s]' noenhanced
@@ -10,10 +10,10 @@ set format x '10^{%L}'
 set format y '10^{%L}'
 set grid xtics ytics lc rgb '#bbbbbb'
 set key below horizontal
-plot '/work/main/docs/figures/workprecision/workprecision_gas.dat' index 0 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#0072b2' title 'verlet' noenhanced, \
-     '/work/main/docs/figures/workprecision/workprecision_gas.dat' index 1 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#d55e00' title 'gear5' noenhanced, \
-     '/work/main/docs/figures/workprecision/workprecision_gas.dat' index 2 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#009e73' title 'gear6' noenhanced, \
-     '/work/main/docs/figures/workprecision/workprecision_gas.dat' index 3 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#cc79a7' title 'arkode' noenhanced, \
-     '/work/main/docs/figures/workprecision/workprecision_gas.dat' index 4 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#e69f00' title 'arkode-fixed' noenhanced, \
-     '/work/main/docs/figures/workprecision/workprecision_gas.dat' index 5 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#56b4e9' title 'odeint-rkn' noenhanced, \
-     '/work/main/docs/figures/workprecision/workprecision_gas.dat' index 6 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#000000' title 'odeint-adaptive' noenhanced
+plot '/tmp/wp/workprecision_gas.dat' index 0 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#0072b2' title 'verlet' noenhanced, \
+     '/tmp/wp/workprecision_gas.dat' index 1 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#d55e00' title 'gear5' noenhanced, \
+     '/tmp/wp/workprecision_gas.dat' index 2 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#009e73' title 'gear6' noenhanced, \
+     '/tmp/wp/workprecision_gas.dat' index 3 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#cc79a7' title 'arkode' noenhanced, \
+     '/tmp/wp/workprecision_gas.dat' index 4 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#e69f00' title 'arkode-fixed' noenhanced, \
+     '/tmp/wp/workprecision_gas.dat' index 5 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#56b4e9' title 'odeint-rkn' noenhanced, \
+     '/tmp/wp/workprecision_gas.dat' index 6 using 1:2 with linespoints pt 7 ps 0.8 lc rgb '#000000' title 'odeint-adaptive' noenhanced
