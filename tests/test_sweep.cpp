@@ -144,6 +144,8 @@ TEST(SweepPlan, PointOrderFirstAxisSlowestKeysSortedUnlessOrderGiven) {
       "order = [\"fill.seed\", \"drum.rotation_rpm\"]\n" + tiny_set(0.2) + "[axes]\n" + axes, "p.toml");
   EXPECT_EQ(ordered.axes[0].key, "fill.seed");
   EXPECT_EQ(drumdem::sweep::point_description(ordered, 1), "fill.seed=1 drum.rotation_rpm=200.5");
+  EXPECT_TRUE(sorted.verify);  // the points pass the gate unless the plan says verify = false
+  EXPECT_FALSE(drumdem::sweep::parse_plan("verify = false\n", "p.toml").verify);
   // A nested table is the same key as a quoted dotted one, and an integer rpm stays an integer.
   const auto nested = drumdem::sweep::parse_plan("[axes.drum]\nrotation_rpm = [100]\n[set.fill]\nseed = 3\n", "p.toml");
   EXPECT_EQ(nested.axes[0].key, "drum.rotation_rpm");
@@ -218,6 +220,7 @@ TEST(Sweep, BadPlansExitTwoNamingTheKeyAndRunNothing) {
       {"[axes]\nbase = [\"" + std::string(DRUMDEM_SCENES) + "/small_test.toml\", \"nowhere.toml\"]\n",
        "axes.\"base\"[1]", "no such file"},
       {base + "[set]\n\"fill.seed\" = [{a = 1}]\n", "set.\"fill.seed\"", "array of scalars"},
+      {base + "verify = 0\n", "verify", "must be true or false"},
   };
   int i = 0;
   for (const Case& c : cases) {

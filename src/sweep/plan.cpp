@@ -220,13 +220,16 @@ Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
       plan.name = node.as_string()->get();
     } else if (key == "base") {
       plan.base_scene = base_file(node, "base", path);
+    } else if (key == "verify") {
+      if (!node.is_boolean()) reject("verify", toml_text(node), "must be true or false" + location(node, path));
+      plan.verify = node.as_boolean()->get();
     } else if (key == "set" || key == "axes" || key == "report") {
       if (!node.is_table()) reject(key, toml_text(node), "must be a table ([" + key + "])" + location(node, path));
     } else if (key == "order") {
       order = read_order(node, path);
     } else {
       reject(key, toml_text(node),
-             "unknown key; allowed at the top of a plan: name, base, order, [set], [axes], [report]" +
+             "unknown key; allowed at the top of a plan: name, base, order, verify, [set], [axes], [report]" +
                  location(node, path));
     }
   }

@@ -32,6 +32,7 @@ struct Plan {
   std::vector<std::string> fixed;       // the [set] overrides, "key=value", by key
   std::vector<Axis> axes;               // in point order: axes[0] varies slowest, the last fastest
   std::string report_x, report_curves;  // [report] x / curves: "" = the default rule (report.hpp)
+  bool verify = true;                   // false: the points run with --no-verify (a step ladder past the gate)
 };
 
 // Reads and validates the plan file at `path` (relative base paths are taken from its folder).

@@ -36,6 +36,7 @@ std::vector<std::string> run_arguments(const SweepContext& ctx, std::size_t k, c
     args.insert(args.end(), {"--out", folder, "--overwrite"});
   }
   args.insert(args.end(), {"--quiet", "--threads", std::to_string(ctx.threads_per_point)});
+  if (!ctx.plan->verify) args.push_back("--no-verify");  // each run says so in its summary.json
   return args;
 }
 
