@@ -21,7 +21,7 @@ target_link_libraries(drumdem_verification
   PRIVATE GSL::gsl drumdem_warnings)
 
 # The gate in front of a drum run: the scene's collisions, step and budgets (drumdem verify/advise).
-add_library(drumdem_gate gate.cpp)
+add_library(drumdem_gate gate.cpp chi_convergence.cpp)
 target_include_directories(drumdem_gate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumdem_gate PUBLIC drumdem_verification drumdem_drum nlohmann_json::nlohmann_json
                       PRIVATE drumdem_warnings)

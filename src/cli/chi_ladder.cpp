@@ -1,0 +1,227 @@
+// The chi-convergence runs as one sweep, their results, and the figure (src/cli/chi_ladder.hpp).
+#include "src/cli/chi_ladder.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "src/drum/drum_run.hpp"
+#include "src/drum/scene_io.hpp"
+#include "src/drum/scene_writer.hpp"
+#include "src/error.hpp"
+#include "src/output/atomic_output.hpp"
+#include "src/output/gnuplot_runner.hpp"
+#include "src/output/plot_style.hpp"
+#include "src/sweep/point_record.hpp"
+#include "src/sweep/sweep.hpp"
+
+namespace drumdem::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string number(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+// A TOML float (0.02, 20.0), as `--set` reads it.
+std::string toml_float(double v) {
+  std::string s = number(v);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+struct PlannedRun {
+  verification::ChiRun run;
+  std::string stem;  // its scene file's stem, and so its point folder's slug
+};
+
+std::vector<PlannedRun> planned_runs(const drum::Scene& scene, const ChiLadder& l) {
+  std::vector<PlannedRun> out;
+  auto add = [&](const std::string& integrator, double f, std::uint64_t seed) {
+    for (const PlannedRun& p : out)
+      if (p.run.integrator == integrator && p.run.dt_over_tc == f && p.run.seed == seed) return;
+    PlannedRun p;
+    p.run.integrator = integrator;
+    p.run.dt_over_tc = f;
+    p.run.seed = seed;
+    p.stem = integrator + "_dt=" + number(f) + "_seed=" + std::to_string(seed);
+    out.push_back(p);
+  };
+  for (const auto& [integrator, steps] : l.steps)
+    for (const double f : steps) add(integrator, f, scene.fill.seed);
+  for (const std::uint64_t seed : l.seeds) add(scene.integrator, l.seed_dt_over_tc, seed);
+  // The longest runs first (cost ~ 1/dt), so that the pool's slots end together.
+  std::stable_sort(out.begin(), out.end(),
+                   [](const PlannedRun& a, const PlannedRun& b) { return a.run.dt_over_tc < b.run.dt_over_tc; });
+  return out;
+}
+
+std::vector<std::string> run_overrides(const PlannedRun& p, const ChiLadder& l) {
+  return {"integrator=\"" + p.run.integrator + "\"",
+          "time_step.fraction_of_tc=" + toml_float(p.run.dt_over_tc),
+          "fill.seed=" + std::to_string(p.run.seed),
+          "output.rotations=" + toml_float(l.rotations),
+          "output.summary_last_rotations=" + toml_float(l.window_rotations),
+          "output.sample_every_rotations=" + toml_float(l.window_rotations / l.samples_in_window)};
+}
+
+// Writes OUT/scenes/<stem>.toml per run and OUT/chi-convergence-plan.toml, a plan whose one axis
+// is base over those files (in the order of `runs`); returns the plan's path.
+std::string write_plan(const drum::Scene& scene, const std::vector<PlannedRun>& runs, const ChiLadder& l) {
+  const fs::path scenes = fs::path(l.out_dir) / "scenes";
+  fs::create_directories(scenes);
+  std::ostringstream plan;
+  plan << "# drumdem verify --full: chi against step, integrator and seed (docs/verification.md)\n"
+       << "name = \"chi-convergence\"\nverify = false\n\n[axes]\nbase = [\n";
+  for (const PlannedRun& p : runs) {
+    const drum::Scene s = drum::apply_overrides(scene, run_overrides(p, l));
+    output::write_text_atomically((scenes / (p.stem + ".toml")).string(), drum::to_toml(s));
+    plan << "  \"scenes/" << p.stem << ".toml\",\n";
+  }
+  plan << "]\n";
+  const std::string path = (fs::path(l.out_dir) / "chi-convergence-plan.toml").string();
+  output::write_text_atomically(path, plan.str());
+  return path;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json(nullptr);
+}
+
+std::optional<double> number_or_empty(const nlohmann::json& j) {
+  return j.is_number() ? std::optional<double>(j.get<double>()) : std::nullopt;
+}
+
+// The run's results from the sweep's report entry (status, summary's chi and dt_s).
+void read_result(const nlohmann::json& entry, const std::string& out_dir, verification::ChiRun& r) {
+  r.folder = (fs::path(out_dir) / entry.value("folder", "")).string();
+  r.status = entry.value("status", "not run");
+  if (r.status != "finished") return;
+  const nlohmann::json& chi = entry["chi"];
+  r.mean = number_or_empty(chi["mean"]);
+  r.standard_error = number_or_empty(chi["standard_error"]);
+  r.samples = chi.value("samples", std::size_t{0});
+  r.plateau = chi.value("plateau", false);
+  r.dt_s = entry.value("dt_s", 0.0);
+}
+
+std::vector<double> parse_steps(const std::string& list, const std::string& text) {
+  std::vector<double> steps;
+  std::stringstream ss(list);
+  for (std::string item; std::getline(ss, item, ',');) {
+    double v = 0;
+    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (ec != std::errc() || end != item.data() + item.size() || !(v > 0 && v <= 0.2))
+      reject("--ladder", text, "allowed: INTEGRATOR=F1,F2,... with each F a dt/t_c in (0, 0.2]");
+    steps.push_back(v);
+  }
+  if (steps.empty()) reject("--ladder", text, "allowed: INTEGRATOR=F1,F2,... with at least one dt/t_c");
+  return steps;
+}
+
+}  // namespace
+
+ChiLadder default_ladder(const drum::Scene& scene) {
+  const double f0 = scene.time_step.fraction_of_tc;
+  ChiLadder l;
+  l.steps.push_back({scene.integrator, {4 * f0, 2 * f0, f0, f0 / 2}});
+  l.steps.push_back({scene.integrator == "gear5" ? "verlet" : "gear5", {2 * f0, f0}});
+  l.seed_dt_over_tc = 2 * f0;
+  for (std::uint64_t k = 0; k < 4; ++k) l.seeds.push_back(scene.fill.seed + k);
+  return l;
+}
+
+std::pair<std::string, std::vector<double>> parse_ladder_option(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    reject("--ladder", text, "allowed: INTEGRATOR=F1,F2,... (e.g. gear5=0.02,0.01)");
+  return {text.substr(0, eq), parse_steps(text.substr(eq + 1), text)};
+}
+
+std::vector<verification::ChiRun> run_chi_ladder(const drum::Scene& scene, const ChiLadder& l) {
+  if (scene.time_step.dt_s)
+    reject("time_step.dt_s", *scene.time_step.dt_s,
+           "verify --full sets the step as time_step.fraction_of_tc; allowed: a scene without dt_s");
+  std::vector<PlannedRun> runs = planned_runs(scene, l);
+  sweep::SweepOptions o;
+  o.plan_path = write_plan(scene, runs, l);
+  o.out_dir = l.out_dir;
+  o.workers = l.workers;
+  try {
+    sweep::run_sweep(o);
+  } catch (const drum::RunInterrupted&) {
+    throw;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // failed points: their rows say so
+    std::cerr << "drumdem verify: " << e.what() << "\n";
+  }
+  const nlohmann::json report = read_json(fs::path(l.out_dir) / "sweep.json");
+  std::vector<verification::ChiRun> out;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const bool have = report.is_object() && report["points"].is_array() && k < report["points"].size();
+    read_result(have ? report["points"][k] : nlohmann::json::object(), l.out_dir, runs[k].run);
+    out.push_back(runs[k].run);
+  }
+  return out;
+}
+
+std::string plot_chi_convergence(const verification::ChiConvergence& c, const std::string& out_dir) {
+  if (c.rows.empty()) return "";
+  const fs::path png = fs::absolute(fs::path(out_dir) / "chi_convergence.png");
+  const fs::path dat = fs::path(png).replace_extension(".dat"), gp = fs::path(png).replace_extension(".gp");
+  std::vector<std::string> integrators;
+  for (const verification::ChiRow& row : c.rows)
+    if (std::find(integrators.begin(), integrators.end(), row.run.integrator) == integrators.end())
+      integrators.push_back(row.run.integrator);
+  std::ostringstream d;
+  d.precision(10);
+  for (const std::string& name : integrators) {
+    d << "# " << name << ": dt/t_c chi standard_error\n";
+    for (const verification::ChiRow& row : c.rows)
+      if (row.run.integrator == name && row.run.mean && row.run.standard_error)
+        d << row.run.dt_over_tc << " " << *row.run.mean << " " << *row.run.standard_error << "\n";
+    d << "nan nan nan\n\n\n";
+  }
+  d << "# seeds at dt/t_c = " << c.seeds.dt_over_tc << ": dt/t_c chi standard_error\n";
+  for (const verification::ChiRun& r : c.seeds.runs)
+    if (r.mean && r.standard_error) d << r.dt_over_tc << " " << *r.mean << " " << *r.standard_error << "\n";
+  d << "nan nan nan\n";
+  std::ostringstream s;
+  s << "# drumdem verify --full: chi against dt/t_c\n"
+    << output::pngcairo_terminal(900, 600) << output::gnuplot_output_lines(png.string())
+    << "set grid\nset key below\nset logscale x\nset xlabel 'dt / t_c'\n"
+    << "set ylabel 'χ (mean of the summary window ± block-averaged s.e.)'\n"
+    << "set offsets graph 0.1, graph 0.1, graph 0.1, graph 0.1\n";
+  if (c.seeds.mean && c.seeds.sd)  // the noise floor: the seeds' mean +- sd across the plot
+    s << "set object 1 rect from graph 0, first " << *c.seeds.mean - *c.seeds.sd << " to graph 1, first "
+      << *c.seeds.mean + *c.seeds.sd << " fc rgb '#dddddd' fs solid 0.6 noborder behind\n";
+  s << "plot ";
+  for (std::size_t i = 0; i < integrators.size(); ++i)
+    s << (i ? ", \\\n     " : "") << output::gnuplot_quoted(dat.string()) << " index " << i
+      << " using 1:2:3 with yerrorlines lc rgb '" << output::series_colour(i) << "' pt 7 title "
+      << output::gnuplot_quoted(integrators[i] + ", seed " + std::to_string(c.rows.front().run.seed)) << " noenhanced";
+  s << ", \\\n     " << output::gnuplot_quoted(dat.string()) << " index " << integrators.size()
+    << " using 1:2:3 with yerrorbars lc rgb '#555555' pt 6 title "
+    << output::gnuplot_quoted(std::to_string(c.seeds.runs.size()) + " seeds (band: their mean ± sd)") << "\n";
+  output::write_text_atomically(dat.string(), d.str());
+  output::write_text_atomically(gp.string(), s.str());
+  try {
+    output::run_gnuplot_to(gp.string(), png.string());
+  } catch (const std::exception& e) {
+    std::cerr << "drumdem verify: warning: no chi figure: " << e.what() << "\n";
+    return "";
+  }
+  return png.string();
+}
+
+}  // namespace drumdem::cli
