@@ -2,7 +2,8 @@
 // settling and spin-up, half a rotation, a quarter averaged; seven runs of 227 discs, a few
 // seconds): every row of its JSON is recomputed here from the runs' own summary.json files, so a
 // wrong reference, error bar, floor or verdict in the command fails the test; a rerun skips the
-// finished runs; a ladder with a step at which the drum blows up fails (exit 2) and says which.
+// finished runs; a ladder with a step at which the drum blows up fails (exit 2) and says which;
+// bad flags are refused before anything runs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -111,4 +112,31 @@ TEST(VerifyFull, AStepAtWhichTheDrumBlowsUpFailsTheLadder) {
   EXPECT_FALSE(c["table"][0]["agrees"]);
   EXPECT_EQ(c["recommended_dt_over_tc"], 0.04);
   EXPECT_NE(r.output.find("verlet at dt/t_c = 0.2: run unstable"), std::string::npos) << r.output;
+}
+
+TEST(VerifyFull, BadFlagsExitTwoNamingTheFlagBeforeAnythingRuns) {
+  const std::string out = fresh_test_dir("verify_full_bad");
+  const std::string scene = std::string(DRUMDEM_SCENES) + "/small_test.toml";
+  struct Case {
+    std::vector<std::string> args;
+    std::string says;
+  };
+  const Case cases[] = {
+      {{"--full", "--ladder", "arkode=0.01"}, "--ladder = arkode=0.01: an adaptive integrator"},
+      {{"--full", "--ladder", "verlet=0.3"}, "--ladder = verlet=0.3: allowed"},
+      {{"--full", "--ladder", "nosuch=0.01"}, "unknown integrator"},
+      {{"--full", "--seeds", "1"}, "--seeds = 1"},
+      {{"--full", "--rotations", "2", "--window", "2"}, "--window = 2"},
+      {{"--workers", "2"}, "--workers = 2: only with --full"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args{"verify", scene};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    if (c.args[0] == "--full") args.insert(args.end(), {"--out", out + "/run"});
+    const auto r = run_drumdem(args, out + "/log");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(c.says), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("collision"), std::string::npos) << "the gate ran first: " << r.output;
+    EXPECT_FALSE(fs::exists(out + "/run"));
+  }
 }

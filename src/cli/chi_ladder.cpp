@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "integrators/integrator.hpp"
 #include "src/drum/drum_run.hpp"
 #include "src/drum/scene_io.hpp"
 #include "src/drum/scene_writer.hpp"
@@ -130,6 +131,21 @@ std::vector<double> parse_steps(const std::string& list, const std::string& text
 
 }  // namespace
 
+void require_fixed_step(const std::string& integrator, const std::string& key, const std::string& value) {
+  const std::vector<IntegratorInfo> all = available_integrators();
+  const IntegratorInfo* found = nullptr;
+  std::string fixed;
+  for (const IntegratorInfo& i : all) {
+    if (i.name == integrator) found = &i;
+    if (!i.adaptive) fixed += (fixed.empty() ? "" : ", ") + i.name;
+  }
+  if (!found || found->adaptive)
+    reject(key, value,
+           std::string(found ? "an adaptive integrator's step is its own (no scene key sets its tolerance)"
+                             : "unknown integrator") +
+               "; allowed for the chi ladder: " + fixed);
+}
+
 ChiLadder default_ladder(const drum::Scene& scene) {
   const double f0 = scene.time_step.fraction_of_tc;
   ChiLadder l;
@@ -144,7 +160,9 @@ std::pair<std::string, std::vector<double>> parse_ladder_option(const std::strin
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
     reject("--ladder", text, "allowed: INTEGRATOR=F1,F2,... (e.g. gear5=0.02,0.01)");
-  return {text.substr(0, eq), parse_steps(text.substr(eq + 1), text)};
+  const std::string name = text.substr(0, eq);
+  require_fixed_step(name, "--ladder", text);
+  return {name, parse_steps(text.substr(eq + 1), text)};
 }
 
 std::vector<verification::ChiRun> run_chi_ladder(const drum::Scene& scene, const ChiLadder& l) {

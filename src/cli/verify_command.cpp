@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "src/cli/chi_ladder.hpp"
 #include "src/cli/commands.hpp"
@@ -26,6 +27,7 @@ struct VerifyArgs {
 
 // The ladder of --full from the flags (defaults: default_ladder around the scene's step).
 ChiLadder ladder_from(const drum::Scene& scene, const VerifyArgs& a) {
+  require_fixed_step(scene.integrator, "integrator", scene.integrator);
   ChiLadder l = default_ladder(scene);
   if (!a.ladders.empty()) {
     l.steps.clear();
@@ -69,26 +71,30 @@ void add_verify(CLI::App& app) {
   sub->add_option("--seeds", args->seeds, "--full: fills (seeds from the scene's) at the seed step (default 4)");
   sub->add_option("--seed-step", args->seed_step, "--full: dt/t_c of the seed runs (default 2 x the scene's step)");
   sub->add_option("--json", args->json_out, "also write the gate's results as JSON to this file");
-  sub->callback([args] {
+  sub->callback([args, sub] {
+    for (const char* flag : {"--out", "--workers", "--rotations", "--window", "--ladder", "--seeds", "--seed-step"})
+      if (!args->full && sub->get_option(flag)->count() > 0)
+        reject(flag, sub->get_option(flag)->as<std::string>(), "only with --full (the chi convergence)");
     const drum::Scene scene = drum::load_scene(args->scene_path, args->overrides);
     check_step_before_gate(scene);
+    const std::optional<ChiLadder> ladder =
+        args->full ? std::optional<ChiLadder>(ladder_from(scene, *args)) : std::nullopt;  // flags before any run
     verification::GateOptions o;
     o.quick = args->quick || args->full;
     const verification::GateResult r = verification::run_gate(scene, o);
     std::cout << verification::gate_table(r);
     nlohmann::json j = verification::to_json(r);
     bool chi_passed = true;
-    if (args->full) {
-      const ChiLadder ladder = ladder_from(scene, *args);
-      const verification::ConvergenceSpec spec{scene.integrator, scene.fill.seed, ladder.seed_dt_over_tc};
-      const verification::ChiConvergence c = verification::judge_chi_convergence(run_chi_ladder(scene, ladder), spec);
+    if (ladder) {
+      const verification::ConvergenceSpec spec{scene.integrator, scene.fill.seed, ladder->seed_dt_over_tc};
+      const verification::ChiConvergence c = verification::judge_chi_convergence(run_chi_ladder(scene, *ladder), spec);
       std::cout << verification::chi_table(c);
       nlohmann::json cj = verification::to_json(c);
-      cj["rotations"] = ladder.rotations;
-      cj["window_rotations"] = ladder.window_rotations;
-      cj["out"] = std::filesystem::absolute(ladder.out_dir).string();
-      cj["figure"] = plot_chi_convergence(c, ladder.out_dir);
-      output::write_text_atomically((std::filesystem::path(ladder.out_dir) / "chi_convergence.json").string(),
+      cj["rotations"] = ladder->rotations;
+      cj["window_rotations"] = ladder->window_rotations;
+      cj["out"] = std::filesystem::absolute(ladder->out_dir).string();
+      cj["figure"] = plot_chi_convergence(c, ladder->out_dir);
+      output::write_text_atomically((std::filesystem::path(ladder->out_dir) / "chi_convergence.json").string(),
                                     cj.dump(2) + "\n");
       j["gate_passed"] = r.passed;
       j["chi_convergence"] = cj;
