@@ -38,7 +38,7 @@ def copy_results(run, dest, report):
     folders = {r["folder"] for r in c["table"] + c["seeds"]["runs"]}
     for f in sorted(folders):
         os.makedirs(os.path.join(dest, f), exist_ok=True)
-        for name in ("summary.json", "scene.toml", "timeseries.png"):
+        for name in ("summary.json", "scene.toml"):
             if os.path.exists(os.path.join(run, f, name)):
                 shutil.copy(os.path.join(run, f, name), os.path.join(dest, f))
     with open(os.path.join(dest, "verify.json"), "w") as out:
