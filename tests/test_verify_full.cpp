@@ -102,7 +102,10 @@ TEST(VerifyFull, EveryVerdictFollowsFromTheRunsSummaries) {
 
 TEST(VerifyFull, AStepAtWhichTheDrumBlowsUpFailsTheLadder) {
   const std::string out = fresh_test_dir("verify_full_unstable");
-  const auto r = run_drumdem(quick_form(out, {"--ladder", "verlet=0.2,0.04", "--ladder", "gear5=0.04", "--seeds", "2"}),
+  // Settling 0.1 s (the quick form's 0.05 s ends before the blow-up): at 0.2 t_c the small scene's
+  // settling trips the energy-gain check at t = 0.076 s (docs/verification.md, "Stability in the drum").
+  const auto r = run_drumdem(quick_form(out, {"--set", "fill.settle_max_s=0.1", "--ladder", "verlet=0.2,0.04",
+                                              "--ladder", "gear5=0.04", "--seeds", "2"}),
                              out + "/log");
   EXPECT_EQ(r.status, 2) << r.output;
   const nlohmann::json c = nlohmann::json::parse(slurp(out + "/verify.json"))["chi_convergence"];

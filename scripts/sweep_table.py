@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""Markdown table of a sweep's report (DIR/sweep.json from `drumdem sweep PLAN --report`): one row per
+combination of the axes other than the seed axis, with chi, h_b, h_s and the orbital angular
+velocities as the mean over that row's seeds.
+
+The error of a row is the standard error of the mean over its seeds, sd/sqrt(n) (the runs are
+independent fills), or, with one seed, the run's block-averaged standard error (docs/verification.md,
+"Error bars"), marked "(1 seed)". The per-seed chi follow in the last column. Species are read as
+the scene names them: the first is the big one (h_b), the second the small one (h_s).
+
+    python3 scripts/sweep_table.py DIR/sweep.json [--seed-key fill.seed] [--study CHI,HB_MM,HS_MM]
+"""
+import argparse
+import json
+import math
+import statistics
+import sys
+
+
+def mean_error(values, single_error):
+    """The mean of `values` over seeds and its error (see the module's docstring)."""
+    m = statistics.fmean(values)
+    if len(values) > 1:
+        return m, statistics.stdev(values) / math.sqrt(len(values))
+    return m, single_error
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("report")
+    ap.add_argument("--seed-key", default="fill.seed")
+    ap.add_argument("--study", help="the study's chi,h_b[mm],h_s[mm] for a last row")
+    args = ap.parse_args()
+    with open(args.report) as f:
+        report = json.load(f)
+
+    rows = {}  # key: the non-seed values; value: the finished points
+    unfinished = 0
+    for p in report["points"]:
+        if p.get("status") != "finished":
+            unfinished += 1
+            continue
+        key = tuple((k, v) for k, v in sorted(p["values"].items()) if k != args.seed_key)
+        rows.setdefault(key, []).append(p)
+
+    print("| setting | seeds | rotations | χ | h_b [mm] | h_s [mm] | orbital ω_b / ω_s [rad/s] | χ per seed |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for key, points in rows.items():
+        species = list(points[0]["h_m"].keys())
+        big, small = species[0], species[1]
+
+        def stat(get, err, scale=1.0):
+            m, e = mean_error([get(p) * scale for p in points], err(points[0]) * scale)
+            return m, e
+
+        chi = stat(lambda p: p["chi"]["mean"], lambda p: p["chi"]["standard_error"])
+        hb = stat(lambda p: p["h_m"][big]["mean"], lambda p: p["h_m"][big]["standard_error"], 1e3)
+        hs = stat(lambda p: p["h_m"][small]["mean"], lambda p: p["h_m"][small]["standard_error"], 1e3)
+        wb = statistics.fmean(p["orbital_rad_s"][big]["mean"] for p in points)
+        ws = statistics.fmean(p["orbital_rad_s"][small]["mean"] for p in points)
+        seeds = sorted(points, key=lambda p: p["values"].get(args.seed_key, 0))
+        per_seed = ", ".join(f"{p['chi']['mean']:.3f}" for p in seeds)
+        name = ", ".join(f"{k} = {v}" for k, v in key) or "(all)"
+        one = " (1 seed)" if len(points) == 1 else ""
+        rot = min(p["rotations"] for p in points)
+        print(f"| {name} | {len(points)} | {rot:.0f} | {chi[0]:.3f} ± {chi[1]:.3f}{one} | {hb[0]:.2f} ± {hb[1]:.2f} "
+              f"| {hs[0]:.2f} ± {hs[1]:.2f} | {wb:.2f} / {ws:.2f} | {per_seed} |")
+    if args.study:
+        c, hb, hs = (float(x) for x in args.study.split(","))
+        print(f"| the study | — | 500 | ≈ {c:.2f} | {hb:.2f} | {hs:.2f} | — | — |")
+    if unfinished:
+        print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
