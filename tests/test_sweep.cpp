@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -298,6 +299,12 @@ TEST(Sweep, TwoMpiRanksGiveThePoolsResultsBitForBit) {
   std::vector<std::string> mpirun{"--oversubscribe",      "-np",  "2", DRUMDEM_EXE, "sweep", plan.string(), "--out",
                                   (dir / "mpi").string(), "--mpi"};
   if (geteuid() == 0) mpirun.insert(mpirun.begin(), "--allow-run-as-root");
+  // In the sanitized suite (scripts/run_tests.sh) the ranks run without LeakSanitizer: Open MPI's
+  // components keep memory until exit and are unloaded before the leak check, so their reports
+  // name no module that scripts/lsan.supp could match. The pool above, and every other sweep test,
+  // runs the same sweep code with the leak check on.
+  if (const char* asan = std::getenv("ASAN_OPTIONS"))
+    mpirun.insert(mpirun.begin(), {"-x", std::string("ASAN_OPTIONS=") + asan + ":detect_leaks=0"});
   const Result mpi = run_program(DRUMDEM_MPIEXEC, mpirun);
   const std::string& mpi_out = mpi.output;
   ASSERT_EQ(mpi.status, 0) << mpi_out;
