@@ -44,9 +44,9 @@ struct VerletPass {
 CommitSums run_pass(const ForceKernel& kernel, const PairLoopInputs& in, const VerletPass& proto, std::size_t p0,
                     std::size_t p1, const ForceOut& out) {
   CommitSums sums;
-  with_commit_capabilities(kernel.capabilities(), [&]<bool F, bool D, bool C, bool U>() {
+  with_commit_capabilities(kernel.capabilities(), [&]<bool F, bool D, bool C, bool U, bool A>() {
     VerletPass pass = proto;
-    pair_loop<F, D, C, U>(in, p0, p1, pass, out);
+    pair_loop<F, D, C, U, A>(in, p0, p1, pass, out);
     sums = pass.sums;
   });
   sums.contacts = count_contacts(proto.h.touching, p0, p1);

@@ -73,6 +73,7 @@ ForceKernel::ForceKernel(KernelSetup setup, const std::vector<std::uint32_t>& sp
   for (const Material& m : setup_.materials) capabilities_.damping = capabilities_.damping || m.dissipation_a_s > 0;
   capabilities_.clamp = setup_.contact.end == EndCriterion::force;
   capabilities_.untruncated = setup_.contact.tangential_law == TangentialLaw::untruncated;
+  capabilities_.contact_arm = setup_.contact.lever_arm == LeverArm::contact_point;
 }
 
 void ForceKernel::permute_discs(const std::vector<std::uint32_t>& order) {
@@ -114,7 +115,8 @@ PairLoopInputs ForceKernel::loop_inputs(ConstStateView s, const PairList& pairs,
           discs_.size(),
           {setup_.flat_walls.data(), setup_.flat_walls.size(), setup_.drums.data()},
           setup_.contact.impact_speed_floor_m_s,
-          t_s};
+          t_s,
+          setup_.contact.lever_arm == LeverArm::contact_point};
 }
 
 void ForceKernel::initialise_rates(RatesView out, std::size_t lo, std::size_t hi) const {
@@ -133,7 +135,7 @@ void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const Contac
   const PairLoopInputs in = loop_inputs(s, pairs, t_s);
   const EvaluatePass pass{s.zeta().data(), h.k_t.data(), h.touching.data(), out.slip().data()};
   const int threads = shares ? shares->threads() : 1;
-  with_capabilities(capabilities_, [&]<bool F, bool D, bool C>() {
+  with_capabilities(capabilities_, [&]<bool F, bool D, bool C, bool A>() {
     bool shared = threads > 1;
     if (shared) {
 #pragma omp parallel num_threads(threads)
@@ -145,7 +147,7 @@ void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const Contac
           initialise_rates(out, shares->disc_begin(t), shares->disc_begin(t + 1));
           shared_pair_pass(t, *shares, out, [&](std::size_t p0, std::size_t p1, const ForceOut& o) {
             EvaluatePass mine = pass;
-            pair_loop<F, D, C>(in, p0, p1, mine, o);
+            pair_loop<F, D, C, false, A>(in, p0, p1, mine, o);
           });
         }
       }
@@ -153,7 +155,7 @@ void ForceKernel::evaluate(ConstStateView s, const PairList& pairs, const Contac
     if (!shared) {
       initialise_rates(out, 0, discs_.size());
       EvaluatePass mine = pass;
-      pair_loop<F, D, C>(in, 0, pairs.size(), mine, ForceOut::whole(out));
+      pair_loop<F, D, C, false, A>(in, 0, pairs.size(), mine, ForceOut::whole(out));
     }
   });
 }
@@ -179,7 +181,7 @@ double ForceKernel::evaluate_pass(ConstStateView s, const PairList& pairs, const
   }();
   const int threads = shares ? shares->threads() : 1;
   double worst = 0.0;
-  with_capabilities(capabilities_, [&]<bool F, bool D, bool C>() {
+  with_capabilities(capabilities_, [&]<bool F, bool D, bool C, bool A>() {
     bool shared = threads > 1;
     if (shared) {
 #pragma omp parallel num_threads(threads)
@@ -191,7 +193,7 @@ double ForceKernel::evaluate_pass(ConstStateView s, const PairList& pairs, const
           initialise_rates(out, shares->disc_begin(t), shares->disc_begin(t + 1));
           shared_pair_pass(t, *shares, out, [&](std::size_t p0, std::size_t p1, const ForceOut& o) {
             Pass mine = pass;
-            pair_loop<F, D, C>(in, p0, p1, mine, o);
+            pair_loop<F, D, C, false, A>(in, p0, p1, mine, o);
             if constexpr (Watch) {
 #pragma omp critical(drumdem_evaluate_worst)
               worst = std::max(worst, mine.worst);
@@ -203,7 +205,7 @@ double ForceKernel::evaluate_pass(ConstStateView s, const PairList& pairs, const
     if (!shared) {
       initialise_rates(out, 0, discs_.size());
       Pass mine = pass;
-      pair_loop<F, D, C>(in, 0, pairs.size(), mine, ForceOut::whole(out));
+      pair_loop<F, D, C, false, A>(in, 0, pairs.size(), mine, ForceOut::whole(out));
       if constexpr (Watch) worst = mine.worst;
     }
   });

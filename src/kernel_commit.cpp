@@ -38,8 +38,9 @@ CommitReport ForceKernel::commit(MutableStateView s, const PairList& pairs, Cont
   check_discs(s, t_s);
   const PairLoopInputs in = loop_inputs(s, pairs, t_s);
   CommitPass pass{{s.zeta().data(), h.k_t.data(), h.inv_k_t.data(), h.impact_speed_m_s.data(), h.touching.data()}, {}};
-  with_commit_capabilities(
-      capabilities_, [&]<bool F, bool D, bool C, bool U>() { pair_loop<F, D, C, U>(in, 0, pairs.size(), pass, {}); });
+  with_commit_capabilities(capabilities_, [&]<bool F, bool D, bool C, bool U, bool A>() {
+    pair_loop<F, D, C, U, A>(in, 0, pairs.size(), pass, {});
+  });
   pass.sums.contacts = count_contacts(h.touching.data(), 0, pairs.size());
   return finish_commit(s, pairs, pass.sums, t_s, ledger);
 }

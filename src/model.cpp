@@ -23,6 +23,14 @@ TangentialLaw parse_tangential_law(const std::string& key, const std::string& va
   reject(key, "\"" + value + "\"", "allowed: \"truncated\" (default) or \"untruncated\"");
 }
 
+const char* to_string(LeverArm a) { return a == LeverArm::radius ? "radius" : "contact_point"; }
+
+LeverArm parse_lever_arm(const std::string& key, const std::string& value) {
+  if (value == "radius") return LeverArm::radius;
+  if (value == "contact_point") return LeverArm::contact_point;
+  reject(key, "\"" + value + "\"", "allowed: \"radius\" (default) or \"contact_point\"");
+}
+
 const char* to_string(WallGeometry g) { return g == WallGeometry::concave ? "concave" : "convex_particle"; }
 
 WallGeometry parse_wall_geometry(const std::string& key, const std::string& value) {

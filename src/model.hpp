@@ -21,6 +21,14 @@ enum class TangentialLaw { truncated, untruncated };
 const char* to_string(TangentialLaw);
 TangentialLaw parse_tangential_law(const std::string& key, const std::string& value);
 
+// The lever arm of the tangential force of a disc–disc contact (docs/model.md "Tangential force"):
+// the undeformed radius r_i (the default, as the study's equations read), or the distance from the
+// centre to the contact point, r_i - xi r_i/(r_i + r_j), with which the pair's forces and torques
+// conserve angular momentum exactly. A wall contact keeps r_i (the formula's limit r_j -> infinity).
+enum class LeverArm { radius, contact_point };
+const char* to_string(LeverArm);
+LeverArm parse_lever_arm(const std::string& key, const std::string& value);
+
 // The effective radius of the drum wall's contact (docs/model.md "Bodies"): the concave inner
 // surface, R_eff = r R/(R - r) (the default), or the study's literal reading, the wall as a particle
 // of radius R = D/2 and infinite mass, R_eff = r R/(R + r). The contact geometry (the overlap) is
@@ -49,6 +57,7 @@ struct ContactSettings {
   double c_tn = 3.21;  // t_n constant: 3.21 as printed, or 3.2180654597 exact
   EndCriterion end = EndCriterion::overlap;
   TangentialLaw tangential_law = TangentialLaw::truncated;
+  LeverArm lever_arm = LeverArm::radius;
   double impact_speed_floor_m_s = 0.1;  // v_ref: k_t uses max(v_n0, v_ref) so resting contacts keep a stiff spring
   double max_overlap_fraction = 0.5;    // a contact deeper than this fraction of the smaller radius is an instability
 };

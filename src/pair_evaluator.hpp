@@ -33,8 +33,9 @@ struct Walls {
 // (> 0 approaching), vs the slip of the contact points along t.
 struct Geometry {
   double xi_m, nx, ny, vn_m_s, vs_m_s;
-  // Lever arms of the tangential force on disc i and on the partner disc: the undeformed radii
-  // (docs/model.md "Tangential force"); they enter the slip and the torques and nowhere else.
+  // Lever arms of the tangential force on disc i and on the partner disc (docs/model.md "Tangential
+  // force"): the undeformed radii, or with LeverArm::contact_point the distances of the centres from
+  // the contact point; they enter the slip and the torques and nowhere else.
   double arm_i_m, arm_j_m;
   double wall_speed_m_s;  // R Omega of a moving drum wall at the contact (0 otherwise)
 };
@@ -42,8 +43,10 @@ struct Geometry {
 // Each geometry function returns whether the pair touches. With EarlyOut (the passes) it stops as
 // soon as the pair is known to be apart; without, it fills g for a gap too (xi < 0).
 
-// Disc–disc.
-template <bool EarlyOut>
+// Disc–disc. ContactArm: the lever arms to the contact point, r_i dist/(r_i + r_j) = r_i - xi r_i/(r_i + r_j)
+// and likewise for j, so that they sum to dist and the pair's torques cancel the couple of its
+// tangential forces about any point (docs/model.md "Tangential force").
+template <bool EarlyOut, bool ContactArm = false>
 [[gnu::always_inline]] inline bool disc_disc(const DiscArrays& d, std::uint32_t i, std::uint32_t j, Geometry& g) {
   const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
   const double rs = d.radius[i] + d.radius[j];
@@ -54,8 +57,14 @@ template <bool EarlyOut>
   g.nx = dist > 0 ? dx * inv : 1.0;  // coincident centres: any normal will do
   g.ny = dy * inv;
   g.xi_m = rs - dist;
-  g.arm_i_m = d.radius[i];
-  g.arm_j_m = d.radius[j];
+  if constexpr (ContactArm) {
+    const double scale = dist / rs;
+    g.arm_i_m = d.radius[i] * scale;
+    g.arm_j_m = d.radius[j] * scale;
+  } else {
+    g.arm_i_m = d.radius[i];
+    g.arm_j_m = d.radius[j];
+  }
   const double dvx = d.vx[i] - d.vx[j], dvy = d.vy[i] - d.vy[j];
   g.vn_m_s = -(dvx * g.nx + dvy * g.ny);
   g.vs_m_s = -dvx * g.ny + dvy * g.nx - (g.arm_i_m * d.spin[i] + g.arm_j_m * d.spin[j]);

@@ -25,6 +25,7 @@ struct PairLoopInputs {
   std::size_t law_columns, species_count, discs_count;
   pair::Walls walls;
   double v_floor_m_s, t_s;
+  bool contact_arm;  // LeverArm::contact_point, for pair_geometry (the passes compile it in)
 };
 
 // Where a pass writes the accelerations: into ax, ay, alpha for the discs [lo, hi), and for a
@@ -45,37 +46,44 @@ struct ForceOut {
 struct Capabilities {
   bool friction = false, damping = false, clamp = false;  // clamp: the force end criterion
   bool untruncated = false;  // the untruncated tangential law (with friction): changes the commit only
+  bool contact_arm = false;  // LeverArm::contact_point (with friction): changes the disc–disc arms only
 };
-// Calls f.template operator()<Friction, Damping, Clamp>() with c as compile-time constants.
+// Calls f.template operator()<Friction, Damping, Clamp, ContactArm>() with c as compile-time
+// constants (the contact-point arm only with friction: without F_t the arms are moot).
 template <class F>
 void with_capabilities(const Capabilities& c, F&& f) {
   switch ((c.friction ? 4 : 0) | (c.damping ? 2 : 0) | (c.clamp ? 1 : 0)) {
     case 0:
-      return f.template operator()<false, false, false>();
+      return f.template operator()<false, false, false, false>();
     case 1:
-      return f.template operator()<false, false, true>();
+      return f.template operator()<false, false, true, false>();
     case 2:
-      return f.template operator()<false, true, false>();
+      return f.template operator()<false, true, false, false>();
     case 3:
-      return f.template operator()<false, true, true>();
+      return f.template operator()<false, true, true, false>();
     case 4:
-      return f.template operator()<true, false, false>();
+      return c.contact_arm ? f.template operator()<true, false, false, true>()
+                           : f.template operator()<true, false, false, false>();
     case 5:
-      return f.template operator()<true, false, true>();
+      return c.contact_arm ? f.template operator()<true, false, true, true>()
+                           : f.template operator()<true, false, true, false>();
     case 6:
-      return f.template operator()<true, true, false>();
+      return c.contact_arm ? f.template operator()<true, true, false, true>()
+                           : f.template operator()<true, true, false, false>();
     default:
-      return f.template operator()<true, true, true>();
+      return c.contact_arm ? f.template operator()<true, true, true, true>()
+                           : f.template operator()<true, true, true, false>();
   }
 }
 
-// For the passes that commit: calls f.template operator()<Friction, Damping, Clamp, Untruncated>(),
-// the tangential law compiled in too (hoisted out of the pair loop; without friction it is moot).
+// For the passes that commit: calls f.template operator()<Friction, Damping, Clamp, Untruncated,
+// ContactArm>(), the tangential law compiled in too (hoisted out of the pair loop; without friction
+// it is moot).
 template <class F>
 void with_commit_capabilities(const Capabilities& c, F&& f) {
   if (c.friction && c.untruncated)
-    return with_capabilities(c, [&]<bool Fr, bool D, bool C>() { f.template operator()<Fr, D, C, true>(); });
-  with_capabilities(c, [&]<bool Fr, bool D, bool C>() { f.template operator()<Fr, D, C, false>(); });
+    return with_capabilities(c, [&]<bool Fr, bool D, bool C, bool A>() { f.template operator()<Fr, D, C, true, A>(); });
+  with_capabilities(c, [&]<bool Fr, bool D, bool C, bool A>() { f.template operator()<Fr, D, C, false, A>(); });
 }
 
 // The pairs [p0, p1) through the evaluator. A Pass provides:
@@ -87,7 +95,7 @@ void with_commit_capabilities(const Capabilities& c, F&& f) {
 //                                             after F_n (Untruncated: the tangential law, for a commit)
 // Everything the loop reads is held in locals (registers): read through a struct in memory, each
 // store would make the compiler reload it (docs/performance.md).
-template <bool Friction, bool Damping, bool Clamp, bool Untruncated = false, class Pass>
+template <bool Friction, bool Damping, bool Clamp, bool Untruncated = false, bool ContactArm = false, class Pass>
 [[gnu::always_inline]] inline void pair_loop(const PairLoopInputs& in, std::size_t p0, std::size_t p1, Pass& pass,
                                              const ForceOut& out) {
   const pair::DiscArrays d = in.discs;
@@ -114,7 +122,7 @@ template <bool Friction, bool Damping, bool Clamp, bool Untruncated = false, cla
     const PairLaw* law;
     const bool wall = j >= n;
     if (!wall) {
-      if (!pair::disc_disc<true>(d, i, j, g)) {
+      if (!pair::disc_disc<true, ContactArm>(d, i, j, g)) {
         pass.apart(p);
         continue;
       }
@@ -172,7 +180,9 @@ void shared_pair_pass(std::size_t t, PairShares& shares, RatesView rates, Run&& 
 template <bool EarlyOut>
 bool pair_geometry(const PairLoopInputs& in, std::size_t p, pair::Geometry& g) {
   const std::uint32_t i = in.pi[p], j = in.pj[p];
-  if (j < in.discs_count) return pair::disc_disc<EarlyOut>(in.discs, i, j, g);
+  if (j < in.discs_count)
+    return in.contact_arm ? pair::disc_disc<EarlyOut, true>(in.discs, i, j, g)
+                          : pair::disc_disc<EarlyOut, false>(in.discs, i, j, g);
   return pair::disc_wall<EarlyOut>(in.discs, in.walls, i, j - in.discs_count, in.t_s, g);
 }
 inline const PairLaw& pair_law(const PairLoopInputs& in, std::size_t p) {

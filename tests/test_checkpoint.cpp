@@ -307,8 +307,8 @@ TEST(Checkpoint, MismatchedSceneOnResumeIsRefusedNamingTheKey) {
 }
 
 // A checkpoint written before a scene key existed (here: its scene text without the two contact
-// options of issue #13) resumes, the key taking its default; it is refused only if the given scene
-// sets another value.
+// options of issue #13 and the lever arm of issue #10) resumes, the key taking its default; it is
+// refused only if the given scene sets another value.
 TEST(Checkpoint, ACheckpointWrittenBeforeAKeyExistedResumesWithTheKeysDefault) {
   const std::string dir = fresh_dir("older_keys");
   fs::copy(quick_checkpoint_dir(), dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
@@ -316,7 +316,8 @@ TEST(Checkpoint, ACheckpointWrittenBeforeAKeyExistedResumesWithTheKeysDefault) {
   std::istringstream in(c.scene_toml);
   std::string older;
   for (std::string line; std::getline(in, line);)
-    if (line.find("tangential_law") == std::string::npos && line.find("wall_geometry") == std::string::npos)
+    if (line.find("tangential_law") == std::string::npos && line.find("wall_geometry") == std::string::npos &&
+        line.find("lever_arm") == std::string::npos)
       older += line + "\n";
   ASSERT_LT(older.size(), c.scene_toml.size()) << "the scene text has no such keys to drop";
   c.scene_toml = older;
@@ -327,6 +328,9 @@ TEST(Checkpoint, ACheckpointWrittenBeforeAKeyExistedResumesWithTheKeysDefault) {
   const std::string msg =
       input_error([&] { run_drum(resume_scene(dir, "", {"contact.tangential_law=untruncated"}), resume); });
   EXPECT_NE(msg.find("differs from the checkpoint's at contact.tangential_law"), std::string::npos) << msg;
+  const std::string arm =
+      input_error([&] { run_drum(resume_scene(dir, "", {"contact.lever_arm=contact_point"}), resume); });
+  EXPECT_NE(arm.find("differs from the checkpoint's at contact.lever_arm"), std::string::npos) << arm;
 }
 
 // The timeseries.csv of another run (shorter than the checkpoint records) is refused.

@@ -60,5 +60,34 @@ TEST(MomentumCloud, AngularMomentumChangesByTheUnbalancedLeverArmTorque) {
       << "not a round-off effect: the lever arm at the undeformed radius does not keep L";
 }
 
+// The lever arm to the contact point (contact.lever_arm = "contact_point"): the arms sum to the
+// distance of the centres, so each contact's forces and torques sum to zero about any point and the
+// same cloud keeps its angular momentum to round-off: within the worst case of its roundings,
+// r.angular_round_off_Js = (8 steps + 4 n) eps sum(m|x||v| + I|omega|) (a rounding of x or v moves
+// L_i by eps m|x||v|, not eps m|x x v|: in the collapsing cloud x and v are nearly parallel), which
+// the radius arm's change exceeds by far. Measured 1.3e-15 of sum(m|x||v| + I|omega|), 1.2x the
+// random-walk estimate sqrt(steps/n) eps that bounds P (so that estimate, which leaves out the scale's
+// change over the run and the roundings of the pair's force split, is printed, not asserted).
+TEST(MomentumCloud, AngularMomentumIsKeptToRoundOffWithTheContactPointArm) {
+  CloudOptions o;
+  o.lever_arm = LeverArm::contact_point;
+  const CloudResult r = run_momentum_cloud(o);
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double random_walk = std::sqrt(static_cast<double>(r.steps) / static_cast<double>(r.discs)) * eps;
+  const double relative = std::abs(r.angular_change_Js) / r.angular_rounding_scale_Js;
+  std::printf(
+      "[ momentum ] contact-point arm: ~%.0f contacts; L_end - L_start = %.2e J s = %.2e of sum(m|x x v| + "
+      "I|omega|), %.2e of sum(m|x||v| + I|omega|) (random-walk estimate %.1e, worst case %.1e); radius arm: %.2e of "
+      "sum(m|x x v| + I|omega|)\n",
+      r.collisions_estimate, r.angular_change_Js, std::abs(r.angular_change_Js) / r.angular_scale_Js, relative,
+      random_walk, r.angular_round_off_Js / r.angular_rounding_scale_Js,
+      std::abs(cloud().angular_change_Js) / cloud().angular_scale_Js);
+  EXPECT_GT(r.collisions_estimate, 10.0 * static_cast<double>(r.discs));
+  EXPECT_EQ(r.torque_bound_Js, 0.0);  // nothing left unbalanced
+  EXPECT_LT(std::abs(r.angular_change_Js), r.angular_round_off_Js);
+  EXPECT_GT(std::abs(cloud().angular_change_Js), r.angular_round_off_Js) << "the radius arm's change is round-off too";
+  EXPECT_LT(r.linear_change_Ns, r.linear_bound_Ns);
+}
+
 }  // namespace
 }  // namespace drumdem::verification

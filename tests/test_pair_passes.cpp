@@ -2,7 +2,7 @@
 // and velocity Verlet's fused evaluate-and-commit pass (integrators/verlet_step.*), given the same
 // drum-like many-disc state, agree. The state has a turning drum wall and a flat floor, friction
 // and damping, contacts that begin, last, slide and end, and is run under both end criteria, on
-// one thread and shared among two.
+// one thread and shared among two, with the lever arm at the radius and to the contact point.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,10 +23,11 @@ constexpr double kDt = 2e-6;
 using testing::Threads;
 
 // The stirred drum (tests/kernel_scenes.hpp) with a floor across its lower part (flat-wall pairs
-// too) and the given end criterion.
-KernelSetup drum_setup(EndCriterion end) {
+// too), the given end criterion and lever arm.
+KernelSetup drum_setup(EndCriterion end, LeverArm arm) {
   KernelSetup k = testing::stirred_drum_setup();
   k.contact.end = end;
+  k.contact.lever_arm = arm;
   FlatWall floor;
   floor.y_m = -0.06;
   k.flat_walls.push_back(floor);
@@ -34,8 +35,8 @@ KernelSetup drum_setup(EndCriterion end) {
 }
 
 // The stirred drum above the floor, spinning too, after 300 Verlet steps.
-System drum_state(EndCriterion end) {
-  const testing::StirredDrum scene(drum_setup(end), -0.06, 30.0);
+System drum_state(EndCriterion end, LeverArm arm) {
+  const testing::StirredDrum scene(drum_setup(end, arm), -0.06, 30.0);
   System sys(ForceKernel(scene.setup, scene.species), scene.discs, PairList{});
   NeighbourList nl(1e-3);
   maintain_neighbours(sys, nl);
@@ -61,10 +62,12 @@ struct Case {
   EndCriterion end;
   int threads;
   double dt_s;  // the fused pass's spring prediction (0: the state's own spring)
+  LeverArm arm = LeverArm::radius;
 };
 std::string name(const ::testing::TestParamInfo<Case>& info) {
   return std::string(to_string(info.param.end)) + "_" + std::to_string(info.param.threads) + "threads_" +
-         (info.param.dt_s > 0 ? "predicted" : "own") + "_spring";
+         (info.param.dt_s > 0 ? "predicted" : "own") + "_spring" +
+         (info.param.arm == LeverArm::radius ? "" : "_contact_point_arm");
 }
 
 class PairPasses : public ::testing::TestWithParam<Case> {};
@@ -72,7 +75,7 @@ class PairPasses : public ::testing::TestWithParam<Case> {};
 TEST_P(PairPasses, PlainEvaluateAndCommitAgreeWithTheFusedPass) {
   const Case c = GetParam();
   const Threads use(c.threads);
-  System plain = drum_state(c.end);
+  System plain = drum_state(c.end, c.arm);
   const Layout layout = plain.state().layout();
   ASSERT_GE(layout.pairs, 4096u);
   // The slips s_n the prediction uses: those at the committed state.
@@ -162,7 +165,9 @@ TEST_P(PairPasses, PlainEvaluateAndCommitAgreeWithTheFusedPass) {
 INSTANTIATE_TEST_SUITE_P(DrumState, PairPasses,
                          ::testing::Values(Case{EndCriterion::overlap, 1, kDt}, Case{EndCriterion::force, 1, kDt},
                                            Case{EndCriterion::overlap, 1, 0.0}, Case{EndCriterion::overlap, 2, kDt},
-                                           Case{EndCriterion::force, 2, kDt}),
+                                           Case{EndCriterion::force, 2, kDt},
+                                           Case{EndCriterion::overlap, 1, kDt, LeverArm::contact_point},
+                                           Case{EndCriterion::force, 2, kDt, LeverArm::contact_point}),
                          name);
 
 }  // namespace

@@ -91,6 +91,7 @@ TEST(SceneIo, RoundTripOfAModifiedScene) {
   s.species[1].volume_fraction = 0.45;
   s.contact.end = EndCriterion::force;
   s.contact.tangential_law = TangentialLaw::untruncated;
+  s.contact.lever_arm = LeverArm::contact_point;
   s.drum.wall_geometry = WallGeometry::convex_particle;
   s.contact.c_tn = 3.2180654597;
   s.fill.seed = 9007199254740993ULL;
@@ -110,6 +111,8 @@ TEST(SceneIo, RoundTripOfAModifiedScene) {
   EXPECT_FALSE(back.materials.at(1).restitution.has_value());
   EXPECT_EQ(back.species.at(2).colour, "#AbCdEf");
   EXPECT_EQ(back.name, s.name);
+  EXPECT_EQ(back.contact.lever_arm, LeverArm::contact_point);
+  EXPECT_NE(text.find("lever_arm = \"contact_point\""), std::string::npos) << text;
 }
 
 TEST(SceneIo, OmittedKeysTakeTheDefaults) {
@@ -198,6 +201,8 @@ TEST(SceneIo, UnknownKeysAndWrongTypesNameThePathAndLine) {
       {"[contact]\ntangential_law = \"sticky\"\n",
        {"contact.tangential_law = \"sticky\"", "\"truncated\"", "\"untruncated\"", "t.toml line 2"}},
       {"[contact]\ntangential_law = 1\n", {"contact.tangential_law = 1", "string"}},
+      {"[contact]\nlever_arm = \"centre\"\n",
+       {"contact.lever_arm = \"centre\"", "\"radius\"", "\"contact_point\"", "t.toml line 2"}},
       {"[drum]\ndiameter_m = 0.2\nwall_geometry = \"convex\"\n",
        {"drum.wall_geometry = \"convex\"", "\"concave\"", "\"convex_particle\"", "t.toml line 3"}},
   };

@@ -248,6 +248,12 @@ GateResult run_gate(const drum::Scene& scene, const GateOptions& options) {
   r.scene_tc_s = scene_contact_time_s(scene);
   r.dt_s = drum::time_step_s(scene, drum::kernel_setup(scene));
   r.dt_over_tc = r.dt_s / r.scene_tc_s;
+  // The 2-D reference has the lever arm at the radius only; the collisions run the kernel with that
+  // arm too (make_case), so that kernel and reference solve the same model (docs/verification.md "The gate").
+  if (scene.contact.lever_arm != LeverArm::radius)
+    r.note = std::string("contact.lever_arm = \"") + to_string(scene.contact.lever_arm) +
+             "\": the collisions are checked with the lever arm at the radius (the 2-D reference has no other), "
+             "the momentum cloud with the scene's arm";
   const double tc_1 = contact_time_at_1m_s(scene);
 
   const std::vector<SceneCollision> set = scene_collisions(scene);
@@ -286,6 +292,7 @@ GateResult run_gate(const drum::Scene& scene, const GateOptions& options) {
     co.duration_tc = options.quick ? 40 : 150;
     co.steps_per_tc = r.scene_tc_s / r.dt_s * (tc_1 / r.scene_tc_s);  // the cloud's t_c is at 1 m/s
     co.integrator = scene.integrator;
+    co.lever_arm = scene.contact.lever_arm;  // the cloud is where the arm shows: L kept or not
     GateCheck lin, ang;
     lin.kind = ang.kind = "momentum";
     lin.name = "momentum cloud: linear momentum change against round-off";
@@ -296,10 +303,10 @@ GateResult run_gate(const drum::Scene& scene, const GateOptions& options) {
       lin.tolerance = c.linear_bound_Ns / c.momentum_scale_Ns;
       lin.value_label = "|dP|/sum m|v|";
       lin.passed = c.linear_change_Ns <= c.linear_bound_Ns;
-      // |dL| <= integral of sum xi |F_t| dt (momentum_cloud.hpp), plus the round-off of L itself
-      const double round_off = 8 * static_cast<double>(c.steps) * std::numeric_limits<double>::epsilon();
+      // |dL| <= integral of sum u |F_t| dt (u = xi with the radius arm, 0 with the contact-point
+      // arm: momentum_cloud.hpp), plus the round-off of L itself
       ang.value = std::abs(c.angular_change_Js) / c.angular_scale_Js;
-      ang.tolerance = c.torque_bound_Js / c.angular_scale_Js + round_off;
+      ang.tolerance = (c.torque_bound_Js + c.angular_round_off_Js) / c.angular_scale_Js;
       ang.value_label = "|dL|/sum(m|x x v| + I|w|)";
       ang.passed = ang.value <= ang.tolerance;
       const nlohmann::json n = {{"discs", c.discs},
@@ -311,6 +318,8 @@ GateResult run_gate(const drum::Scene& scene, const GateOptions& options) {
                                 {"angular_change_Js", c.angular_change_Js},
                                 {"torque_integral_Js", c.torque_integral_Js},
                                 {"torque_bound_Js", c.torque_bound_Js},
+                                {"angular_round_off_Js", c.angular_round_off_Js},
+                                {"lever_arm", to_string(co.lever_arm)},
                                 {"max_overlap_fraction", c.max_overlap_fraction},
                                 {"material",
                                  "the study's (E 1e7 Pa, nu 0.3, e 0.9 at 1 m/s, mu 0.5; r 1.0/1.5 mm), "
@@ -365,6 +374,7 @@ nlohmann::json to_json(const GateResult& r) {
       {"checks", checks},
       {"seconds", r.seconds}};
   if (!r.recommended.is_null()) j["recommended_dt_over_tc"] = r.recommended;
+  if (!r.note.empty()) j["note"] = r.note;
   return j;
 }
 
@@ -390,6 +400,7 @@ std::string gate_table(const GateResult& r) {
            << rec["limited_by"].get<std::string>() << ");";
     os << "\n";
   }
+  if (!r.note.empty()) os << "  note: " << r.note << "\n";
   os << "  " << (r.passed ? "passed" : "FAILED") << " in " << number(r.seconds, "%.2f") << " s\n";
   return os.str();
 }

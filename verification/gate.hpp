@@ -92,6 +92,7 @@ struct GateResult {
   nlohmann::json recommended;  // integrator -> {dt_over_tc, dt_s, limited_by, ...}
   bool passed = false;
   double seconds = 0;  // wall time of the gate
+  std::string note;    // what the checks do not cover of the scene's model (empty: nothing)
 };
 
 GateResult run_gate(const drum::Scene& scene, const GateOptions& options = {});

@@ -16,6 +16,7 @@ namespace {
 
 struct Momenta {
   double px = 0, py = 0, l = 0, p_scale = 0, l_scale = 0;
+  double l_rounding = 0;  // sum m|x||v| + I|omega|: what a rounding of x, v or omega changes L by, over eps
 };
 
 Momenta momenta(const System& sys) {
@@ -30,12 +31,14 @@ Momenta momenta(const System& sys) {
     m.l += orbital + spin;
     m.p_scale += mi * std::hypot(vx, vy);
     m.l_scale += std::abs(orbital) + std::abs(spin);
+    m.l_rounding += mi * std::hypot(s.x()[i], s.y()[i]) * std::hypot(vx, vy) + std::abs(spin);
   }
   return m;
 }
 
-// Sum over touching pairs of xi F_t (signed) and xi |F_t|: the torque the undeformed lever arm
-// leaves unbalanced, -xi F_t per contact (momentum_cloud.hpp).
+// Sum over touching pairs of u F_t (signed) and u |F_t|: the torque the lever arms leave unbalanced,
+// -u F_t per contact, u = dist - arm_i - arm_j: xi with the radius arm, 0 with the contact-point
+// arm (momentum_cloud.hpp). Only discs here: no wall contact.
 struct TorqueSums {
   double signed_Nm = 0, absolute_Nm = 0;
   std::size_t contacts = 0;
@@ -46,13 +49,15 @@ TorqueSums torque_sums(const System& sys) {
   const auto s = sys.state().view();
   const auto& h = sys.history();
   const double mu = sys.kernel().setup().contact.friction_mu;
+  const bool radius_arm = sys.kernel().setup().contact.lever_arm == LeverArm::radius;
   for (std::size_t p = 0; p < sys.pairs().size(); ++p) {
     if (!h.touching[p]) continue;
     const PairKinematics k = sys.kernel().kinematics(s, sys.pairs(), p, sys.time());
     if (!(k.xi_m > 0)) continue;
     const double ft = contact::tangential_force(h.k_t[p], s.zeta()[p], mu, k.force_n);
-    t.signed_Nm += k.xi_m * ft;
-    t.absolute_Nm += k.xi_m * std::abs(ft);
+    const double u_m = radius_arm ? k.xi_m : 0.0;
+    t.signed_Nm += u_m * ft;
+    t.absolute_Nm += u_m * std::abs(ft);
     ++t.contacts;
   }
   return t;
@@ -63,6 +68,7 @@ TorqueSums torque_sums(const System& sys) {
 CloudResult run_momentum_cloud(const CloudOptions& o) {
   ManyDiscScene gas = granular_gas(o.discs, o.seed, o.area_fraction);
   gas.setup.drums.clear();  // no wall, no gravity (granular_gas has none)
+  gas.setup.contact.lever_arm = o.lever_arm;
   std::vector<std::uint32_t> species;
   for (Disc& d : gas.discs) {
     species.push_back(static_cast<std::uint32_t>(d.species));
@@ -80,6 +86,7 @@ CloudResult run_momentum_cloud(const CloudOptions& o) {
   const Momenta m0 = momenta(sys);
   r.momentum_scale_Ns = m0.p_scale;
   r.angular_scale_Js = m0.l_scale;
+  r.angular_rounding_scale_Js = m0.l_rounding;
   TorqueSums before = torque_sums(sys);
   const auto steps = static_cast<std::uint64_t>(std::llround(o.duration_tc * o.steps_per_tc));
   for (std::uint64_t k = 0; k < steps; ++k) {
@@ -102,6 +109,12 @@ CloudResult run_momentum_cloud(const CloudOptions& o) {
   // accelerations) once or twice: at most ~4 eps sum m|v| per step; the two sums of P add 2 n eps.
   r.linear_bound_Ns = (4.0 * static_cast<double>(steps) + 2.0 * static_cast<double>(o.discs)) * eps * m0.p_scale;
   r.angular_change_Js = m1.l - m0.l;
+  // L = sum m (x v_y - y v_x) + I omega: each step rounds every position, velocity and spin update
+  // once or twice, each rounding moving L_i by up to eps (m|x||v| + I|omega|) (not |x x v|: in the
+  // collapsing cloud x and v are nearly parallel), at most ~8 eps of that sum per step; the two sums
+  // of L add 4 n eps (the count for P, doubled for the product of two rounded factors).
+  r.angular_round_off_Js =
+      (8.0 * static_cast<double>(steps) + 4.0 * static_cast<double>(o.discs)) * eps * m0.l_rounding;
   return r;
 }
 

@@ -4,10 +4,14 @@
 // they collide many times. Pairwise forces keep the linear momentum to round-off. The angular
 // momentum (orbital + spin) is not kept: with the lever arm at the undeformed radius the pair
 // force's torque about any point is -xi F_t per contact (docs/model.md "Tangential force"), so
-// dL/dt = -sum over contacts of xi F_t, which the run integrates beside L.
+// dL/dt = -sum over contacts of xi F_t, which the run integrates beside L. With the lever arm to the
+// contact point (contact.lever_arm = "contact_point") the arms sum to the distance of the centres,
+// nothing is left unbalanced, and L is kept to round-off like P.
 #include <cstddef>
 #include <cstdint>
 #include <string>
+
+#include "src/model.hpp"  // LeverArm
 
 namespace drumdem::verification {
 
@@ -20,6 +24,7 @@ struct CloudOptions {
   double steps_per_tc = 50;           // Verlet step, in elastic contact times of two small discs at 1 m/s
   double duration_tc = 150;           // run length in the same contact times
   std::string integrator = "verlet";
+  LeverArm lever_arm = LeverArm::radius;
 };
 
 struct CloudResult {
@@ -33,10 +38,13 @@ struct CloudResult {
   double linear_change_Ns = 0;   // |P_end - P_start|
   double linear_bound_Ns = 0;    // (4 steps + 2 discs) eps * momentum_scale, the round-off bound
   // Angular momentum about the origin (the cloud's centre at the start)
-  double angular_scale_Js = 0;    // sum of m |x x v| + I |omega| at the start
-  double angular_change_Js = 0;   // L_end - L_start
-  double torque_integral_Js = 0;  // -integral of sum xi F_t dt (trapezoid over the steps): the prediction
-  double torque_bound_Js = 0;     // integral of sum xi |F_t| dt: the upper bound of |L_end - L_start|
+  double angular_scale_Js = 0;   // sum of m |x x v| + I |omega| at the start
+  double angular_change_Js = 0;  // L_end - L_start
+  // the unbalanced torque per contact is -u F_t, u = xi with the radius arm and 0 with the contact-point arm
+  double torque_integral_Js = 0;         // -integral of sum u F_t dt (trapezoid over the steps): the prediction
+  double torque_bound_Js = 0;            // integral of sum u |F_t| dt: the upper bound of |L_end - L_start| ...
+  double angular_rounding_scale_Js = 0;  // sum m|x||v| + I|omega| at the start: the scale of L's roundings
+  double angular_round_off_Js = 0;       // ... beside (8 steps + 4 discs) eps * the rounding scale, the round-off bound
   double max_overlap_fraction = 0;
 };
 

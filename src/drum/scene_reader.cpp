@@ -183,6 +183,7 @@ ContactSettings read_contact(const toml::table& t) {
   r.read("c_tn", c.c_tn);
   read_choice(r, t, "end_criterion", c.end, parse_end_criterion);
   read_choice(r, t, "tangential_law", c.tangential_law, parse_tangential_law);
+  read_choice(r, t, "lever_arm", c.lever_arm, parse_lever_arm);
   r.read("impact_speed_floor_m_s", c.impact_speed_floor_m_s);
   r.read("max_overlap_fraction", c.max_overlap_fraction);
   r.finish();

@@ -81,6 +81,7 @@ std::string to_toml(const Scene& s) {
   w.key("c_tn", s.contact.c_tn);
   w.key("end_criterion", std::string(to_string(s.contact.end)));
   w.key("tangential_law", std::string(to_string(s.contact.tangential_law)));
+  w.key("lever_arm", std::string(to_string(s.contact.lever_arm)));
   w.key("impact_speed_floor_m_s", s.contact.impact_speed_floor_m_s);
   w.key("max_overlap_fraction", s.contact.max_overlap_fraction);
   w.header("[fill]");
