@@ -64,6 +64,24 @@ TEST(Gate, CollisionsOfTheSmallSceneFollowTheStep) {
   EXPECT_TRUE(verification::run_gate(at_rec, {true, false, {}}).passed);
 }
 
+// The gate checks the scene's model: its collisions carry the scene's tangential law and wall
+// geometry (they were always truncated on a concave wall, whatever the scene said).
+TEST(Gate, CollisionsCarryTheScenesTangentialLawAndWallGeometry) {
+  const drum::Scene s = drum::load_scene(
+      small_scene, {"contact.tangential_law=\"untruncated\"", "drum.wall_geometry=\"convex_particle\""});
+  const std::vector<verification::SceneCollision> cs = verification::scene_collisions(s);
+  ASSERT_FALSE(cs.empty());
+  std::size_t walls = 0;
+  for (const auto& c : cs) {
+    EXPECT_EQ(c.collision.tangential_law, TangentialLaw::untruncated) << c.label;
+    if (c.collision.partner == verification::Partner::concave_wall) {
+      ++walls;
+      EXPECT_EQ(c.collision.wall_geometry, WallGeometry::convex_particle) << c.label;
+    }
+  }
+  EXPECT_GT(walls, 0u);
+}
+
 TEST(Gate, StabilityBoundRefusesAStepTheDrumDoesNotSurvive) {
   // verlet blew up while settling the small scene at 0.2 t_c and ran through at 0.15
   // (docs/verification.md): the bound is 0.15 / 2; 0.1 is within the hard bound 0.2 but fails the

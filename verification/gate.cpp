@@ -48,6 +48,8 @@ CollisionCase make_case(const drum::Scene& s, const KernelSetup& k, std::size_t 
   c.mu = s.contact.friction_mu;
   c.c_tn = s.contact.c_tn;
   c.end = s.contact.end;
+  c.tangential_law = s.contact.tangential_law;  // the scene's model, which the reference solves too
+  c.wall_geometry = s.drum.wall_geometry;
   c.id = k.species[a].name + "-" + (b ? k.species[*b].name : std::string("wall"));
   return c;
 }
