@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Copies the small files of a finished sweep (drumdem sweep PLAN --out RUN, then --report) into
+# results/NAME/ for committing: RUN/sweep.json and plan.toml, and per finished point its
+# summary.json, timeseries.csv, timeseries.png and scene.toml (not checkpoints, VTK or snapshots).
+#   bash scripts/collect_sweep_results.sh RUN NAME
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+run=${1:?usage: collect_sweep_results.sh RUN NAME}
+name=${2:?usage: collect_sweep_results.sh RUN NAME}
+dest="$here/results/$name"
+mkdir -p "$dest/points"
+for f in sweep.json plan.toml chi.png; do
+  [ -f "$run/$f" ] && cp "$run/$f" "$dest/"
+done
+for point in "$run"/points/*/; do
+  [ -f "$point/summary.json" ] || continue  # unfinished
+  p="$dest/points/$(basename "$point")"
+  mkdir -p "$p"
+  for f in summary.json timeseries.csv timeseries.png scene.toml; do
+    [ -f "$point/$f" ] && cp "$point/$f" "$p/"
+  done
+done
+echo "copied $(ls "$dest/points" | wc -l) finished point(s) of $run to $dest"
