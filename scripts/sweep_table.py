@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Markdown table of a sweep's report (DIR/sweep.json from `drumdem sweep PLAN --report`): one row per
-combination of the axes other than the seed axis, with chi, h_b, h_s and the orbital angular
+combination of the axes other than the seed axis, with chi, h_b, h_s and the orbital and spin angular
 velocities as the mean over that row's seeds.
 
 The error of a row is the standard error of the mean over its seeds, sd/sqrt(n) (the runs are
@@ -43,8 +43,8 @@ def main():
         key = tuple((k, v) for k, v in sorted(p["values"].items()) if k != args.seed_key)
         rows.setdefault(key, []).append(p)
 
-    print("| setting | seeds | rotations | χ | h_b [mm] | h_s [mm] | orbital ω_b / ω_s [rad/s] | χ per seed |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| setting | seeds | rotations | χ | h_b [mm] | h_s [mm] | orbital ω_b / ω_s [rad/s] | spin ω_b / ω_s [rad/s] | χ per seed |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for key, points in rows.items():
         species = list(points[0]["h_m"].keys())
         big, small = species[0], species[1]
@@ -58,16 +58,18 @@ def main():
         hs = stat(lambda p: p["h_m"][small]["mean"], lambda p: p["h_m"][small]["standard_error"], 1e3)
         wb = statistics.fmean(p["orbital_rad_s"][big]["mean"] for p in points)
         ws = statistics.fmean(p["orbital_rad_s"][small]["mean"] for p in points)
+        sb = statistics.fmean(p["omega_rad_s"][big]["mean"] for p in points)
+        ss = statistics.fmean(p["omega_rad_s"][small]["mean"] for p in points)
         seeds = sorted(points, key=lambda p: p["values"].get(args.seed_key, 0))
         per_seed = ", ".join(f"{p['chi']['mean']:.3f}" for p in seeds)
         name = ", ".join(f"{k} = {v}" for k, v in key) or "(all)"
         one = " (1 seed)" if len(points) == 1 else ""
         rot = min(p["rotations"] for p in points)
         print(f"| {name} | {len(points)} | {rot:.0f} | {chi[0]:.3f} ± {chi[1]:.3f}{one} | {hb[0]:.2f} ± {hb[1]:.2f} "
-              f"| {hs[0]:.2f} ± {hs[1]:.2f} | {wb:.2f} / {ws:.2f} | {per_seed} |")
+              f"| {hs[0]:.2f} ± {hs[1]:.2f} | {wb:.2f} / {ws:.2f} | {sb:.2f} / {ss:.2f} | {per_seed} |")
     if args.study:
         c, hb, hs = (float(x) for x in args.study.split(","))
-        print(f"| the study | — | 500 | ≈ {c:.2f} | {hb:.2f} | {hs:.2f} | — | — |")
+        print(f"| the study | — | 500 | ≈ {c:.2f} | {hb:.2f} | {hs:.2f} | — | — | — |")
     if unfinished:
         print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
 
