@@ -5,7 +5,6 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -13,12 +12,14 @@
 #include "integrators/integrator.hpp"
 #include "src/drum/drum_run.hpp"
 #include "src/drum/scene_io.hpp"
+#include "src/drum/scene_text.hpp"
 #include "src/drum/scene_writer.hpp"
 #include "src/error.hpp"
 #include "src/output/atomic_output.hpp"
 #include "src/output/gnuplot_runner.hpp"
 #include "src/output/plot_style.hpp"
 #include "src/sweep/point_record.hpp"
+#include "src/sweep/report.hpp"
 #include "src/sweep/sweep.hpp"
 
 namespace drumdem::cli {
@@ -30,13 +31,6 @@ namespace {
 std::string number(double v) {
   char buf[32];
   return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
-
-// A TOML float (0.02, 20.0), as `--set` reads it.
-std::string toml_float(double v) {
-  std::string s = number(v);
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";
-  return s;
 }
 
 struct PlannedRun {
@@ -67,11 +61,11 @@ std::vector<PlannedRun> planned_runs(const drum::Scene& scene, const ChiLadder& 
 
 std::vector<std::string> run_overrides(const PlannedRun& p, const ChiLadder& l) {
   return {"integrator=\"" + p.run.integrator + "\"",
-          "time_step.fraction_of_tc=" + toml_float(p.run.dt_over_tc),
+          "time_step.fraction_of_tc=" + drum::scene_text::number_text(p.run.dt_over_tc),
           "fill.seed=" + std::to_string(p.run.seed),
-          "output.rotations=" + toml_float(l.rotations),
-          "output.summary_last_rotations=" + toml_float(l.window_rotations),
-          "output.sample_every_rotations=" + toml_float(l.window_rotations / l.samples_in_window)};
+          "output.rotations=" + drum::scene_text::number_text(l.rotations),
+          "output.summary_last_rotations=" + drum::scene_text::number_text(l.window_rotations),
+          "output.sample_every_rotations=" + drum::scene_text::number_text(l.window_rotations / l.samples_in_window)};
 }
 
 // Writes OUT/scenes/<stem>.toml per run and OUT/chi-convergence-plan.toml, a plan whose one axis
@@ -91,11 +85,6 @@ std::string write_plan(const drum::Scene& scene, const std::vector<PlannedRun>& 
   const std::string path = (fs::path(l.out_dir) / "chi-convergence-plan.toml").string();
   output::write_text_atomically(path, plan.str());
   return path;
-}
-
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json(nullptr);
 }
 
 std::optional<double> number_or_empty(const nlohmann::json& j) {
@@ -183,7 +172,7 @@ std::vector<verification::ChiRun> run_chi_ladder(const drum::Scene& scene, const
   } catch (const std::runtime_error& e) {  // failed points: their rows say so
     std::cerr << "drumdem verify: " << e.what() << "\n";
   }
-  const nlohmann::json report = read_json(fs::path(l.out_dir) / "sweep.json");
+  const nlohmann::json report = sweep::read_report(l.out_dir);
   std::vector<verification::ChiRun> out;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const bool have = report.is_object() && report["points"].is_array() && k < report["points"].size();

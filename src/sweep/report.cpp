@@ -196,4 +196,6 @@ ReportResult write_report(const Plan& plan, const std::string& out_dir) {
   return r;
 }
 
+nlohmann::json read_report(const std::string& out_dir) { return read_json(fs::path(out_dir) / "sweep.json"); }
+
 }  // namespace drumdem::sweep

@@ -9,6 +9,7 @@
 // marker: the mean of their chi, with the standard error over them as the error bar (or, for a
 // single point, its own summary's standard error). No figure for a plan of one point, or
 // without a numeric axis to put along x: the report says so and writes sweep.json alone.
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "src/sweep/plan.hpp"
@@ -25,5 +26,8 @@ struct ReportResult {
 // Writes OUT/sweep.json (atomically) and, where the plan allows one, OUT/chi.png (.dat and .gp
 // beside it). A gnuplot failure is a warning in plot_note, not an error.
 ReportResult write_report(const Plan& plan, const std::string& out_dir);
+
+// OUT/sweep.json as written by write_report; null when it is missing or damaged.
+nlohmann::json read_report(const std::string& out_dir);
 
 }  // namespace drumdem::sweep
