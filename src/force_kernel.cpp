@@ -116,7 +116,7 @@ PairLoopInputs ForceKernel::loop_inputs(ConstStateView s, const PairList& pairs,
           {setup_.flat_walls.data(), setup_.flat_walls.size(), setup_.drums.data()},
           setup_.contact.impact_speed_floor_m_s,
           t_s,
-          setup_.contact.lever_arm == LeverArm::contact_point};
+          capabilities_.contact_arm};
 }
 
 void ForceKernel::initialise_rates(RatesView out, std::size_t lo, std::size_t hi) const {
