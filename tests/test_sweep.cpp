@@ -161,6 +161,28 @@ TEST(SweepPlan, PointOrderFirstAxisSlowestKeysSortedUnlessOrderGiven) {
   EXPECT_EQ(drumdem::sweep::point_folder_name(systems, 1), "1-base=s_type_seed=2");
 }
 
+TEST(SweepPlan, VariantsAreOneAxisOfNamedOverrideSetsInTheFilesOrder) {
+  const std::string text = "order = [\"fill.seed\", \"variant\"]\n" + tiny_set(0.2) +
+                           "[axes]\n\"fill.seed\" = [1, 2]\n"
+                           "[[variant]]\nname = \"default\"\n"
+                           "[[variant]]\nname = \"stiff x10\"\nset = { \"materials[0].youngs_modulus_pa\" = 1.0e8 }\n"
+                           "[[variant]]\nname = \"arm\"\n[variant.set]\n\"contact.lever_arm\" = \"contact_point\"\n"
+                           "\"contact.friction_mu\" = 0.3\n";
+  const auto plan = drumdem::sweep::parse_plan(text, "p.toml");
+  ASSERT_EQ(plan.axes.size(), 2u);
+  EXPECT_EQ(plan.axes[1].key, "variant");
+  EXPECT_EQ(drumdem::sweep::point_count(plan), 6u);
+  // The file's order (default, stiff, arm), not the names' order; the default adds nothing.
+  EXPECT_EQ(drumdem::sweep::point_description(plan, 1), "fill.seed=1 variant=stiff x10");
+  EXPECT_EQ(drumdem::sweep::point_overrides(plan, 0).back(), "fill.seed=1");
+  EXPECT_EQ(drumdem::sweep::point_overrides(plan, 0).size(), plan.fixed.size() + 1);
+  EXPECT_EQ(drumdem::sweep::point_overrides(plan, 4).back(), "materials[0].youngs_modulus_pa=1e+08");
+  const auto arm = drumdem::sweep::point_overrides(plan, 5);
+  EXPECT_EQ(std::vector<std::string>(arm.end() - 2, arm.end()),
+            (std::vector<std::string>{"contact.friction_mu=0.3", "contact.lever_arm='contact_point'"}));
+  EXPECT_EQ(drumdem::sweep::point_folder_name(plan, 4), "4-seed=2_variant=stiff_x10");
+}
+
 TEST(Sweep, ListPrintsThePointsInOrderAndRunsNothing) {
   const fs::path dir = test_dir();
   const fs::path plan = write_plan(dir, "\"species[0].density_kg_m3\" = [500.0, 1000.0]\n\"fill.seed\" = [1, 2, 3]\n");
@@ -222,6 +244,15 @@ TEST(Sweep, BadPlansExitTwoNamingTheKeyAndRunNothing) {
        "axes.\"base\"[1]", "no such file"},
       {base + "[set]\n\"fill.seed\" = [{a = 1}]\n", "set.\"fill.seed\"", "array of scalars"},
       {base + "verify = 0\n", "verify", "must be true or false"},
+      {base + "[[variant]]\nset = { \"fill.seed\" = 2 }\n", "variant[0].name", "needs a name"},
+      {base + "[[variant]]\nname = \"a\"\n[[variant]]\nname = \"a\"\n", "variant[1].name", "repeated name"},
+      {base + "[[variant]]\nname = \"a\"\nwhat = 1\n", "variant[0].what", "unknown key"},
+      {base + "[set]\n\"fill.seed\" = 1\n[[variant]]\nname = \"a\"\nset = { \"fill.seed\" = 2 }\n",
+       "variant \"a\" set.fill.seed", "one of these only"},
+      {base + "[axes]\n\"fill.seed\" = [1]\n[[variant]]\nname = \"a\"\nset = { \"fill.seed\" = 2 }\n",
+       "variant \"a\" set.fill.seed", "an [axes] key"},
+      {base + "[[variant]]\nname = \"a\"\nset = { \"drum.rotation_rmp\" = 100 }\n", "drum.rotation_rmp", "unknown key"},
+      {base + "variant = 3\n", "variant", "must be [[variant]] tables"},
   };
   int i = 0;
   for (const Case& c : cases) {

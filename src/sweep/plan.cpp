@@ -159,6 +159,75 @@ void read_axes(const toml::table& t, const std::string& path, Plan& plan) {
   }
 }
 
+// One [set] value ([set] or a variant's set): a scalar or an array of scalars, as "key=value".
+std::string override_text(const std::string& table, const std::string& key, const toml::node& node,
+                          const std::string& path) {
+  const auto* a = node.as_array();
+  const bool ok =
+      is_scalar(node) || (a && std::all_of(a->begin(), a->end(), [](const toml::node& e) { return is_scalar(e); }));
+  if (!ok)
+    reject(quoted_key(table, key), toml_text(node), "allowed: a scalar or an array of scalars" + location(node, path));
+  return key + "=" + toml_text(node);
+}
+
+// [[variant]] tables, in the file's order (an array of tables keeps it): each a name and a set
+// of overrides; together they make the axis "variant". A variant without `set` is the base.
+void read_variants(const toml::node& n, const std::string& path, Plan& plan) {
+  const auto* a = n.as_array();
+  if (!a || !a->is_array_of_tables())
+    reject("variant", toml_text(n),
+           "must be [[variant]] tables, each with a name and a set table of overrides" + location(n, path));
+  if (a->empty()) reject("variant", "[]", "allowed: at least one [[variant]]" + location(n, path));
+  Axis axis{"variant", {}};
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::table& t = *a->get(i)->as_table();
+    const std::string at = "variant[" + std::to_string(i) + "]";
+    AxisValue v;
+    for (const auto& [k, node] : t) {
+      if (k == "name") {
+        if (!node.is_string() || node.as_string()->get().empty())
+          reject(at + ".name", toml_text(node), "must be a non-empty string" + location(node, path));
+        v.label = v.set_text = node.as_string()->get();
+      } else if (k == "set") {
+        if (!node.is_table())
+          reject(at + ".set", toml_text(node), "must be a table of overrides" + location(node, path));
+        std::vector<std::pair<std::string, const toml::node*>> leaves;
+        flatten(*node.as_table(), "", leaves);
+        for (const auto& [key, leaf] : leaves) v.overrides.push_back(override_text(at + ".set", key, *leaf, path));
+      } else {
+        reject(at + "." + std::string(k.str()), toml_text(node),
+               "unknown key; allowed in a [[variant]]: name, set" + location(node, path));
+      }
+    }
+    if (v.label.empty()) reject(at + ".name", "(missing)", "every [[variant]] needs a name" + location(t, path));
+    if (!names.insert(v.label).second)
+      reject(at + ".name", "\"" + v.label + "\"", "repeated name; allowed: each name once" + location(t, path));
+    axis.values.push_back(std::move(v));
+  }
+  plan.axes.push_back(std::move(axis));
+}
+
+bool sets_key(const std::string& override_text, const std::string& key) {
+  return override_text.compare(0, key.size() + 1, key + "=") == 0;
+}
+
+// A variant may not change a key that [set] fixes or an axis sweeps (the first `swept` axes).
+void check_variant_keys(const Plan& plan, std::size_t swept, const std::string& path) {
+  for (const AxisValue& v : plan.axes.back().values)
+    for (const std::string& o : v.overrides) {
+      const std::string key = o.substr(0, o.find('='));
+      const bool fixed =
+          std::any_of(plan.fixed.begin(), plan.fixed.end(), [&](const std::string& f) { return sets_key(f, key); });
+      const bool axis = std::any_of(plan.axes.begin(), plan.axes.begin() + static_cast<std::ptrdiff_t>(swept),
+                                    [&](const Axis& a) { return a.key == key; });
+      if (fixed || axis)
+        reject("variant \"" + v.label + "\" set." + key,
+               "(also " + std::string(fixed ? "in [set]" : "an [axes] key") + ")",
+               "a key is fixed in [set], swept in [axes] or changed by variants, one of these only (" + path + ")");
+    }
+}
+
 void order_axes(Plan& plan, const std::optional<std::vector<std::string>>& order, const std::string& path) {
   if (!order) {  // lexicographic by key (byte order), the same whatever order the file lists them in
     std::sort(plan.axes.begin(), plan.axes.end(), [](const Axis& a, const Axis& b) { return a.key < b.key; });
@@ -227,37 +296,37 @@ Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
       if (!node.is_table()) reject(key, toml_text(node), "must be a table ([" + key + "])" + location(node, path));
     } else if (key == "order") {
       order = read_order(node, path);
+    } else if (key == "variant") {
+      // read after [axes] below, so that its keys can be checked against theirs
     } else {
       reject(key, toml_text(node),
-             "unknown key; allowed at the top of a plan: name, base, order, verify, [set], [axes], [report]" +
+             "unknown key; allowed at the top of a plan: name, base, order, verify, [set], [axes], [[variant]], "
+             "[report]" +
                  location(node, path));
     }
   }
   if (const toml::table* set = t["set"].as_table()) {
     std::vector<std::pair<std::string, const toml::node*>> leaves;
     flatten(*set, "", leaves);
-    for (const auto& [key, node] : leaves) {
-      const auto* a = node->as_array();
-      const bool ok = is_scalar(*node) ||
-                      (a && std::all_of(a->begin(), a->end(), [](const toml::node& e) { return is_scalar(e); }));
-      if (!ok)
-        reject(quoted_key("set", key), toml_text(*node),
-               "allowed: a scalar or an array of scalars" + location(*node, path));
-      plan.fixed.push_back(key + "=" + toml_text(*node));
-    }
+    for (const auto& [key, node] : leaves) plan.fixed.push_back(override_text("set", key, *node, path));
   }
   if (const toml::table* axes = t["axes"].as_table()) read_axes(*axes, path, plan);
-  for (const Axis& a : plan.axes)
+  for (const Axis& a : plan.axes) {
+    if (a.key == "variant")
+      reject("axes.\"variant\"", "[...]",
+             "the name of the [[variant]] axis; allowed: [[variant]] tables (" + path + ")");
     for (const std::string& f : plan.fixed)
-      if (f.compare(0, a.key.size() + 1, a.key + "=") == 0)
+      if (sets_key(f, a.key))
         reject(quoted_key("axes", a.key), "(also in [set])",
                "a key is either fixed in [set] or swept in [axes], not both (" + path + ")");
-  for (const Axis& a : plan.axes)
-    if (a.key == "base" && !plan.base_scene.empty())
-      reject("axes.\"base\"", "[...]",
-             "the plan gives a base already; allowed: a top-level base or a base axis, not both (" + path + ")");
-  if (order && t["axes"].as_table() == nullptr && !order->empty())
-    reject("order", "[...]", "the plan has no [axes] to order (" + path + ")");
+  }
+  if (const toml::node* variants = t.get("variant")) {
+    const std::size_t swept = plan.axes.size();
+    read_variants(*variants, path, plan);
+    check_variant_keys(plan, swept, path);
+  }
+  if (order && plan.axes.empty() && !order->empty())
+    reject("order", "[...]", "the plan has no [axes] or [[variant]] to order (" + path + ")");
   order_axes(plan, order, path);
   if (const toml::table* report = t["report"].as_table()) read_report(*report, path, plan);
   double n = 1;
@@ -286,8 +355,14 @@ std::vector<std::size_t> point_choice(const Plan& plan, std::size_t k) {
 std::vector<std::string> point_overrides(const Plan& plan, std::size_t k) {
   std::vector<std::string> out = plan.fixed;
   const std::vector<std::size_t> choice = point_choice(plan, k);
-  for (std::size_t a = 0; a < plan.axes.size(); ++a)
-    if (plan.axes[a].key != "base") out.push_back(plan.axes[a].key + "=" + plan.axes[a].values[choice[a]].set_text);
+  for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+    const Axis& axis = plan.axes[a];
+    const AxisValue& v = axis.values[choice[a]];
+    if (axis.key == "variant")
+      out.insert(out.end(), v.overrides.begin(), v.overrides.end());
+    else if (axis.key != "base")
+      out.push_back(axis.key + "=" + v.set_text);
+  }
   return out;
 }
 

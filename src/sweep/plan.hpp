@@ -1,7 +1,9 @@
 #pragma once
 // A sweep plan (TOML, docs/sweep.md): a base scene, fixed `--set` overrides and axes of values;
 // its points are every combination of the axes' values. One axis may be `base` itself, a list of
-// scene files (the study's four systems in one sweep). Reading it validates it strictly: an
+// scene files (the study's four systems in one sweep); another may be `variant`, named sets of
+// overrides from the plan's [[variant]] tables (one change at a time, a sensitivity study).
+// Reading it validates it strictly: an
 // unknown key, an empty axis, a value that is not a scalar, a key both fixed and swept or a
 // missing base file is an InputError naming the key (exit status 2).
 #include <cstddef>
@@ -17,10 +19,12 @@ struct AxisValue {
   std::string label;     // shortest readable form (500, 3, true, gear5; a base file's stem), for folders and tables
   std::optional<double> number;  // the value if it is a number (integer or float), for plots
   bool is_integer = false;
+  std::vector<std::string> overrides;  // a variant axis: the variant's "key=value" overrides
 };
 
 struct Axis {
-  std::string key;                // in --set syntax: species[0].density_kg_m3; or "base" (scene files)
+  std::string key;                // in --set syntax: species[0].density_kg_m3; "base" (scene files) or
+                                  // "variant" (named override sets)
   std::vector<AxisValue> values;  // in the order the plan lists them
 };
 
@@ -46,7 +50,8 @@ std::size_t point_count(const Plan& plan);
 // Point k (0 <= k < point_count): the value index on each axis, axes[0] slowest.
 std::vector<std::size_t> point_choice(const Plan& plan, std::size_t k);
 
-// The overrides of point k: the fixed ones, then one per axis (but a base axis), in that order.
+// The overrides of point k: the fixed ones, then one per axis (none for a base axis, the variant's
+// own for a variant axis), in that order.
 std::vector<std::string> point_overrides(const Plan& plan, std::size_t k);
 
 // The scene file point k starts from (absolute), or "" for the built-in S-type scene.
