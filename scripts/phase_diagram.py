@@ -1,0 +1,202 @@
+#!/usr/bin/env python3
+"""The study's Figs. 5 and 6 from the phase-diagram sweep (plans/phase_diagram.toml, issue 11 item 3).
+
+    python3 scripts/phase_diagram.py RESULTS_DIR [--out DIR]
+
+RESULTS_DIR is a sweep folder after `drumdem sweep ... --report` (or its copy under results/ made by
+scripts/collect_sweep_results.sh): sweep.json and points/*/summary.json. Unfinished points are left
+out and counted. Writes into --out (default RESULTS_DIR):
+
+* phase_diagram.json: per (rb/rs, rhob/rhos) the seeds' chi, their mean and its error, the mixed-fill
+  baseline chi, the verdict (BNE, RBNE or undecided); per rb/rs the crossing chi = 0 with its error;
+* fig5.png (chi against rhob/rhos, one curve per rb/rs, error bars) and fig6.png (the rb/rs-rhob/rhos
+  plane: BNE and RBNE markers, the interpolated boundary with its error), each with its gnuplot
+  script and data file;
+* the Markdown tables on stdout, for docs/reproduction.md.
+
+Errors: the mean over seeds has the standard error sd/sqrt(n) (independent fills); one seed has the
+run's block-averaged standard error (docs/verification.md, "Error bars"). A point is BNE when chi is
+more than two errors above 0, RBNE when more than two below, else undecided. The crossing is the
+linear interpolation between the two neighbouring rhob/rhos values where the mean chi changes sign,
+x0 = x1 - chi1 (x2 - x1)/(chi2 - chi1), its error propagated from the two points' errors:
+sigma_x0 = (x2 - x1)/(chi2 - chi1)^2 sqrt(chi2^2 s1^2 + chi1^2 s2^2) (the interpolation's own error,
+the curvature between the grid points, is not included).
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sweep_table import mean_error  # noqa: E402  (the same seed statistics as the sweep table)
+
+RB_KEY, RS_KEY = "species[0].radius_m", "species[1].radius_m"
+RHOB_KEY, RHOS_KEY = "species[0].density_kg_m3", "species[1].density_kg_m3"
+
+
+def scene_value(scene_text, table, index, key):
+    """A value of the point's resolved scene.toml ([[species]] index `index`, key `key`)."""
+    entries, current = [], None
+    for line in scene_text.splitlines():
+        s = line.split("#", 1)[0].strip()
+        if s == f"[[{table}]]":
+            current = {}
+            entries.append(current)
+        elif s.startswith("["):
+            current = None
+        elif current is not None and "=" in s:
+            k, v = (x.strip() for x in s.split("=", 1))
+            current[k] = v
+    return float(entries[index][key])
+
+
+def load_points(run):
+    with open(os.path.join(run, "sweep.json")) as f:
+        report = json.load(f)
+    cells, unfinished = {}, 0
+    for p in report["points"]:
+        folder = os.path.join(run, p["folder"])
+        if p.get("status") != "finished" or not os.path.exists(os.path.join(folder, "summary.json")):
+            unfinished += 1
+            continue
+        with open(os.path.join(folder, "summary.json")) as f:
+            summary = json.load(f)
+        with open(os.path.join(folder, "scene.toml")) as f:
+            scene = f.read()
+        rb, rs = scene_value(scene, "species", 0, "radius_m"), scene_value(scene, "species", 1, "radius_m")
+        rhob, rhos = (scene_value(scene, "species", i, "density_kg_m3") for i in (0, 1))
+        key = (round(rb / rs, 6), round(rhob / rhos, 6))
+        cells.setdefault(key, []).append({"seed": p["values"].get("fill.seed"), "summary": summary})
+    return report, cells, unfinished
+
+
+def cell_stats(runs):
+    chis = [r["summary"]["chi"]["mean"] for r in runs]
+    se1 = runs[0]["summary"]["chi"]["standard_error"] or 0.0
+    mean, err = mean_error(chis, se1)
+    baseline = [r["summary"].get("chi_baseline_mixed_fill") for r in runs]
+    baseline = [b for b in baseline if b is not None]
+    verdict = "BNE" if mean - 2 * err > 0 else "RBNE" if mean + 2 * err < 0 else "undecided"
+    return {
+        "seeds": sorted(r["seed"] for r in runs),
+        "chi_per_seed": [r["summary"]["chi"]["mean"] for r in sorted(runs, key=lambda r: r["seed"])],
+        "chi_mean": mean,
+        "chi_error": err,
+        "error_kind": "sd/sqrt(n) over seeds" if len(runs) > 1 else "block-averaged standard error (1 seed)",
+        "chi_baseline_mixed_fill": sum(baseline) / len(baseline) if baseline else None,
+        "rotations": min(r["summary"]["rotations"] for r in runs),
+        "discs": runs[0]["summary"].get("discs"),
+        "verdict": verdict,
+    }
+
+
+def crossing(curve):
+    """The chi = 0 crossing of one rb/rs curve [(x, chi, err)] sorted by x, or a bound."""
+    for (x1, c1, s1), (x2, c2, s2) in zip(curve, curve[1:]):
+        if c1 == 0:
+            return {"rho_ratio": x1, "error": s1, "between": [x1, x1]}
+        if (c1 > 0) != (c2 > 0):
+            d = c2 - c1
+            x0 = x1 - c1 * (x2 - x1) / d
+            err = (x2 - x1) / d**2 * math.sqrt(c2**2 * s1**2 + c1**2 * s2**2)
+            return {"rho_ratio": x0, "error": err, "between": [x1, x2]}
+    if not curve:
+        return None
+    sign = "above" if curve[0][1] > 0 else "below"
+    return {"rho_ratio": None, "note": f"no sign change on the grid: chi stays {sign} 0 from {curve[0][0]} to {curve[-1][0]}"}
+
+
+def gnuplot(script, cwd):
+    subprocess.run(["gnuplot", script], cwd=cwd, check=True)
+
+
+def write_figures(out, table, crossings):
+    ratios = sorted({k[0] for k in table})
+    with open(os.path.join(out, "phase_diagram.dat"), "w") as f:
+        f.write("# rb_over_rs rhob_over_rhos chi_mean chi_error n_seeds verdict(1 BNE, -1 RBNE, 0 undecided)\n")
+        for r in ratios:
+            for k in sorted(k for k in table if k[0] == r):
+                c = table[k]
+                v = {"BNE": 1, "RBNE": -1}.get(c["verdict"], 0)
+                f.write(f"{k[0]} {k[1]} {c['chi_mean']:.6g} {c['chi_error']:.6g} {len(c['seeds'])} {v}\n")
+            f.write("\n\n")  # one gnuplot index per rb/rs
+    with open(os.path.join(out, "phase_boundary.dat"), "w") as f:
+        f.write("# rb_over_rs crossing_rhob_over_rhos error\n")
+        for r in ratios:
+            c = crossings.get(r)
+            if c and c.get("rho_ratio") is not None:
+                f.write(f"{r} {c['rho_ratio']:.6g} {c['error']:.6g}\n")
+    curves = ", ".join(
+        f"'phase_diagram.dat' index {i} using 2:3:4 with yerrorlines pt 7 title 'r_b/r_s = {r:g}'"
+        for i, r in enumerate(ratios))
+    with open(os.path.join(out, "fig5.gp"), "w") as f:
+        f.write("set terminal pngcairo size 900,600 font ',12'\nset output 'fig5.png'\n"
+                "set xlabel 'ρ_b/ρ_s'\nset ylabel 'χ (mean over seeds, ± error)'\nset grid\n"
+                'set title "Segregation index against the density ratio (cf. the study\'s Fig. 5)"\n'
+                "set key top right\nset xrange [0:4.5]\nf(x) = 0\n"
+                f"plot {curves}, f(x) with lines dt 2 lc 'black' notitle\n")
+    with open(os.path.join(out, "fig6.gp"), "w") as f:
+        f.write("set terminal pngcairo size 900,600 font ',12'\nset output 'fig6.png'\n"
+                "set xlabel 'ρ_b/ρ_s'\nset ylabel 'r_b/r_s'\nset grid\nset xrange [0:4.5]\nset yrange [1.1:2.15]\n"
+                'set title "BNE (▲), RBNE (▼), undecided (○) and the χ = 0 boundary (cf. the study\'s Fig. 6)"\n'
+                "set key outside right\n"
+                "plot 'phase_diagram.dat' using 2:($6 == 1 ? $1 : 1/0) with points pt 9 ps 2.5 lc 'red' title 'BNE', \\\n"
+                "     '' using 2:($6 == -1 ? $1 : 1/0) with points pt 11 ps 2.5 lc 'blue' title 'RBNE', \\\n"
+                "     '' using 2:($6 == 0 ? $1 : 1/0) with points pt 6 ps 2.5 lc 'gray40' title 'undecided', \\\n"
+                "     'phase_boundary.dat' using 2:1:3 with xerrorlines pt 7 lc 'black' title 'χ = 0 (interpolated)'\n")
+    for name in ("fig5.gp", "fig6.gp"):
+        gnuplot(name, out)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run")
+    ap.add_argument("--out")
+    args = ap.parse_args()
+    out = args.out or args.run
+    os.makedirs(out, exist_ok=True)
+    report, cells, unfinished = load_points(args.run)
+    table = {k: cell_stats(v) for k, v in cells.items()}
+    crossings = {}
+    for r in sorted({k[0] for k in table}):
+        curve = [(k[1], table[k]["chi_mean"], table[k]["chi_error"]) for k in sorted(table) if k[0] == r]
+        crossings[r] = crossing(curve)
+    doc = {
+        "plan": report.get("name"),
+        "finished_cells": len(table),
+        "unfinished_points": unfinished,
+        "cells": [{"rb_over_rs": k[0], "rhob_over_rhos": k[1], **table[k]} for k in sorted(table)],
+        "crossings": [{"rb_over_rs": r, **(c or {})} for r, c in crossings.items()],
+        "method": __doc__.split("Errors:", 1)[1].strip(),
+    }
+    with open(os.path.join(out, "phase_diagram.json"), "w") as f:
+        json.dump(doc, f, indent=1)
+    if table:
+        write_figures(out, table, crossings)
+
+    print("| r_b/r_s | ρ_b/ρ_s | seeds | rotations | χ | baseline χ (mixed fill) | verdict | χ per seed |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for k in sorted(table):
+        c = table[k]
+        base = "—" if c["chi_baseline_mixed_fill"] is None else f"{c['chi_baseline_mixed_fill']:.3f}"
+        per = ", ".join(f"{x:.3f}" for x in c["chi_per_seed"])
+        one = " (1 seed)" if len(c["seeds"]) == 1 else ""
+        print(f"| {k[0]:g} | {k[1]:g} | {len(c['seeds'])} | {c['rotations']:.3g} | {c['chi_mean']:.3f} ± "
+              f"{c['chi_error']:.3f}{one} | {base} | {c['verdict']} | {per} |")
+    print("\n| r_b/r_s | crossing χ = 0 at ρ_b/ρ_s | between |")
+    print("| --- | --- | --- |")
+    for r, c in crossings.items():
+        if c is None:
+            continue
+        if c.get("rho_ratio") is None:
+            print(f"| {r:g} | — | {c['note']} |")
+        else:
+            print(f"| {r:g} | {c['rho_ratio']:.2f} ± {c['error']:.2f} | {c['between'][0]:g} and {c['between'][1]:g} |")
+    if unfinished:
+        print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
