@@ -291,11 +291,15 @@ TEST(Checkpoint, MismatchedSceneOnResumeIsRefusedNamingTheKey) {
   const std::string dir = quick_checkpoint_dir();
   RunOptions resume = quiet(fresh_dir("mismatch"));
   resume.resume_dir = dir;
-  const Scene changed = resume_scene(dir, "", {"output.rotations=0.02"});
+  // A smaller total is refused (a larger one extends the run: ResumeWithALargerTotalExtendsTheRun).
+  const Scene changed = resume_scene(dir, "", {"output.rotations=0.005", "output.summary_last_rotations=0.005"});
   std::string msg = input_error([&] { run_drum(changed, resume); });
-  EXPECT_NE(msg.find("the scene differs from the checkpoint's at output.rotations (checkpoint 0.01, given 0.02)"),
+  EXPECT_NE(msg.find("the scene differs from the checkpoint's at output.rotations (checkpoint 0.01, given 0.005)"),
             std::string::npos)
       << msg;
+  // A larger total with another change too is refused, naming the other key.
+  msg = input_error([&] { run_drum(resume_scene(dir, "", {"output.rotations=0.02", "fill.seed=9"}), resume); });
+  EXPECT_NE(msg.find("differs from the checkpoint's at fill.seed"), std::string::npos) << msg;
   const Scene other_file = load_scene(small_scene, {"species[1].radius_m=1.1e-3"});
   msg = input_error([&] { run_drum(other_file, resume); });
   EXPECT_NE(msg.find("at species[1].radius_m (checkpoint "), std::string::npos) << msg;  // first in file order
@@ -304,6 +308,32 @@ TEST(Checkpoint, MismatchedSceneOnResumeIsRefusedNamingTheKey) {
   // The checkpoint's own scene, with a --set that changes nothing, is accepted.
   EXPECT_EQ(to_toml(resume_scene(dir, "", {"output.rotations=0.01"})),
             read_checkpoint(dir + "/checkpoint.bin").scene_toml);
+}
+
+// Resuming a finished run with a larger output.rotations continues it to the new total: the
+// timeseries and the final checkpoint are bitwise those of a run made to that total at once, and
+// the finished run's summary.json is replaced, not left beside the new scene.
+TEST(Checkpoint, ResumeWithALargerTotalExtendsTheRun) {
+  const std::vector<std::string> base = {"output.sample_every_rotations=0.05", "output.summary_last_rotations=0.1",
+                                         "output.checkpoint_every_rotations=0.05"};
+  auto with = [&](const std::string& rotations) {
+    std::vector<std::string> o = base;
+    o.push_back("output.rotations=" + rotations);
+    return load_scene(small_scene, o);
+  };
+  const std::string a = fresh_dir("extend_straight"), b = fresh_dir("extend_twice");
+  ASSERT_TRUE(run_drum(with("0.3"), quiet(a)).finished);
+  ASSERT_TRUE(run_drum(with("0.15"), quiet(b)).finished);
+  const std::string short_summary = slurp(b + "/summary.json");
+  RunOptions resume = quiet(b);
+  resume.resume_dir = b;
+  const RunResult extended = run_drum(with("0.3"), resume);
+  ASSERT_TRUE(extended.finished);
+  EXPECT_TRUE(slurp(a + "/timeseries.csv") == slurp(b + "/timeseries.csv")) << "timeseries.csv differs";
+  EXPECT_TRUE(slurp(a + "/checkpoint.bin") == slurp(b + "/checkpoint.bin")) << "final checkpoint files differ";
+  EXPECT_TRUE(slurp(a + "/scene.toml") == slurp(b + "/scene.toml"));
+  EXPECT_NE(slurp(b + "/summary.json"), short_summary);
+  EXPECT_EQ(read_checkpoint(b + "/checkpoint.bin").run.rotations_target, 0.3);
 }
 
 // A checkpoint written before a scene key existed (here: its scene text without the two contact

@@ -319,6 +319,35 @@ TEST(Sweep, PoolRunsEveryPointARerunSkipsThemAndTheReportReadsThem) {
   EXPECT_NE(dat.find("2000 "), std::string::npos) << dat;
 }
 
+// A plan whose output.rotations grows extends its finished points (from their final checkpoints)
+// instead of skipping or restarting them, to the result of a sweep made at the larger total at
+// once; any other change to a finished point's scene is still refused.
+TEST(Sweep, ARaisedTotalExtendsFinishedPointsToTheLongerRunsResult) {
+  const fs::path dir = test_dir(), out = dir / "out", once = dir / "once";
+  const std::string axes = "\"fill.seed\" = [1, 2]\n";
+  const fs::path short_plan = write_plan(dir, axes, 0.1, "short.toml"),
+                 long_plan = write_plan(dir, axes, 0.2, "long.toml");
+  ASSERT_EQ(run({"sweep", short_plan.string(), "--out", out.string(), "--workers", "2"}).status, 0);
+  const Result extended = run({"sweep", long_plan.string(), "--out", out.string(), "--workers", "2"});
+  ASSERT_EQ(extended.status, 0) << extended.output;
+  EXPECT_NE(extended.output.find("ran 2, skipped 0"), std::string::npos) << extended.output;
+  ASSERT_EQ(run({"sweep", long_plan.string(), "--out", once.string(), "--workers", "2"}).status, 0);
+  const std::vector<fs::path> a = point_folders(out), b = point_folders(once);
+  ASSERT_EQ(a.size(), 2u);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(read(a[k] / "timeseries.csv"), read(b[k] / "timeseries.csv")) << a[k];
+    EXPECT_EQ(results_of(a[k] / "summary.json"), results_of(b[k] / "summary.json")) << a[k];
+    EXPECT_EQ(read_json(a[k] / "sweep-point.json")["last"]["action"], "resume");
+  }
+  const fs::path other = dir / "other.toml";  // a larger total and a second change
+  std::ofstream(other) << "base = \"" << DRUMDEM_SCENES << "/small_test.toml\"\n"
+                       << tiny_set(0.3) << "\"species[0].density_kg_m3\" = 2000.0\n[axes]\n"
+                       << axes;
+  const Result refused = run({"sweep", other.string(), "--out", out.string()});
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("is not the scene of point 0"), std::string::npos) << refused.output;
+}
+
 TEST(Sweep, TwoMpiRanksGiveThePoolsResultsBitForBit) {
 #ifndef DRUMDEM_MPIEXEC
   GTEST_SKIP() << "MPI not found at configure time";

@@ -29,23 +29,46 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The checkpoint of options.resume_dir, refused unless its scene is the given one and (past
+// The checkpoint of options.resume_dir, refused unless its scene is the given one, or the given
+// one with a larger output.rotations (`extends`: the run continues to the new total), and (past
 // settling) the folder's timeseries.csv holds the rows it records.
-Checkpoint checkpoint_to_resume(const RunOptions& opt, const std::string& resolved, std::string& path) {
+Checkpoint checkpoint_to_resume(const RunOptions& opt, const Scene& scene, const std::string& resolved,
+                                std::string& path, bool& extends) {
   path = (fs::path(opt.resume_dir) / checkpoint_file_name).string();
   Checkpoint c = read_checkpoint(path);
   // Compared in today's resolved form: a checkpoint written before a key existed holds that key's
   // default (its scene text lacks it), so it resumes unless the given scene sets another value.
-  const std::string checkpoint_scene = to_toml(parse_scene(c.scene_toml, "checkpoint " + path));
+  Scene saved = parse_scene(c.scene_toml, "checkpoint " + path);
+  const std::string checkpoint_scene = to_toml(saved);
+  extends = false;
   if (checkpoint_scene != resolved) {
+    saved.output.rotations = scene.output.rotations;
+    extends = scene.output.rotations > c.run.rotations_target && to_toml(saved) == resolved;
+  }
+  if (checkpoint_scene != resolved && !extends) {
     const SceneDifference d = first_scene_difference(checkpoint_scene, resolved);
     throw InputError("--resume " + opt.resume_dir + ": the scene differs from the checkpoint's at " +
                      (d.key.empty() ? std::string("(formatting)") : d.key) + " (checkpoint " + d.checkpoint_value +
                      ", given " + d.given_value +
-                     "); allowed: the checkpoint's own scene (resume without a scene file or --set)");
+                     "); allowed: the checkpoint's own scene (resume without a scene file or --set), or the same "
+                     "scene with a larger output.rotations (the run continues to it)");
   }
   if (c.run.phase != RunPhase::settling) check_resume_timeseries(opt.resume_dir, c.run.csv_bytes, path);
   return c;
+}
+
+// A resume that raises output.rotations: the run goes on from its checkpoint (finished or not)
+// to the new total. The finished run's summary.json would describe the old total beside the new
+// scene.toml, so it goes (the samples it came from are all in the checkpoint and timeseries.csv,
+// and the new summary replaces it at the end).
+void extend(DrumRun& run, double old_rotations) {
+  run.rc.rotations_target = run.scene.output.rotations;
+  if (run.rc.phase == RunPhase::finished) run.rc.phase = RunPhase::rotating;
+  std::error_code ec;
+  const fs::path summary = fs::path(run.options.out_dir) / "summary.json";
+  const bool removed = fs::remove(summary, ec);
+  std::cerr << "drumdem run: extending the run from output.rotations = " << old_rotations << " to "
+            << run.scene.output.rotations << (removed ? "; its summary.json is replaced at the end" : "") << "\n";
 }
 
 // Removes the temporaries that dead drumdem processes left in the run's folders, saying so even
@@ -109,7 +132,8 @@ RunResult run_drum(const Scene& scene, const RunOptions& opt) {
   const std::string resolved = to_toml(scene);
   std::string resume_path;
   std::optional<Checkpoint> resumed;
-  if (!opt.resume_dir.empty()) resumed = checkpoint_to_resume(opt, resolved, resume_path);
+  bool extends = false;
+  if (!opt.resume_dir.empty()) resumed = checkpoint_to_resume(opt, scene, resolved, resume_path, extends);
   const bool new_folder = writes_a_new_folder(opt);
   if (!new_folder && opt.overwrite)
     throw InputError("--overwrite with --resume " + opt.resume_dir +
@@ -122,7 +146,9 @@ RunResult run_drum(const Scene& scene, const RunOptions& opt) {
       std::cerr << "drumdem run: --overwrite: removed " << f << "\n";
   announce(run);
   if (resumed) {
+    const double old_rotations = resumed->run.rotations_target;
     run.resume(*resumed, resume_path);
+    if (extends) extend(run, old_rotations);
     report_resume(run, resume_path);
   } else {
     run.start();

@@ -20,8 +20,13 @@ nlohmann::json attempt_json(const Attempt& a) {
 }
 }  // namespace
 
-FolderState folder_state(const std::string& folder) {
-  if (fs::is_regular_file(fs::path(folder) / "summary.json")) return FolderState::finished;
+FolderState folder_state(const std::string& folder, const std::string& scene_toml) {
+  if (fs::is_regular_file(fs::path(folder) / "summary.json")) {
+    std::ifstream in(fs::path(folder) / "scene.toml", std::ios::binary);
+    const std::string echo{std::istreambuf_iterator<char>(in), {}};
+    if (echo == scene_toml || !fs::is_regular_file(fs::path(folder) / "checkpoint.bin")) return FolderState::finished;
+    return FolderState::resumable;
+  }
   if (fs::is_regular_file(fs::path(folder) / "checkpoint.bin")) return FolderState::resumable;
   return FolderState::fresh;
 }

@@ -12,7 +12,10 @@ namespace drumdem::sweep {
 
 enum class FolderState { fresh, resumable, finished };
 
-FolderState folder_state(const std::string& folder);
+// `scene_toml` is the point's resolved scene by the plan. A folder with summary.json is finished
+// if its scene.toml is that scene; if not, the plan has raised output.rotations since (the only
+// change check_points lets through) and the run is resumable: `run --resume` extends it.
+FolderState folder_state(const std::string& folder, const std::string& scene_toml);
 
 // The point's folder: OUT/points/<point_folder_name>.
 std::string point_folder(const Plan& plan, const std::string& out_dir, std::size_t k);

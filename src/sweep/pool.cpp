@@ -26,15 +26,16 @@ struct Running {
 // The arguments of `drumdem run` for point k: a fresh start, or a resume from its checkpoint. A
 // fresh start passes --overwrite: the folder has no checkpoint and no summary (folder_state), so
 // whatever results it holds are an earlier failed attempt's, to be cleared rather than mixed in.
+// A resume names the point's scene too, which the run compares with its checkpoint's: the same
+// scene resumes, one with a larger output.rotations (the plan raised it) extends the run.
 std::vector<std::string> run_arguments(const SweepContext& ctx, std::size_t k, const std::string& folder, bool resume) {
   std::vector<std::string> args{"run"};
-  if (resume) {
+  if (const std::string base = point_base(*ctx.plan, k); !base.empty()) args.push_back(base);
+  for (const std::string& o : point_overrides(*ctx.plan, k)) args.insert(args.end(), {"--set", o});
+  if (resume)
     args.insert(args.end(), {"--resume", folder});
-  } else {
-    if (const std::string base = point_base(*ctx.plan, k); !base.empty()) args.push_back(base);
-    for (const std::string& o : point_overrides(*ctx.plan, k)) args.insert(args.end(), {"--set", o});
+  else
     args.insert(args.end(), {"--out", folder, "--overwrite"});
-  }
   args.insert(args.end(), {"--quiet", "--threads", std::to_string(ctx.threads_per_point)});
   if (!ctx.plan->verify) args.push_back("--no-verify");  // each run says so in its summary.json
   return args;
@@ -67,7 +68,7 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
         break;
       }
       const std::string folder = point_folder(plan, ctx.out_dir, *k);
-      const FolderState state = folder_state(folder);
+      const FolderState state = folder_state(folder, ctx.scenes.at(*k));
       if (state == FolderState::finished) {
         ++result.skipped;
         std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << " (" << point_description(plan, *k)
@@ -103,7 +104,8 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
       a.exit_code = e->exit_code;
       a.signal = e->signal;
       a.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->started).count();
-      a.status = status_of(e->exit_code, e->signal, folder_state(it->folder) == FolderState::finished);
+      a.status = status_of(e->exit_code, e->signal,
+                           folder_state(it->folder, ctx.scenes.at(it->index)) == FolderState::finished);
       write_point_record(plan, it->index, it->folder, a);
       std::cerr << ctx.log_prefix << ": point " << it->index << "/" << total << ": " << a.status << " after "
                 << a.wall_seconds << " s";

@@ -1,8 +1,9 @@
 #pragma once
 // The pool: runs points as child processes, `slots` at a time, taking point indices from a
 // PointSource (a counter for the local pool, rank 0 of an MPI job for the other ranks). A point
-// whose folder holds summary.json is skipped, one with a checkpoint is resumed (`run --resume`),
-// any other starts. On SIGINT/SIGTERM the pool passes the signal to its children, takes no new
+// whose folder holds summary.json of its scene is skipped, one with a checkpoint is resumed
+// (`run --resume`, with the point's scene: a larger output.rotations extends the run), any other
+// starts. On SIGINT/SIGTERM the pool passes the signal to its children, takes no new
 // point, and waits for the children to write their checkpoints and stop.
 #include <cstddef>
 #include <optional>
@@ -19,6 +20,7 @@ struct SweepContext {
   std::string executable;                    // the drumdem that runs each point
   int threads_per_point = 1;                 // `run --threads`
   std::string log_prefix = "drumdem sweep";  // start of the progress lines on stderr
+  std::vector<std::string> scenes;           // each point's resolved scene (check_points)
 };
 
 // Where a pool gets its next point.

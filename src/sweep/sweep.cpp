@@ -34,23 +34,40 @@ std::string read_text(const fs::path& p) {
   return os.str();
 }
 
-// Every point's scene loads and validates; a point folder already there holds this point's run.
-void check_points(const Plan& plan, const std::string& out_dir) {
+// Every point's scene loads and validates; a point folder already there holds this point's run,
+// or the same run with a smaller output.rotations and a checkpoint (the plan raised the total:
+// the run is extended). Returns each point's resolved scene.
+std::vector<std::string> check_points(const Plan& plan, const std::string& out_dir) {
+  std::vector<std::string> scenes;
   for (std::size_t k = 0; k < point_count(plan); ++k) {
-    std::string resolved;
+    drum::Scene scene;
     try {
-      resolved = drum::to_toml(drum::load_scene(point_base(plan, k), point_overrides(plan, k)));
+      scene = drum::load_scene(point_base(plan, k), point_overrides(plan, k));
     } catch (const InputError& e) {
       throw InputError("plan " + plan.path + ", point " + std::to_string(k) + " (" + point_description(plan, k) +
                        "): " + e.what());
     }
-    const fs::path echo = fs::path(point_folder(plan, out_dir, k)) / "scene.toml";
-    if (fs::is_regular_file(echo) && read_text(echo) != resolved)
+    scenes.push_back(drum::to_toml(scene));
+    const fs::path folder = point_folder(plan, out_dir, k), echo = folder / "scene.toml";
+    if (!fs::is_regular_file(echo)) continue;
+    const std::string text = read_text(echo);
+    if (text == scenes.back()) continue;
+    bool extends = false;
+    try {  // the folder's scene with the plan's total: the same scene?
+      drum::Scene earlier = drum::parse_scene(text, echo.string());
+      const bool grows = earlier.output.rotations < scene.output.rotations;
+      earlier.output.rotations = scene.output.rotations;
+      extends = grows && drum::to_toml(earlier) == scenes.back() && fs::is_regular_file(folder / "checkpoint.bin");
+    } catch (const InputError&) {  // not a scene: not this point's run
+    }
+    if (!extends)
       throw InputError("--out " + out_dir + ": " + echo.string() + " is not the scene of point " + std::to_string(k) +
                        " of plan " + plan.path +
-                       " (the plan changed since that run, or the folder belongs to another "
-                       "plan); allowed: an --out folder of this plan, or a new one");
+                       " (the plan changed since that run, or the folder belongs to another plan; only a larger "
+                       "output.rotations, with the run's checkpoint there, extends it); allowed: an --out folder of "
+                       "this plan, or a new one");
   }
+  return scenes;
 }
 
 void reject_combination(const char* a, const char* b) {
@@ -132,7 +149,7 @@ void run_sweep(const SweepOptions& o) {
   const std::size_t n = point_count(plan);
   if (o.point && *o.point >= n)
     reject("--point", *o.point, "allowed: a point index from 0 to " + std::to_string(n - 1) + " (see --list)");
-  check_points(plan, out_dir);
+  std::vector<std::string> scenes = check_points(plan, out_dir);
 
   if (o.list) return list_points(plan, out_dir);
   if (o.report) {
@@ -152,7 +169,7 @@ void run_sweep(const SweepOptions& o) {
     return;
   }
 
-  SweepContext ctx{&plan, out_dir, own_executable(), threads};
+  SweepContext ctx{&plan, out_dir, own_executable(), threads, "drumdem sweep", std::move(scenes)};
   SignalLatch latch;
   if (o.mpi) {
     const MpiOutcome m = run_mpi(ctx, o.workers > 0 ? o.workers : 1);
