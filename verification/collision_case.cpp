@@ -123,6 +123,9 @@ CollisionCase parse_case(const json& j, std::size_t index) {
   c.wall_geometry = parse_wall_geometry(r.where + "wall_geometry", r.text("wall_geometry", "concave"));
   if (c.wall_geometry != WallGeometry::concave && c.partner != Partner::concave_wall)
     reject(r.where + "wall_geometry", "\"convex_particle\"", "is the drum wall's: only with partner \"concave_wall\"");
+  c.lever_arm = parse_lever_arm(r.where + "lever_arm", r.text("lever_arm", "radius"));
+  if (c.lever_arm != LeverArm::radius && c.partner != Partner::disc)
+    reject(r.where + "lever_arm", "\"contact_point\"", "is a disc pair's (a wall keeps r_i): only with partner \"disc\"");
   c.mu = r.number("mu", 0.0);
   if (!(c.mu >= 0) || !std::isfinite(c.mu)) reject(r.where + "mu", c.mu, "must be a finite number >= 0");
   c.c_tn = r.number("C_tn", 3.21);
@@ -174,7 +177,8 @@ CollisionCase parse_case(const json& j, std::size_t index) {
                                                 "omega0_j",
                                                 "drum_omega_rad_s",
                                                 "tangential_law",
-                                                "wall_geometry"};
+                                                "wall_geometry",
+                                                "lever_arm"};
     if (!known.count(key)) reject(r.where + key, value.dump(), "unknown key");
   }
   if (j.contains("outputs") && j["outputs"].is_object())

@@ -35,6 +35,7 @@ struct CollisionCase {
   double drum_omega_rad_s = 0;  // concave wall: constant angular velocity, counter-clockwise positive
   TangentialLaw tangential_law = TangentialLaw::truncated;
   WallGeometry wall_geometry = WallGeometry::concave;  // concave wall only
+  LeverArm lever_arm = LeverArm::radius;               // disc partner only (src/model.hpp)
   double mu = 0;
   double c_tn = 3.21;
   double drum_radius_m = 0.1;

@@ -58,6 +58,7 @@ KernelSetup collision_setup(const CollisionCase& c) {
   k.contact.c_tn = c.c_tn;
   k.contact.end = c.end;
   k.contact.tangential_law = c.tangential_law;
+  k.contact.lever_arm = c.lever_arm;
   // The floor on the impact speed must never bind in a collision case.
   k.contact.impact_speed_floor_m_s = 1e-3 * impact_normal_speed(c);
   if (c.partner == Partner::flat_wall) k.flat_walls.push_back(FlatWall{0, 0, 0, 1, 1});
@@ -127,6 +128,7 @@ Reference2dInputs reference_2d_inputs(const CollisionCase& c) {
   in.mu = c.mu;
   in.k_t = contact::tangential_stiffness(L.kt_factor, impact_normal_speed(c));
   in.law = c.tangential_law;
+  in.lever_arm = c.lever_arm;
   in.v_i_x_m_s = impact_tangential_speed(c);
   in.v_i_y_m_s = -impact_normal_speed(c);
   in.omega_i_rad_s = c.omega0_rad_s;

@@ -42,9 +42,11 @@ void print_collision_table(std::ostream& os, const CollisionCase& c, const Colli
      << " force evaluations\n";
   os << line("   %-12s %-6s %19s %19s %10s %19s %10s\n", "output", "unit", "drumdem", "reference", "rel.err",
              "published", "ref-pub");
-  if (c.tangential_law != TangentialLaw::truncated || c.wall_geometry != WallGeometry::concave)
+  if (c.tangential_law != TangentialLaw::truncated || c.wall_geometry != WallGeometry::concave ||
+      c.lever_arm != LeverArm::radius)
     os << "   tangential law " << to_string(c.tangential_law)
        << (c.partner == Partner::concave_wall ? std::string(", wall geometry ") + to_string(c.wall_geometry) : "")
+       << (c.partner == Partner::disc ? std::string(", lever arm ") + to_string(c.lever_arm) : "")
        << " (kernel and references alike)\n";
   std::vector<const char*> rows(std::begin(kReferenceOutputs), std::end(kReferenceOutputs));
   rows.insert(rows.end(), std::begin(kSchemaOutputs), std::end(kSchemaOutputs));

@@ -50,6 +50,7 @@ CollisionCase make_case(const drum::Scene& s, const KernelSetup& k, std::size_t 
   c.end = s.contact.end;
   c.tangential_law = s.contact.tangential_law;  // the scene's model, which the reference solves too
   c.wall_geometry = s.drum.wall_geometry;
+  if (b) c.lever_arm = s.contact.lever_arm;  // a wall keeps r_i
   c.id = k.species[a].name + "-" + (b ? k.species[*b].name : std::string("wall"));
   return c;
 }
@@ -250,12 +251,6 @@ GateResult run_gate(const drum::Scene& scene, const GateOptions& options) {
   r.scene_tc_s = scene_contact_time_s(scene);
   r.dt_s = drum::time_step_s(scene, drum::kernel_setup(scene));
   r.dt_over_tc = r.dt_s / r.scene_tc_s;
-  // The 2-D reference has the lever arm at the radius only; the collisions run the kernel with that
-  // arm too (make_case), so that kernel and reference solve the same model (docs/verification.md "The gate").
-  if (scene.contact.lever_arm != LeverArm::radius)
-    r.note = std::string("contact.lever_arm = \"") + to_string(scene.contact.lever_arm) +
-             "\": the collisions are checked with the lever arm at the radius (the 2-D reference has no other), "
-             "the momentum cloud with the scene's arm";
   const double tc_1 = contact_time_at_1m_s(scene);
 
   const std::vector<SceneCollision> set = scene_collisions(scene);

@@ -13,8 +13,11 @@
 //     p'     = -f_n - c q^2                      (centripetal term of the turning line of centres)
 //     q'     = f_t + c p q                       (Coriolis term; conserves m_eff rho v_t without F_t)
 //     theta' = c q
-//     w_i'   = -g_i f_t,  w_j' = -g_j f_t        (g_k = m_eff r_k^2 / I_k; torque -r_k F_t)
-//     s      = q - w_i - w_j + W                 (slip along t; W = R Omega / v of the drum wall)
+//     w_i'   = -g_i l f_t,  w_j' = -g_j l f_t    (g_k = m_eff r_k^2 / I_k; torque -l r_k F_t)
+//     s      = q - l (w_i + w_j) + W             (slip along t; W = R Omega / v of the drum wall)
+// l = 1 with the lever arm at the radius; with the arm at the contact point of two discs
+// (r_k - xi r_k/(r_i + r_j), docs/model.md "Tangential force") l = 1 - x L/(r_i + r_j). Torque and
+// slip share the arm, so the energy budget below holds unchanged; l = 1 at touch and at the end.
 //     z'     = s  while the spring is loaded     (zeta is a scalar along t: it turns with n)
 // f_n = x^(1/2) (x + b p) (Kuwabara & Kono 1987; docs/model.md "Normal force"). Tangential law
 // (Cundall & Strack 1979; docs/model.md "Tangential force"): f_t = -kappa z in stick; the truncated
@@ -75,8 +78,10 @@ struct Problem {
   double g_i = 0, g_j = 0;
   double sigma = 0, rho0 = 0;  // sign of the curvature, rho/L at touch
   double wall = 0;             // W
+  double arm_per_x = 0;        // contact-point arm: l = 1 - arm_per_x x (L/(r_i + r_j)); 0: the radius
   double rel_tol = 1e-13;
   double curvature(double x) const { return sigma == 0.0 ? 0.0 : sigma / (rho0 - sigma * x); }
+  double arm(double x) const { return 1.0 - arm_per_x * x; }
 };
 
 // Components: {x or tau, p, q, theta, w_i, w_j, z, D_n, D_t, W_w} (phased_contact.hpp).
@@ -91,7 +96,9 @@ struct Tangential {
 };
 
 double normal_force(const State& st, double b) { return st.sqrt_x * (st.x + b * st.y[kP]); }
-double slip(const State& st, const Problem& pb) { return st.y[kQ] - st.y[kWi] - st.y[kWj] + pb.wall; }
+double slip(const State& st, const Problem& pb) {
+  return st.y[kQ] - pb.arm(st.x) * (st.y[kWi] + st.y[kWj]) + pb.wall;
+}
 
 // p' = x'' = -f_n - c q^2
 double normal_acceleration(const State& st, const Problem& pb) {
@@ -157,8 +164,8 @@ void Solver::tau_rates(const State& st, double* r) const {
   r[kP] = -fn - c * q * q;
   r[kQ] = ft + c * p * q;
   r[kTheta] = c * q;
-  r[kWi] = -pb_.g_i * ft;
-  r[kWj] = -pb_.g_j * ft;
+  r[kWi] = -pb_.g_i * pb_.arm(st.x) * ft;
+  r[kWj] = -pb_.g_j * pb_.arm(st.x) * ft;
   const bool spring_integrates = tg_.mode == Mode::stick || tg_.mode == Mode::capped ||
                                  (tg_.mode == Mode::free && pb_.law == TangentialLaw::untruncated);
   r[kZ] = spring_integrates ? s : 0.0;
@@ -298,6 +305,7 @@ Reference2dResult solve_reference_collision_2d(const Reference2dInputs& in) {
     pb.rho0 = (in.drum_radius_m - in.radius_i_m) / L;
   }
   if (in.partner == Partner::concave_wall) pb.wall = in.drum_radius_m * in.drum_omega_rad_s / v;
+  if (disc && in.lever_arm == LeverArm::contact_point) pb.arm_per_x = L / (in.radius_i_m + in.radius_j_m);
   pb.rel_tol = in.rel_tol;
 
   // At touch n = +y, t = z x n = -x: p = 1, q = u.t / v = -v_i_x / v.

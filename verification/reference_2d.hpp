@@ -7,7 +7,7 @@
 // The 1-D solver of reference_solver.hpp is its fixed-normal special case.
 #include <string>
 
-#include "src/model.hpp"                    // EndCriterion
+#include "src/model.hpp"                    // EndCriterion, LeverArm
 #include "verification/collision_case.hpp"  // Partner, TangentialLaw
 
 namespace drumdem::verification {
@@ -27,6 +27,9 @@ struct Reference2dInputs {
   double mu = 0;
   double k_t = 0;  // [N/m], fixed for the contact (from the impact normal speed)
   TangentialLaw law = TangentialLaw::truncated;
+  // The lever arm of the tangential force of a disc partner (src/model.hpp): the radii, or the
+  // distances to the contact point r_k - xi r_k/(r_i + r_j); a wall keeps r_i.
+  LeverArm lever_arm = LeverArm::radius;
   double v_i_x_m_s = 0, v_i_y_m_s = 0;  // velocity of disc i at touch; v_i_y < 0 (approaching)
   double omega_i_rad_s = 0, omega_j_rad_s = 0;
   // Drop the turning of the normal (no centripetal or Coriolis terms): the 1-D problem, for
