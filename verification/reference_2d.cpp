@@ -96,9 +96,7 @@ struct Tangential {
 };
 
 double normal_force(const State& st, double b) { return st.sqrt_x * (st.x + b * st.y[kP]); }
-double slip(const State& st, const Problem& pb) {
-  return st.y[kQ] - pb.arm(st.x) * (st.y[kWi] + st.y[kWj]) + pb.wall;
-}
+double slip(const State& st, const Problem& pb) { return st.y[kQ] - pb.arm(st.x) * (st.y[kWi] + st.y[kWj]) + pb.wall; }
 
 // p' = x'' = -f_n - c q^2
 double normal_acceleration(const State& st, const Problem& pb) {
