@@ -125,7 +125,8 @@ CollisionCase parse_case(const json& j, std::size_t index) {
     reject(r.where + "wall_geometry", "\"convex_particle\"", "is the drum wall's: only with partner \"concave_wall\"");
   c.lever_arm = parse_lever_arm(r.where + "lever_arm", r.text("lever_arm", "radius"));
   if (c.lever_arm != LeverArm::radius && c.partner != Partner::disc)
-    reject(r.where + "lever_arm", "\"contact_point\"", "is a disc pair's (a wall keeps r_i): only with partner \"disc\"");
+    reject(r.where + "lever_arm", "\"contact_point\"",
+           "is a disc pair's (a wall keeps r_i): only with partner \"disc\"");
   c.mu = r.number("mu", 0.0);
   if (!(c.mu >= 0) || !std::isfinite(c.mu)) reject(r.where + "mu", c.mu, "must be a finite number >= 0");
   c.c_tn = r.number("C_tn", 3.21);
