@@ -4,6 +4,7 @@ add_library(drumdem_integrators
   velocity_verlet.cpp
   verlet_step.cpp
   gear.cpp
+  gear_pairs.cpp
   arkode_erk.cpp
   arkode_vector_ops.cpp
   odeint_steppers.cpp

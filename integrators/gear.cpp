@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "integrators/factories.hpp"
+#include "integrators/nordsieck.hpp"
 #include "src/error.hpp"
 
 namespace drumdem {
@@ -12,32 +13,12 @@ namespace {
 // Second-order corrector, velocity-dependent forces (Gear 1971; A&T 1987 App. E; integrators/gear.hpp).
 constexpr double kSecond5[5] = {19.0 / 90.0, 3.0 / 4.0, 1.0, 1.0 / 2.0, 1.0 / 12.0};
 constexpr double kSecond6[6] = {3.0 / 20.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0};
-// First-order corrector (Gear 1971; A&T 1987 App. E).
-constexpr double kFirst5[5] = {251.0 / 720.0, 1.0, 11.0 / 12.0, 1.0 / 3.0, 1.0 / 24.0};
-constexpr double kFirst6[6] = {95.0 / 288.0, 1.0, 25.0 / 24.0, 35.0 / 72.0, 5.0 / 48.0, 1.0 / 120.0};
-
-// The Nordsieck predictor of one variable, r_j <- sum_{k>=j} C(k,j) r_k, by repeated summation
-// (the Pascal triangle; A&T 1987 program F.2), on K values held in registers. The same additions in
-// the same order as the textbook's K(K-1)/2 passes over whole blocks, in one pass over the data.
-template <int K>
-[[gnu::always_inline]] inline void pascal(double (&v)[K]) {
-  for (int j = 0; j < K - 1; ++j)
-    for (int k = K - 1; k > j; --k) v[k - 1] += v[k];
-}
-
-// Value i of K blocks of length m (block k at r + k m), predicted in place; the predicted values in w.
-template <int K>
-[[gnu::always_inline]] inline void predict_at(double* __restrict r, std::size_t m, std::size_t i, double (&w)[K]) {
-  for (int k = 0; k < K; ++k) w[k] = r[k * m + i];
-  pascal<K>(w);
-  for (int k = 0; k < K; ++k) r[k * m + i] = w[k];
-}
 
 }  // namespace
 
 std::unique_ptr<Integrator> make_gear(int values) { return std::make_unique<Gear>(values); }
 
-Gear::Gear(int values) : values_(values) {
+Gear::Gear(int values) : values_(values), pairs_(values) {
   if (values != 5 && values != 6) reject("gear values", values, "allowed: 5 or 6");
 }
 
@@ -54,10 +35,9 @@ IntegratorInfo Gear::info() const {
 void Gear::prime(System& sys, double dt) {
   const Layout l = sys.state().layout();
   n_ = l.discs;
-  p_ = l.pairs;
-  const std::size_t m = 3 * n_;
+  const std::size_t m = 3 * n_, p = l.pairs;
   r_.assign(values_ * m, 0.0);
-  z_.assign(values_ * p_, 0.0);
+  pairs_.assign(p);
   rates_.resize(l);
   trial_ = State(l);
   side_[0].resize(l);
@@ -75,7 +55,7 @@ void Gear::prime(System& sys, double dt) {
     for (std::size_t i = 0; i < 2 * n_; ++i)
       tr.x().data()[i] = s.x().data()[i] + sign * dt * s.vx().data()[i] + half_dt2 * a0.ax().data()[i];
     for (std::size_t i = 0; i < m; ++i) tr.vx().data()[i] = s.vx().data()[i] + sign * dt * a0.ax().data()[i];
-    for (std::size_t q = 0; q < p_; ++q) tr.zeta()[q] = s.zeta()[q] + sign * dt * a0.slip()[q];
+    for (std::size_t q = 0; q < p; ++q) tr.zeta()[q] = s.zeta()[q] + sign * dt * a0.slip()[q];
     sys.evaluate(tr, t + sign * dt, side_[side].view());
   }
   stats_.force_evaluations += 3;
@@ -96,13 +76,15 @@ void Gear::prime(System& sys, double dt) {
   // slip = 0) stays at rest: its onset is the corrector's switch-on rule.
   const auto zeta = s.zeta();
   const auto slip = a0.slip(), sm = side_[0].view().slip(), sp = side_[1].view().slip();
-  for (std::size_t q = 0; q < p_; ++q) {
-    z_[q] = zeta[q];
+  std::vector<double>& z = pairs_.values();
+  for (std::size_t q = 0; q < p; ++q) {
+    z[q] = zeta[q];
     if (zeta[q] == 0.0 && slip[q] == 0.0) continue;
-    z_[p_ + q] = dt * slip[q];
-    z_[2 * p_ + q] = dt / 4.0 * (sp[q] - sm[q]);
-    z_[3 * p_ + q] = dt / 6.0 * (sp[q] - 2.0 * slip[q] + sm[q]);
+    z[p + q] = dt * slip[q];
+    z[2 * p + q] = dt / 4.0 * (sp[q] - sm[q]);
+    z[3 * p + q] = dt / 6.0 * (sp[q] - 2.0 * slip[q] + sm[q]);
   }
+  pairs_.index();
   dt_ = dt;
   primed_ = true;
   epoch_ = sys.epoch();
@@ -111,18 +93,20 @@ void Gear::prime(System& sys, double dt) {
 
 void Gear::restart_pairs(System& sys, double dt) {
   const Layout l = sys.state().layout();
-  p_ = l.pairs;
+  const std::size_t p = l.pairs;
   rates_.resize(l);
   const auto s = sys.state().view();
   sys.evaluate(s, sys.time(), rates_.view());
   ++stats_.force_evaluations;
-  z_.assign(values_ * p_, 0.0);
+  pairs_.assign(p);
+  std::vector<double>& z = pairs_.values();
   const auto zeta = s.zeta();
   const auto slip = rates_.view().slip();
-  for (std::size_t q = 0; q < p_; ++q) {
-    z_[q] = zeta[q];
-    z_[p_ + q] = dt * slip[q];
+  for (std::size_t q = 0; q < p; ++q) {
+    z[q] = zeta[q];
+    z[p + q] = dt * slip[q];
   }
+  pairs_.index();
   epoch_ = sys.epoch();
 }
 
@@ -133,33 +117,25 @@ void Gear::rescale(double dt) {
   for (int k = 1; k < values_; ++k) {
     f *= ratio;
     for (std::size_t i = 0; i < m; ++i) r_[k * m + i] *= f;
-    for (std::size_t q = 0; q < p_; ++q) z_[k * p_ + q] *= f;
   }
+  pairs_.rescale(ratio);
   dt_ = dt;
 }
 
 // Does the State still hold what the last step wrote? Bitwise: v was written as r1 * (1/dt), the
-// same expression as here.
+// same expression as here. One vectorised pass, no early exit: the usual answer is yes.
 bool Gear::discs_in_sync(const System& sys) const {
   const auto s = sys.state().view();
   if (s.layout.discs != n_) return false;
   const std::size_t m = 3 * n_;
   const double inv_dt = 1.0 / dt_;
   const double* x = s.x().data();
-  for (std::size_t i = 0; i < 2 * n_; ++i)
-    if (x[i] != r_[i]) return false;
   const double* v = s.vx().data();
-  for (std::size_t i = 0; i < m; ++i)
-    if (v[i] != r_[m + i] * inv_dt) return false;
-  return true;
-}
-
-bool Gear::pairs_in_sync(const System& sys) const {
-  const auto zeta = sys.state().view().zeta();
-  if (zeta.size() != p_) return false;
-  for (std::size_t q = 0; q < p_; ++q)
-    if (zeta[q] != z_[q]) return false;
-  return true;
+  const double* r = r_.data();
+  double mismatches = 0;  // a count in a double: the form GCC 12 vectorises in every build
+  for (std::size_t i = 0; i < 2 * n_; ++i) mismatches += x[i] != r[i] ? 1.0 : 0.0;
+  for (std::size_t i = 0; i < m; ++i) mismatches += v[i] != r[m + i] * inv_dt ? 1.0 : 0.0;
+  return mismatches == 0;
 }
 
 StepReport Gear::advance(System& sys, double dt) {
@@ -170,7 +146,7 @@ StepReport Gear::advance(System& sys, double dt) {
     if (dt != dt_) rescale(dt);
     if (epoch_ != sys.epoch()) {
       restart_pairs(sys, dt);
-    } else if (!pairs_in_sync(sys)) {
+    } else if (!pairs_.in_sync(sys.state().view().zeta())) {
       prime(sys, dt);
     }
   }
@@ -179,34 +155,34 @@ StepReport Gear::advance(System& sys, double dt) {
 }
 
 // One step with K values: every loop is one pass over the data with the K values of an entry in
-// registers (predict, then the trial state; correct, then the state), none over whole blocks.
+// registers (predict, then the trial state; correct, then the state), none over whole blocks; the
+// disc loops vectorise across discs (`omp simd`: entry i touches only its own values, which GCC 12
+// cannot prove for blocks k * m apart), the pair part runs over its moving pairs (gear_pairs.hpp).
 template <int K>
 StepReport Gear::step(System& sys, double dt) {
   constexpr const double* c = K == 5 ? kSecond5 : kSecond6;
-  constexpr const double* d = K == 5 ? kFirst5 : kFirst6;
-  const std::size_t n = n_, p = p_, m = 3 * n;
+  const std::size_t n = n_, m = 3 * n;
   double* __restrict r = r_.data();
-  double* __restrict z = z_.data();
   // The predicted state is the trial state of the one force evaluation.
   const auto s = sys.state().view();
   double* __restrict x = s.x().data();   // [x | y]
   double* __restrict v = s.vx().data();  // [vx | vy | spin]
   double* __restrict zeta = s.zeta().data();
   const double inv_dt = 1.0 / dt;
-  double w[K];
+#pragma omp simd
   for (std::size_t i = 0; i < 2 * n; ++i) {
-    predict_at<K>(r, m, i, w);
+    double w[K];
+    nordsieck::predict_at<K>(r, m, i, w);
     x[i] = w[0];
     v[i] = w[1] * inv_dt;
   }
+#pragma omp simd
   for (std::size_t i = 2 * n; i < m; ++i) {  // theta: the State has no angle
-    predict_at<K>(r, m, i, w);
+    double w[K];
+    nordsieck::predict_at<K>(r, m, i, w);
     v[i] = w[1] * inv_dt;
   }
-  for (std::size_t q = 0; q < p; ++q) {
-    predict_at<K>(z, p, q, w);
-    zeta[q] = w[0];
-  }
+  pairs_.predict<K>(zeta);
   const double t1 = sys.time() + dt;
   const RatesView rates = rates_.view();
   sys.evaluate(s, t1, rates);
@@ -215,39 +191,18 @@ StepReport Gear::step(System& sys, double dt) {
   // Corrector, second order: D = dt^2/2 a - r2 (A&T 1987 program F.2).
   const double* __restrict acc = rates.ax().data();  // [ax | ay | alpha]
   const double half_dt2 = 0.5 * dt * dt;
+#pragma omp simd
   for (std::size_t i = 0; i < m; ++i) {
     const double delta = half_dt2 * acc[i] - r[2 * m + i];
+#pragma GCC unroll 8
     for (int k = 0; k < K; ++k) r[k * m + i] += c[k] * delta;
     v[i] = r[m + i] * inv_dt;
   }
   for (std::size_t i = 0; i < 2 * n; ++i) x[i] = r[i];
-  // Corrector, first order: D = dt slip - z1; a pair at rest whose slip switches on starts with
-  // the trapezoid (see gear.hpp).
-  const double* __restrict slip = rates.slip().data();
-  for (std::size_t q = 0; q < p; ++q) {
-    const double rate = dt * slip[q];
-    bool at_rest = true;
-    for (int k = 0; k < K; ++k) at_rest = at_rest && z[k * p + q] == 0.0;
-    if (at_rest) {
-      if (rate != 0.0) {
-        z[q] = 0.5 * rate;
-        z[p + q] = rate;
-      }
-    } else {
-      const double delta = rate - z[p + q];
-      for (int k = 0; k < K; ++k) z[k * p + q] += d[k] * delta;
-    }
-    zeta[q] = z[q];
-  }
+  // Corrector, first order: D = dt slip - z1 (GearPairs).
+  pairs_.correct<K>(rates.slip().data(), dt, zeta);
   sys.commit(t1);
-
-  // Reflect the kernel's history rules (projection, clearing) into the Nordsieck values.
-  for (std::size_t q = 0; q < p; ++q) {
-    if (zeta[q] == z[q]) continue;
-    z[q] = zeta[q];
-    for (int k = 2; k < K; ++k) z[k * p + q] = 0.0;
-    if (zeta[q] == 0.0) z[p + q] = 0.0;
-  }
+  pairs_.reflect<K>(zeta);  // the kernel's history rules (projection, clearing)
   ++stats_.steps;
   return {t1, 1};
 }
@@ -255,11 +210,12 @@ StepReport Gear::step(System& sys, double dt) {
 // Layout of the saved state (all numbers as doubles, integers exact below 2^53):
 //   [2 (tag), values, primed, n, p, dt, epoch, steps, rejected, force evaluations, r (values * 3n), z (values * p)]
 void Gear::save_state(std::vector<double>& out) const {
-  out.insert(out.end(), {2.0, static_cast<double>(values_), primed_ ? 1.0 : 0.0, static_cast<double>(n_),
-                         static_cast<double>(p_), dt_, static_cast<double>(epoch_), static_cast<double>(stats_.steps),
-                         static_cast<double>(stats_.rejected_steps), static_cast<double>(stats_.force_evaluations)});
+  out.insert(out.end(),
+             {2.0, static_cast<double>(values_), primed_ ? 1.0 : 0.0, static_cast<double>(n_),
+              static_cast<double>(pairs_.pairs()), dt_, static_cast<double>(epoch_), static_cast<double>(stats_.steps),
+              static_cast<double>(stats_.rejected_steps), static_cast<double>(stats_.force_evaluations)});
   out.insert(out.end(), r_.begin(), r_.end());
-  out.insert(out.end(), z_.begin(), z_.end());
+  out.insert(out.end(), pairs_.values().begin(), pairs_.values().end());
 }
 
 bool Gear::restore_state(System& sys, const std::vector<double>& in) {
@@ -273,7 +229,6 @@ bool Gear::restore_state(System& sys, const std::vector<double>& in) {
   if (in.size() != head + r_size + z_size) return false;
   primed_ = in[2] != 0.0;
   n_ = n;
-  p_ = p;
   dt_ = in[5];
   epoch_ = epoch;
   stats_.steps = steps;
@@ -281,9 +236,11 @@ bool Gear::restore_state(System& sys, const std::vector<double>& in) {
   stats_.force_evaluations = evals;
   const auto begin = in.begin() + static_cast<std::ptrdiff_t>(head);
   r_.assign(begin, begin + static_cast<std::ptrdiff_t>(r_size));
-  z_.assign(begin + static_cast<std::ptrdiff_t>(r_size), in.end());
+  pairs_.assign(p);
+  std::copy(begin + static_cast<std::ptrdiff_t>(r_size), in.end(), pairs_.values().begin());
+  pairs_.index();
   // The rates buffer is overwritten by every evaluation; it only needs the size it had.
-  rates_.resize(Layout{n_, p_});
+  rates_.resize(Layout{n_, pairs_.pairs()});
   trial_ = State();
   side_[0].resize(Layout{});
   side_[1].resize(Layout{});

@@ -60,6 +60,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "integrators/gear_pairs.hpp"
 #include "integrators/integrator.hpp"
 
 namespace drumdem {
@@ -82,12 +83,11 @@ class Gear final : public Integrator {
   template <int K>
   StepReport step(System& system, double dt);  // predict, evaluate, correct, commit: K = values_
   bool discs_in_sync(const System& system) const;
-  bool pairs_in_sync(const System& system) const;
 
   int values_;
-  std::size_t n_ = 0, p_ = 0;
+  std::size_t n_ = 0;
   std::vector<double> r_;  // values_ blocks of 3n: [x | y | theta], block k at k * 3n
-  std::vector<double> z_;  // values_ blocks of p: zeta
+  GearPairs pairs_;        // values_ blocks of p: zeta, and which pairs move
   Rates rates_;
   State trial_;    // start only: the Taylor states at t -+ dt
   Rates side_[2];  // start only: the rates there
