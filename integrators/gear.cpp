@@ -110,6 +110,18 @@ void Gear::restart_pairs(System& sys, double dt) {
   epoch_ = sys.epoch();
 }
 
+// After a neighbour rebuild alone (System::last_pair_carry), the pair values follow pair identity:
+// the forces do not depend on which apart pairs are listed, so nothing restarts.
+bool Gear::carry_pairs(System& sys) {
+  const PairCarry& c = sys.last_pair_carry();
+  if (c.from_epoch != epoch_ || c.to_epoch != sys.epoch() || c.old_of_new.size() != sys.state().layout().pairs ||
+      !pairs_.carry(c))
+    return false;
+  rates_.resize(sys.state().layout());
+  epoch_ = sys.epoch();
+  return true;
+}
+
 void Gear::rescale(double dt) {
   const double ratio = dt / dt_;
   double f = 1.0;
@@ -144,7 +156,7 @@ StepReport Gear::advance(System& sys, double dt) {
     prime(sys, dt);
   } else {
     if (dt != dt_) rescale(dt);
-    if (epoch_ != sys.epoch()) {
+    if (epoch_ != sys.epoch() && !carry_pairs(sys)) {
       restart_pairs(sys, dt);
     } else if (!pairs_.in_sync(sys.state().view().zeta())) {
       prime(sys, dt);

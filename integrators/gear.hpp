@@ -29,7 +29,7 @@
 // integral of (x+1)...(x+K-2) from -1, normalised to d_1 = 1); Gear's d_0 is the Adams–Moulton
 // weight of the next order (251/720, 95/288), which raises the order of the value by one.
 //
-// Start and restarts (no allocation per step; buffers are resized only in these paths):
+// Start, restarts and rebuilds (no allocation per step; buffers are resized only in these paths):
 //  * first step, or the State was changed outside the integrator (it no longer holds, bitwise, what
 //    the integrator wrote, e.g. a user reset velocities), or the disc count changed: everything
 //    restarts from the current state with consistent higher derivatives: r0 = x, r1 = dt v,
@@ -41,11 +41,13 @@
 //    problem carries an O(dt^3) error in r3, which v = r1/dt turns into a permanent O(dt^2) error:
 //    both Gear variants then measure order 2 on a smooth contact (tests/test_gear.cpp), against 4
 //    and 5 with this start. A pair at rest (zeta = slip = 0) stays at rest (see onset below).
-//  * a new epoch (new pair list at a neighbour rebuild) with the disc part unchanged: the disc
-//    values are kept (a rebuild changes no force) and only the pair part restarts, from one
-//    evaluation at the current state: z0 = zeta (carried by pair identity in System::replace_pairs),
-//    z1 = dt slip, higher = 0. That leaves an O(dt^2) error in zeta per rebuild for pairs in contact
-//    (the integrator cannot carry z2.. across a rebuild without the old-to-new pair map).
+//  * a neighbour rebuild alone (a new pair list, System::last_pair_carry names it the only change
+//    since the last step): nothing restarts, a rebuild changes no force. The disc values are kept
+//    and the pair values follow pair identity through the old-to-new map (integrators/gear_pairs.*);
+//    a new pair was apart and starts at rest. No evaluation and no restart error.
+//  * any other new epoch with the disc part unchanged (a new drum motion; a checkpoint's map that
+//    does not fit): only the pair part restarts, from one evaluation at the current state:
+//    z0 = zeta, z1 = dt slip, higher = 0, an O(dt^2) error in zeta for pairs in contact.
 //  * a new dt: the Nordsieck values are rescaled, r_k *= (dt_new/dt_old)^k (the standard Nordsieck
 //    step change, Gear 1971) — no evaluation, no restart.
 // Contact history rules are the kernel's, reflected here without knowing what a contact is:
@@ -56,6 +58,9 @@
 //    starts with the trapezoidal (2-value Adams–Moulton) value z0 = dt/2 slip, z1 = dt slip,
 //    higher = 0: the rate jumps at onset, so its higher derivatives would otherwise carry a spurious
 //    slip/dt that rings through the corrector.
+// Cost: such a pair at rest (most candidate pairs of a drum) predicts 0 and corrects to 0 until its
+// onset, so the pair part runs over a list of the moving pairs and scans the rest for an onset
+// only (integrators/gear_pairs.hpp); the results are those of running every pair.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -79,6 +84,7 @@ class Gear final : public Integrator {
  private:
   void prime(System& system, double dt);          // restart everything (three evaluations)
   void restart_pairs(System& system, double dt);  // restart the pair part (one evaluation)
+  bool carry_pairs(System& system);               // follow a neighbour rebuild (no evaluation)
   void rescale(double dt);
   template <int K>
   StepReport step(System& system, double dt);  // predict, evaluate, correct, commit: K = values_

@@ -54,14 +54,18 @@ TEST(GearFactory, AcceptsFiveOrSixValues) {
 constexpr double kRadius = 1e-3, kGravity = 2000, kSlip0 = 0.02, kDuration = 1e-3;
 constexpr double kXiScale = 1e-5, kZetaScale = 1.5e-6;  // typical overlap and spring length [m]
 
-System pressed_disc() {
+KernelSetup pressed_setup() {
   KernelSetup k;
   k.materials = {{"m", 1e7, 0.3, 1e-5}};
   k.species = {{"s", kRadius, 1000, 0}};
   k.contact.friction_mu = 0.5;
   k.flat_walls = {FlatWall{0, 0, 0, 1, 0}};
   k.gravity_y_m_s2 = -kGravity;
-  const ForceKernel kernel(k, {0});
+  return k;
+}
+
+System pressed_disc() {
+  const ForceKernel kernel(pressed_setup(), {0});
   const double m = kernel.discs().mass_kg[0];
   const double xi_eq = std::cbrt(std::pow(m * kGravity / kernel.table().wall(0, 0).k_n, 2.0));
   PairList pairs;
@@ -142,15 +146,63 @@ TEST(GearSmooth, RestartsWhenTheStateIsChangedOutside) {
   EXPECT_EQ(sa.zeta, sb.zeta);
 }
 
-TEST(GearSmooth, NewPairListKeepsTheDiscHistory) {
-  // A neighbour rebuild with the same pair: the disc values carry on (the normal motion, which the
-  // spring does not touch, is bitwise that of an uninterrupted run); the spring restarts from
-  // (zeta, dt slip) at one extra evaluation, which costs a small local error.
+// Two discs pressed onto the wall 10 radii apart (discs 0, 1; the wall is 2): two contacts with the
+// wall, the disc pair apart.
+System two_pressed_discs(const PairList& pairs) {
+  const System one = pressed_disc();
+  const auto s = one.state().view();
+  return System(ForceKernel(pressed_setup(), {0, 0}),
+                {Disc{0, s.y()[0], -kSlip0, 0, 0, 0}, Disc{10 * kRadius, s.y()[0], 0.5 * kSlip0, 0, 0, 0}}, pairs);
+}
+
+TEST(GearSmooth, ANeighbourRebuildCarriesTheNordsieckValues) {
+  // A rebuild (System::replace_pairs) that reorders the list and adds an apart pair: the pair values
+  // follow pair identity (System::last_pair_carry), nothing restarts, no extra evaluation, and the run
+  // is bitwise that of the unchanged list (each disc's force is its one wall contact).
+  PairList before, after;
+  before.add(0, 2);
+  before.add(1, 2);
+  after.add(1, 2);
+  after.add(0, 1);
+  after.add(0, 2);
+  for (const int values : {5, 6}) {
+    System a = two_pressed_discs(before), b = two_pressed_discs(before);
+    auto ia = make_gear(values), ib = make_gear(values);
+    const double dt = kDuration / 400;
+    for (int k = 0; k < 400; ++k) {
+      if (k == 200) b.replace_pairs(after);
+      ia->advance(a, dt);
+      ib->advance(b, dt);
+    }
+    EXPECT_EQ(ib->stats().force_evaluations, ia->stats().force_evaluations) << values;
+    const auto sa = a.state().view(), sb = b.state().view();
+    for (std::size_t i = 0; i < 2; ++i) {
+      EXPECT_EQ(sa.x()[i], sb.x()[i]) << values;
+      EXPECT_EQ(sa.y()[i], sb.y()[i]) << values;
+      EXPECT_EQ(sa.vx()[i], sb.vx()[i]) << values;
+      EXPECT_EQ(sa.spin()[i], sb.spin()[i]) << values;
+    }
+    EXPECT_NE(sa.zeta()[0], 0.0);  // both discs stick on the wall
+    EXPECT_NE(sa.zeta()[1], 0.0);
+    EXPECT_EQ(sa.zeta()[0], sb.zeta()[2]) << values;  // pair (0, wall)
+    EXPECT_EQ(sa.zeta()[1], sb.zeta()[0]) << values;  // pair (1, wall)
+    EXPECT_EQ(sb.zeta()[1], 0.0) << values;           // the new pair, apart
+  }
+}
+
+TEST(GearSmooth, APairPartWithoutACarryRestartsAtOneEvaluation) {
+  // Two rebuilds between steps: the map of the last one does not start at the integrator's epoch, so
+  // the pair part restarts from (zeta, dt slip) at one extra evaluation, a small local error; the
+  // disc values carry on (the normal motion, which the spring does not touch, is bitwise that of an
+  // uninterrupted run).
   System a = pressed_disc(), b = pressed_disc();
   auto ia = make_gear(5), ib = make_gear(5);
   const double dt = kDuration / 400;
   for (int k = 0; k < 400; ++k) {
-    if (k == 200) b.replace_pairs(b.pairs());
+    if (k == 200) {
+      b.replace_pairs(b.pairs());
+      b.replace_pairs(b.pairs());
+    }
     ia->advance(a, dt);
     ib->advance(b, dt);
   }
@@ -160,8 +212,9 @@ TEST(GearSmooth, NewPairListKeepsTheDiscHistory) {
   EXPECT_EQ(sa.vy, sb.vy);
   const Snapshot ref = run_pressed("gear6", 25600);
   const double err_a = std::abs(sa.zeta - ref.zeta), err_b = std::abs(sb.zeta - ref.zeta);
-  std::printf("gear5 zeta error at 400 steps: %.2e uninterrupted, %.2e with a rebuild\n", err_a / kZetaScale,
-              err_b / kZetaScale);
+  std::printf("gear5 zeta error at 400 steps: %.2e uninterrupted, %.2e with a restart of the pair part\n",
+              err_a / kZetaScale, err_b / kZetaScale);
+  EXPECT_NE(sa.zeta, sb.zeta);
   EXPECT_LT(err_b, 1e-4 * kZetaScale);
   EXPECT_LT(std::abs(sb.vx - ref.vx), 1e-5 * kSlip0);
 }

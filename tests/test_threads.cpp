@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <tuple>
 
 #include "integrators/integrator.hpp"
 #include "src/neighbours.hpp"
@@ -19,18 +21,20 @@ namespace {
 using testing::Threads;
 using Dense = testing::StirredDrum;
 
-// A Verlet run of a scene: the System, its neighbour list and the integrator.
+// A run of a scene (Verlet unless named): the System, its neighbour list and the integrator.
 struct Sim {
   System sys;
   NeighbourList nl;
-  std::unique_ptr<Integrator> verlet = make_integrator("verlet");
-  Sim(const Dense& scene, double skin_m)
-      : sys(ForceKernel(scene.setup, scene.species), scene.discs, PairList{}), nl(skin_m) {
+  std::unique_ptr<Integrator> integ;
+  Sim(const Dense& scene, double skin_m, const std::string& integrator = "verlet")
+      : sys(ForceKernel(scene.setup, scene.species), scene.discs, PairList{}),
+        nl(skin_m),
+        integ(make_integrator(integrator)) {
     maintain_neighbours(sys, nl);
   }
   void steps(int k) {
     for (int s = 0; s < k; ++s) {
-      verlet->advance(sys, 2e-6);
+      integ->advance(sys, 2e-6);
       maintain_neighbours(sys, nl);
     }
   }
@@ -138,7 +142,7 @@ TEST(SharedStep, TheKickNotesTheDisplacementThatDecidesRebuilds) {
     Sim sim(scene, 1e-3);
     System& sys = sim.sys;
     NeighbourList& nl = sim.nl;
-    auto& verlet = sim.verlet;
+    auto& verlet = sim.integ;
     int rebuilds = 0, crossings = 0;
     for (int k = 0; k < 600; ++k) {
       verlet->advance(sys, 2e-6);
@@ -166,36 +170,44 @@ TEST(SharedStep, TheKickNotesTheDisplacementThatDecidesRebuilds) {
   }
 }
 
-// Verlet carries its cached rates across a neighbour rebuild (System::last_pair_carry) instead of
-// evaluating again: on one thread the trajectory is then bitwise independent of when the list is
-// rebuilt, i.e. of the skin (a scene below the renumbering threshold, so the disc order is fixed).
-TEST(SharedStep, VerletTrajectoryDoesNotDependOnTheSkin) {
+// Verlet carries its cached rates, and Gear its pair values, across a neighbour rebuild
+// (System::last_pair_carry) instead of evaluating again or restarting: on one thread the trajectory
+// is then bitwise independent of when the list is rebuilt, i.e. of the skin (a scene below the
+// renumbering threshold, so the disc order is fixed).
+class SkinFree : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SkinFree, TheTrajectoryDoesNotDependOnTheSkin) {
   Dense scene;
   scene.discs.resize(1500);
   scene.species.resize(1500);
   const Threads use(1);
-  auto final_state = [&](double skin_m, std::uint64_t& builds) {
-    Sim sim(scene, skin_m);
+  auto final_state = [&](double skin_m, std::uint64_t& builds, std::uint64_t& evaluations) {
+    Sim sim(scene, skin_m, GetParam());
     sim.steps(1500);
     builds = sim.nl.builds();
+    evaluations = sim.sys.evaluations();
     const auto& b = sim.sys.state().buffer();
     return std::vector<double>(b.begin(), b.begin() + 5 * static_cast<std::ptrdiff_t>(scene.discs.size()));
   };
-  std::uint64_t builds_fine = 0, builds_coarse = 0;
-  const std::vector<double> fine = final_state(3e-4, builds_fine), coarse = final_state(2e-3, builds_coarse);
+  std::uint64_t builds_fine = 0, builds_coarse = 0, evals_fine = 0, evals_coarse = 0;
+  const std::vector<double> fine = final_state(3e-4, builds_fine, evals_fine),
+                            coarse = final_state(2e-3, builds_coarse, evals_coarse);
   EXPECT_GT(builds_fine, builds_coarse + 2);  // the schedules differ
+  EXPECT_EQ(evals_fine, evals_coarse);        // no evaluation at a rebuild
   EXPECT_EQ(fine, coarse);
 }
 
-// A System and its Verlet saved right after a rebuild (before the step that carries the rates
-// across it) and restored into fresh objects go on bitwise as the originals.
+INSTANTIATE_TEST_SUITE_P(Integrators, SkinFree, ::testing::Values("verlet", "gear5", "gear6"));
+
+// A System and its Verlet (or Gear) saved right after a rebuild (before the step that carries the
+// rates or pair values across it) and restored into fresh objects go on bitwise as the originals.
 // Also on two threads with the full scene (the shared step, whose partition must come out the
 // same after a restore, and disc renumbering every 16 builds), and saved 50 steps after the
 // rebuild (the partition of the restored run is then computed at another step than the original).
-class Restore : public ::testing::TestWithParam<std::pair<int, int>> {};
+class Restore : public ::testing::TestWithParam<std::tuple<int, int, std::string>> {};
 
 TEST_P(Restore, AfterARebuildTheRunGoesOnBitForBit) {
-  const auto [threads, steps_after] = GetParam();
+  const auto [threads, steps_after, integrator] = GetParam();
   Dense scene;
   if (threads == 1) {
     scene.discs.resize(1500);
@@ -203,10 +215,10 @@ TEST_P(Restore, AfterARebuildTheRunGoesOnBitForBit) {
   }
   const Threads use(threads);
   const double skin = threads == 1 ? 3e-4 : 1e-3;  // the full scene needs 1 mm for 4,096 pairs
-  Sim sim(scene, skin);
+  Sim sim(scene, skin, integrator);
   System& sys = sim.sys;
   NeighbourList& nl = sim.nl;
-  auto& verlet = sim.verlet;
+  auto& verlet = sim.integ;
   const std::uint64_t builds = nl.builds();
   for (int k = 0; k < 5000 && nl.builds() < builds + 2; ++k) sim.steps(1);  // up to the second rebuild
   ASSERT_EQ(nl.builds(), builds + 2);
@@ -228,7 +240,7 @@ TEST_P(Restore, AfterARebuildTheRunGoesOnBitForBit) {
   again.restore(snap);
   NeighbourList nl2(skin);
   nl2.restore(nl_snap);
-  auto verlet2 = make_integrator("verlet");
+  auto verlet2 = make_integrator(integrator);
   ASSERT_TRUE(verlet2->restore_state(again, saved));
   const std::vector<double> resumed = go_on(again, nl2, *verlet2);
   if (threads > 1) {
@@ -237,7 +249,9 @@ TEST_P(Restore, AfterARebuildTheRunGoesOnBitForBit) {
   EXPECT_EQ(resumed, straight);
 }
 
-INSTANTIATE_TEST_SUITE_P(Threads, Restore, ::testing::Values(std::pair{1, 0}, std::pair{2, 0}, std::pair{2, 50}));
+INSTANTIATE_TEST_SUITE_P(Threads, Restore,
+                         ::testing::Values(std::tuple{1, 0, "verlet"}, std::tuple{2, 0, "verlet"},
+                                           std::tuple{2, 50, "verlet"}, std::tuple{1, 0, "gear5"}));
 
 }  // namespace
 }  // namespace drumdem
