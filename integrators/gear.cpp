@@ -14,6 +14,19 @@ namespace {
 constexpr double kSecond5[5] = {19.0 / 90.0, 3.0 / 4.0, 1.0, 1.0 / 2.0, 1.0 / 12.0};
 constexpr double kSecond6[6] = {3.0 / 20.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0};
 
+// Value i of K blocks of length m corrected in place towards the target t of its value 2
+// (r_k += c_k (t - r2)); the corrected values in w.
+template <int K>
+[[gnu::always_inline]] inline void correct_at(double* __restrict r, std::size_t m, std::size_t i, const double* c,
+                                              double target, double (&w)[K]) {
+  const double delta = target - r[2 * m + i];
+#pragma GCC unroll 8
+  for (int k = 0; k < K; ++k) {
+    w[k] = r[k * m + i] + c[k] * delta;
+    r[k * m + i] = w[k];
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<Integrator> make_gear(int values) { return std::make_unique<Gear>(values); }
@@ -144,8 +157,11 @@ bool Gear::discs_in_sync(const System& sys) const {
   const double* x = s.x().data();
   const double* v = s.vx().data();
   const double* r = r_.data();
-  double mismatches = 0;  // a count in a double: the form GCC 12 vectorises in every build
+  // A count in a double, the form GCC 12 vectorises in every build; summed in any order (exact).
+  double mismatches = 0;
+#pragma omp simd reduction(+ : mismatches)
   for (std::size_t i = 0; i < 2 * n_; ++i) mismatches += x[i] != r[i] ? 1.0 : 0.0;
+#pragma omp simd reduction(+ : mismatches)
   for (std::size_t i = 0; i < m; ++i) mismatches += v[i] != r[m + i] * inv_dt ? 1.0 : 0.0;
   return mismatches == 0;
 }
@@ -200,17 +216,23 @@ StepReport Gear::step(System& sys, double dt) {
   sys.evaluate(s, t1, rates);
   ++stats_.force_evaluations;
 
-  // Corrector, second order: D = dt^2/2 a - r2 (A&T 1987 program F.2).
+  // Corrector, second order: D = dt^2/2 a - r2 (A&T 1987 program F.2); x and v from the corrected
+  // values in registers (reloading a just stored vector stalls the loop).
   const double* __restrict acc = rates.ax().data();  // [ax | ay | alpha]
   const double half_dt2 = 0.5 * dt * dt;
 #pragma omp simd
-  for (std::size_t i = 0; i < m; ++i) {
-    const double delta = half_dt2 * acc[i] - r[2 * m + i];
-#pragma GCC unroll 8
-    for (int k = 0; k < K; ++k) r[k * m + i] += c[k] * delta;
-    v[i] = r[m + i] * inv_dt;
+  for (std::size_t i = 0; i < 2 * n; ++i) {
+    double w[K];
+    correct_at<K>(r, m, i, c, half_dt2 * acc[i], w);
+    x[i] = w[0];
+    v[i] = w[1] * inv_dt;
   }
-  for (std::size_t i = 0; i < 2 * n; ++i) x[i] = r[i];
+#pragma omp simd
+  for (std::size_t i = 2 * n; i < m; ++i) {
+    double w[K];
+    correct_at<K>(r, m, i, c, half_dt2 * acc[i], w);
+    v[i] = w[1] * inv_dt;
+  }
   // Corrector, first order: D = dt slip - z1 (GearPairs).
   pairs_.correct<K>(rates.slip().data(), dt, zeta);
   sys.commit(t1);

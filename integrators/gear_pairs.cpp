@@ -60,7 +60,10 @@ void GearPairs::rescale(double ratio) {
 bool GearPairs::in_sync(std::span<const double> zeta) const {
   if (zeta.size() != p_) return false;
   double mismatches = 0;  // vectorised (gear.cpp, discs_in_sync), no early exit: the usual answer is yes
-  for (std::size_t q = 0; q < p_; ++q) mismatches += zeta[q] != z_[q] ? 1.0 : 0.0;
+  const double* a = zeta.data();
+  const double* z = z_.data();
+#pragma omp simd reduction(+ : mismatches)
+  for (std::size_t q = 0; q < p_; ++q) mismatches += a[q] != z[q] ? 1.0 : 0.0;
   return mismatches == 0;
 }
 
@@ -89,10 +92,11 @@ void GearPairs::correct(const double* __restrict slip, double dt, double* __rest
   }
   // The onsets are few: find them a block at a time with a vectorised test, then look inside.
   double* rest = resting_.data();
-  constexpr std::size_t kBlock = 16;
+  constexpr std::size_t kBlock = 64;
   for (std::size_t b = 0; b < p; b += kBlock) {
     const std::size_t e = std::min(p, b + kBlock);
     double onsets = 0;
+#pragma omp simd reduction(+ : onsets)
     for (std::size_t q = b; q < e; ++q) onsets += (rest[q] != 0.0) & (dt * slip[q] != 0.0) ? 1.0 : 0.0;
     if (onsets == 0) continue;
     for (std::size_t q = b; q < e; ++q) {
