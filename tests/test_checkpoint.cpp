@@ -7,11 +7,14 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -108,6 +111,51 @@ TEST(Checkpoint, EncodeDecodeRoundTrip) {
   EXPECT_EQ(c.scene_toml, slurp(quick_checkpoint_dir() + "/scene.toml"));
   EXPECT_EQ(c.integrator, "verlet");
   EXPECT_FALSE(c.integrator_state.empty());
+}
+
+// Format 6: each sample's count of discs moving with the drum survives the round trip, and so
+// does a count that was not recorded (a sample carried over from an older checkpoint).
+TEST(Checkpoint, TheSamplesWithDrumCountsRoundTrip) {
+  Checkpoint c = read_checkpoint(quick_checkpoint_dir() + "/checkpoint.bin");
+  EXPECT_EQ(c.format_version, 6u);
+  ASSERT_GE(c.run.samples.size(), 2u);
+  for (const Observables& o : c.run.samples) EXPECT_TRUE(o.with_drum.has_value());  // observe() records it
+  c.run.samples[0].with_drum = 17;
+  c.run.samples[1].with_drum.reset();
+  const Checkpoint d = decode_checkpoint(encode_checkpoint(c), "round trip");
+  EXPECT_EQ(d.run.samples[0].with_drum, std::optional<std::size_t>(17));
+  EXPECT_FALSE(d.run.samples[1].with_drum.has_value());
+  EXPECT_EQ(encode_checkpoint(d), encode_checkpoint(c));
+}
+
+// A format-5 checkpoint (tests/data: written by drumdem at commit b5c9cd4, the small test scene,
+// finished after 0.1 rotations, with its timeseries.csv) is read with its samples' with-drum count
+// marked as not recorded; resumed (it has finished: the summary is written again), summary.json's
+// with_drum_fraction has no mean and says how many samples lacked it, while the fractions that
+// were recorded are averaged; the checkpoint written then is of format 6 and keeps the mark.
+TEST(Checkpoint, AFormatFiveCheckpointIsReadWithTheWithDrumCountNotRecorded) {
+  const std::string data = std::string(DRUMDEM_TEST_DATA);
+  const Checkpoint c = read_checkpoint(data + "/checkpoint_v5_small_test.bin");
+  EXPECT_EQ(c.format_version, 5u);
+  ASSERT_GE(c.run.samples.size(), 2u);
+  for (const Observables& o : c.run.samples) {
+    EXPECT_FALSE(o.with_drum.has_value());
+    EXPECT_TRUE(std::isfinite(o.energy.kinetic_J));  // format 5 recorded the budget
+  }
+  const std::string dir = fresh_dir("format5");
+  fs::copy_file(data + "/checkpoint_v5_small_test.bin", dir + "/checkpoint.bin");
+  fs::copy_file(data + "/timeseries_v5_small_test.csv", dir + "/timeseries.csv");
+  RunOptions resume = quiet(dir);
+  resume.resume_dir = dir;
+  ASSERT_TRUE(run_drum(resume_scene(dir, "", {}), resume).finished);
+  const nlohmann::json sum = nlohmann::json::parse(slurp(dir + "/summary.json"));
+  EXPECT_TRUE(sum["with_drum_fraction"]["mean"].is_null());
+  EXPECT_EQ(sum["with_drum_fraction"]["samples"], 0);
+  EXPECT_EQ(sum["with_drum_fraction"]["samples_not_recorded"], sum["chi"]["samples"]);
+  EXPECT_TRUE(sum["free_flight_fraction"]["mean"].is_number());
+  const Checkpoint after = read_checkpoint(dir + "/checkpoint.bin");
+  EXPECT_EQ(after.format_version, 6u);
+  for (const Observables& o : after.run.samples) EXPECT_FALSE(o.with_drum.has_value());
 }
 
 // (b) One flipped byte in the body.

@@ -140,6 +140,27 @@ std::vector<std::string> csv_cells(const std::string& line) {
   return cells;
 }
 
+// A run's timeseries.csv: its header's names and its rows of cells.
+struct Timeseries {
+  std::vector<std::string> names;
+  std::vector<std::vector<std::string>> rows;
+  std::size_t column(const std::string& name) const {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    return static_cast<std::size_t>(it - names.begin());
+  }
+};
+
+Timeseries read_timeseries(const std::string& dir) {
+  std::ifstream in(::testing::TempDir() + dir + "/timeseries.csv");
+  Timeseries t;
+  std::string line;
+  std::getline(in, line);
+  t.names = csv_cells(line);
+  while (std::getline(in, line)) t.rows.push_back(csv_cells(line));
+  return t;
+}
+
 // The disc count, the overlaps and the energy budget of every sample (docs/scenes.md "The outputs'
 // columns"). The budget's residual since the first sample, relative to the wall's work since, and
 // summary.json's over its window meet issue #10's target, 1e-3 per rotation at the recommended step
@@ -147,23 +168,15 @@ std::vector<std::string> csv_cells(const std::string& line) {
 // 5x those (docs/verification.md "The drum's energy budget").
 TEST(DrumRun, DiscCountIsConservedNothingOverlapsDeeplyAndTheEnergyBudgetCloses) {
   const nlohmann::json sum = run_small("drum_count", {"output.rotations=0.5", "output.sample_every_rotations=0.1"});
-  std::ifstream in(::testing::TempDir() + "drum_count/timeseries.csv");
-  std::string header, row;
-  std::getline(in, header);
-  const std::vector<std::string> names = csv_cells(header);
-  auto column = [&](const std::string& name) {
-    const auto it = std::find(names.begin(), names.end(), name);
-    EXPECT_NE(it, names.end()) << name;
-    return static_cast<std::size_t>(it - names.begin());
-  };
+  const Timeseries ts = read_timeseries("drum_count");
+  auto column = [&](const std::string& name) { return ts.column(name); };
   const std::size_t big = column("count_big"), small = column("count_small"), overlap = column("max_overlap_fraction");
   const std::size_t residual = column("energy_residual_over_wall_work"), work = column("wall_work_since_start_J");
   int rows = 0;
   double worst = 0;
-  while (std::getline(in, row)) {
+  for (const std::vector<std::string>& cells : ts.rows) {
     ++rows;
-    const std::vector<std::string> cells = csv_cells(row);
-    ASSERT_EQ(cells.size(), names.size());
+    ASSERT_EQ(cells.size(), ts.names.size());
     EXPECT_EQ(std::stoi(cells[big]) + std::stoi(cells[small]), 227);
     EXPECT_LT(std::stod(cells[overlap]), 0.05);  // overlaps stay a few per cent of a radius
     for (const char* energy :
@@ -182,6 +195,48 @@ TEST(DrumRun, DiscCountIsConservedNothingOverlapsDeeplyAndTheEnergyBudgetCloses)
   EXPECT_LT(worst, 2.4e-4);
   EXPECT_GT(double(sum["energy"]["wall_work_J"]), 0);
   EXPECT_LT(std::abs(double(sum["energy"]["residual_over_wall_work"])), 5.5e-4);
+}
+
+// summary.json's flow-regime fractions (docs/scenes.md "summary.json") are the time averages of
+// the timeseries.csv columns free_flight and with_drum over the discs, over the samples of the
+// window (the mixed fill's sample at rotation 0 left out, as for chi). At 600 rpm (Fr ~ 10 in the
+// 50 mm drum) the bed becomes a rigid ring within 3 rotations: measured, the last sample has 224 of
+// the 227 discs moving with the drum and none in free flight (asserted: 80 % and 5 %).
+TEST(DrumRun, SummaryAveragesTheFreeFlightAndWithDrumFractionsOverItsWindow) {
+  const nlohmann::json sum =
+      run_small("drum_fractions", {"drum.rotation_rpm=600", "output.rotations=3", "output.sample_every_rotations=0.25",
+                                   "output.summary_last_rotations=1"});
+  const Timeseries ts = read_timeseries("drum_fractions");
+  const std::size_t rotations = ts.column("rotations"), free = ts.column("free_flight"), with = ts.column("with_drum");
+  ASSERT_FALSE(ts.rows.empty());
+  const double last = std::stod(ts.rows.back()[rotations]);  // the window: the last 1 rotation up to it
+  std::vector<double> free_fraction, with_fraction;
+  for (const std::vector<std::string>& cells : ts.rows) {
+    const double rot = std::stod(cells[rotations]);
+    if (rot <= 0 || rot < last - 1.0 - 1e-9) continue;
+    free_fraction.push_back(std::stod(cells[free]) / 227);
+    with_fraction.push_back(std::stod(cells[with]) / 227);
+  }
+  ASSERT_GE(free_fraction.size(), 4u);
+  EXPECT_GT(with_fraction.back(), 0.8);
+  EXPECT_LT(free_fraction.back(), 0.05);
+  auto mean = [](const std::vector<double>& v) {
+    double m = 0;
+    for (const double x : v) m += x / static_cast<double>(v.size());
+    return m;
+  };
+  auto expect_average = [&](const char* key, const std::vector<double>& series) {
+    const nlohmann::json& f = sum[key];
+    ASSERT_TRUE(f["mean"].is_number()) << key;
+    EXPECT_NEAR(double(f["mean"]), mean(series), 1e-9) << key;  // the CSV's counts are exact
+    EXPECT_EQ(f["samples"], sum["chi"]["samples"]) << key;
+    EXPECT_TRUE(f["standard_error"].is_number()) << key;
+    EXPECT_FALSE(f.contains("samples_not_recorded")) << key;
+  };
+  expect_average("free_flight_fraction", free_fraction);
+  expect_average("with_drum_fraction", with_fraction);
+  std::printf("small scene, rotations 2-3 at 600 rpm: free flight %.3f, with the drum %.3f\n",
+              double(sum["free_flight_fraction"]["mean"]), double(sum["with_drum_fraction"]["mean"]));
 }
 
 // The budget's residual over a rotation of established flow (after the 0.25 rotations of spin-up),

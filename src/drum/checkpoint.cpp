@@ -28,6 +28,7 @@ constexpr std::size_t kMagicSize = sizeof kMagic - 1;
 constexpr std::uint32_t kByteOrderMark = 0x01020304u;
 constexpr std::size_t kHeaderSize = kMagicSize + 4 + 4 + 8;
 constexpr std::size_t kChecksumSize = 8;
+constexpr std::uint64_t kNotRecorded = ~std::uint64_t{0};  // a sample's with-drum count that was not recorded
 const std::string kAllowed = "allowed: a checkpoint written by drumdem (format versions " +
                              std::to_string(checkpoint_oldest_readable_version) + " to " +
                              std::to_string(checkpoint_format_version) + ")";
@@ -157,6 +158,7 @@ void put_observables(Writer& w, const Observables& o) {
   for (double v : {e.kinetic_J, e.gravitational_J, e.elastic_J, e.damping_J, e.friction_J, e.wall_work_J,
                    o.energy_residual_J, o.wall_work_since_start_J})
     w.put(v);
+  w.put<std::uint64_t>(o.with_drum.value_or(kNotRecorded));  // format 6
 }
 
 Observables get_observables(Reader& r, std::uint32_t version) {
@@ -182,6 +184,9 @@ Observables get_observables(Reader& r, std::uint32_t version) {
   for (double* v : {&e.kinetic_J, &e.gravitational_J, &e.elastic_J, &e.damping_J, &e.friction_J, &e.wall_work_J,
                     &o.energy_residual_J, &o.wall_work_since_start_J})
     *v = version >= 5 ? r.get<double>() : std::numeric_limits<double>::quiet_NaN();  // not recorded before
+  if (version >= 6)                                                                  // not recorded before
+    if (const auto with_drum = r.get<std::uint64_t>(); with_drum != kNotRecorded)
+      o.with_drum = static_cast<std::size_t>(with_drum);
   return o;
 }
 

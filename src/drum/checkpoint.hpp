@@ -30,13 +30,15 @@ namespace drumdem::drum {
 // 2: species per disc (reordering); 3: the last rebuild's pair map (Verlet carries its rates across it);
 // 4: the untruncated tangential law's ledger terms (capped power and stored energy at the last commit);
 // 5: the samples' energy budgets (Observables::energy and the residual since the first sample), and
-// the ledger's tangential terms under both laws (the truncated law books friction as they do)
-inline constexpr std::uint32_t checkpoint_format_version = 5;
+// the ledger's tangential terms under both laws (the truncated law books friction as they do);
+// 6: the samples' count of discs moving with the drum (Observables::with_drum)
+inline constexpr std::uint32_t checkpoint_format_version = 6;
 // Version 2 files are read too (without the pair map: a resumed Verlet run then evaluates its
 // rates once more after a pending rebuild, and goes on from there); versions 2 and 3 without the
 // untruncated law's ledger terms, which are 0 under the truncated law they were written with.
 // Before version 5 the samples have no energy budget (NaN), and a truncated-law ledger has no
 // tangential terms: DrumRun::resume books them afresh from the state (System::rebook_tangential).
+// Before version 6 the samples' with-drum count is not recorded (empty).
 inline constexpr std::uint32_t checkpoint_oldest_readable_version = 2;
 inline constexpr const char* checkpoint_file_name = "checkpoint.bin";
 

@@ -79,7 +79,8 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
   summary["chi_baseline_mixed_fill"] = rc.chi_baseline;
   // The samples of the window: the last summary_last_rotations (the mixed-fill sample excluded).
   const double window = std::min(scene.output.summary_last_rotations, rot);
-  std::vector<double> chi;
+  std::vector<double> chi, free_flight, with_drum;  // the fractions: of all discs
+  std::size_t with_drum_not_recorded = 0;
   std::vector<std::vector<double>> h(names.size()), spin(names.size()), orbital(names.size());
   const Observables* energy_from = nullptr;  // the window's first sample, the mixed fill's included
   for (const Observables& o : rc.samples) {
@@ -87,6 +88,12 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
     if (!energy_from) energy_from = &o;
     if (o.rotations <= 0) continue;
     chi.push_back(o.chi);
+    const double n = static_cast<double>(discs);
+    free_flight.push_back(static_cast<double>(o.free_flight) / n);
+    if (o.with_drum)
+      with_drum.push_back(static_cast<double>(*o.with_drum) / n);
+    else
+      ++with_drum_not_recorded;
     for (std::size_t k = 0; k < names.size(); ++k) {
       h[k].push_back(o.species[k].h_m);
       spin[k].push_back(o.species[k].spin_rad_s);
@@ -95,6 +102,11 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
   }
   summary["window_rotations"] = window;
   summary["chi"] = to_json(block_average(chi));
+  // The flow regime (docs/scenes.md "Discs moving with the drum"); a sample of a checkpoint older
+  // than format 6 has no with-drum count and is left out of its average.
+  summary["free_flight_fraction"] = to_json(block_average(free_flight));
+  summary["with_drum_fraction"] = to_json(block_average(with_drum));
+  if (with_drum_not_recorded) summary["with_drum_fraction"]["samples_not_recorded"] = with_drum_not_recorded;
   if (energy_from) summary["energy"] = energy_window(*energy_from, rc.samples.back());
   for (std::size_t k = 0; k < names.size(); ++k) {
     summary["h_m"][names[k]] = to_json(block_average(h[k]));

@@ -16,6 +16,15 @@ EnergySample energy_sample(const System& sys) {
           l.damping_J, l.friction_J,      l.wall_work_J};
 }
 
+bool moves_with_drum(const DrumWall& wall, double t_s, double x_m, double y_m, double vx_m_s, double vy_m_s) {
+  const double omega = wall.omega_at(t_s), wall_speed = std::abs(omega) * wall.radius_m;
+  if (!(wall_speed > 0)) return false;
+  // Omega x (r - c) with Omega along z: (-Omega ry, Omega rx)
+  const double rx = x_m - wall.cx_m, ry = y_m - wall.cy_m;
+  const double dvx = vx_m_s + omega * ry, dvy = vy_m_s - omega * rx;
+  return std::hypot(dvx, dvy) < with_drum_speed_fraction * wall_speed;
+}
+
 Observables observe(const System& sys, double rotations) {
   const ForceKernel& k = sys.kernel();
   const DiscProperties& d = k.discs();
@@ -25,6 +34,7 @@ Observables observe(const System& sys, double rotations) {
   o.t_s = sys.time();
   o.rotations = rotations;
   o.species.resize(k.setup().species.size());
+  o.with_drum = 0;
   std::vector<std::uint8_t> touching(d.size(), 0);
   const PairList& pairs = sys.pairs();
   const ContactHistory& h = sys.history();
@@ -51,6 +61,7 @@ Observables observe(const System& sys, double rotations) {
     sp.kinetic_J += 0.5 * d.mass_kg[i] * (s.vx()[i] * s.vx()[i] + s.vy()[i] * s.vy()[i]) +
                     0.5 * d.inertia_kg_m2[i] * s.spin()[i] * s.spin()[i];
     o.free_flight += touching[i] ? 0 : 1;
+    *o.with_drum += moves_with_drum(wall, o.t_s, s.x()[i], s.y()[i], s.vx()[i], s.vy()[i]) ? 1 : 0;
   }
   for (SpeciesObservables& sp : o.species)
     if (sp.count) {
@@ -68,7 +79,7 @@ void write_csv_header(std::ostream& os, const std::vector<std::string>& names) {
   os << "t_s,rotations,chi";
   for (const std::string& n : names)
     os << ",count_" << n << ",h_" << n << "_m,omega_" << n << "_rad_s,orbital_" << n << "_rad_s,ke_" << n << "_J";
-  os << ",max_overlap_fraction,wall_torque_N_m,free_flight,contacts"
+  os << ",max_overlap_fraction,wall_torque_N_m,free_flight,with_drum,contacts"
      << ",kinetic_J,gravitational_J,elastic_J,damping_J,friction_J,wall_work_J,energy_residual_J"
      << ",wall_work_since_start_J,energy_residual_over_wall_work\n";
 }
@@ -78,7 +89,12 @@ void write_csv_row(std::ostream& os, const Observables& o) {
   os << o.t_s << ',' << o.rotations << ',' << o.chi;
   for (const SpeciesObservables& sp : o.species)
     os << ',' << sp.count << ',' << sp.h_m << ',' << sp.spin_rad_s << ',' << sp.orbital_rad_s << ',' << sp.kinetic_J;
-  os << ',' << o.max_overlap_fraction << ',' << o.wall_torque_N_m << ',' << o.free_flight << ',' << o.contacts;
+  os << ',' << o.max_overlap_fraction << ',' << o.wall_torque_N_m << ',' << o.free_flight << ',';
+  if (o.with_drum)
+    os << *o.with_drum;
+  else
+    os << "nan";  // not recorded
+  os << ',' << o.contacts;
   const EnergySample& e = o.energy;
   os.precision(17);  // the residual is a small difference of these: every digit
   os << ',' << e.kinetic_J << ',' << e.gravitational_J << ',' << e.elastic_J << ',' << e.damping_J << ','

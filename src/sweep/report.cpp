@@ -49,8 +49,8 @@ nlohmann::json point_entry(const Plan& plan, const std::string& out_dir, std::si
     e["attempts"] = record["attempts"].size();
   }
   if (!finished) return e;
-  for (const char* key :
-       {"rotations", "window_rotations", "discs", "dt_s", "chi", "h_m", "omega_rad_s", "orbital_rad_s"})
+  for (const char* key : {"rotations", "window_rotations", "discs", "dt_s", "chi", "h_m", "omega_rad_s",
+                          "orbital_rad_s", "free_flight_fraction", "with_drum_fraction"})
     if (summary.contains(key)) e[key] = summary[key];
   return e;
 }
