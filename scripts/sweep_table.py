@@ -8,13 +8,21 @@ independent fills), or, with one seed, the run's block-averaged standard error (
 "Error bars"), marked "(1 seed)". The per-seed chi follow in the last column. Species are read as
 the scene names them: the first is the big one (h_b), the second the small one (h_s).
 
+With --flow, a table of the flow regime instead, one row per finished point: the rotation rate, the
+Froude number Fr = Omega^2 R / g (R and g from the point's scene.toml beside sweep.json), the
+fractions of discs moving with the drum and in free flight and chi, each with its block-averaged
+standard error (summary.json), and the orbital angular velocities against the wall's -Omega or +Omega.
+
     python3 scripts/sweep_table.py DIR/sweep.json [--seed-key fill.seed] [--study CHI,HB_MM,HS_MM]
+    python3 scripts/sweep_table.py DIR/sweep.json --flow
 """
 import argparse
 import json
 import math
+import os
 import statistics
 import sys
+import tomllib
 
 
 def mean_error(values, single_error):
@@ -25,14 +33,51 @@ def mean_error(values, single_error):
     return m, single_error
 
 
+def with_error(entry, digits=3):
+    """A summary.json time average as "mean ± se", or "—" without a mean (not recorded)."""
+    if entry is None or entry.get("mean") is None:
+        return "—"
+    se = entry.get("standard_error")
+    return f"{entry['mean']:.{digits}f}" + (f" ± {se:.{digits}f}" if se is not None else "")
+
+
+def flow_table(report, report_path):
+    """The flow-regime table (see the module's docstring)."""
+    here = os.path.dirname(os.path.abspath(report_path))
+    print("| rpm | Fr = Ω²R/g | with the drum | free flight | χ | orbital ω_b / ω_s [rad/s] | wall Ω [rad/s] | rotations |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    unfinished = 0
+    for p in report["points"]:
+        if p.get("status") != "finished":
+            unfinished += 1
+            continue
+        with open(os.path.join(here, p["folder"], "scene.toml"), "rb") as f:
+            scene = tomllib.load(f)
+        drum = scene["drum"]
+        omega = 2 * math.pi * drum["rotation_rpm"] / 60
+        fr = omega ** 2 * drum["diameter_m"] / 2 / scene["gravity_m_s2"]
+        big, small = list(p["orbital_rad_s"].keys())[:2]
+        sign = -1 if drum.get("clockwise", True) else 1
+        print(f"| {drum['rotation_rpm']:g} | {fr:.2f} | {with_error(p.get('with_drum_fraction'))} "
+              f"| {with_error(p.get('free_flight_fraction'))} | {with_error(p['chi'])} "
+              f"| {p['orbital_rad_s'][big]['mean']:.2f} / {p['orbital_rad_s'][small]['mean']:.2f} "
+              f"| {sign * omega:.2f} | {p['rotations']:.0f} |")
+    if unfinished:
+        print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("report")
     ap.add_argument("--seed-key", default="fill.seed")
     ap.add_argument("--study", help="the study's chi,h_b[mm],h_s[mm] for a last row")
+    ap.add_argument("--flow", action="store_true", help="the flow-regime table (see above)")
     args = ap.parse_args()
     with open(args.report) as f:
         report = json.load(f)
+    if args.flow:
+        flow_table(report, args.report)
+        return
 
     rows = {}  # key: the non-seed values; value: the finished points
     unfinished = 0

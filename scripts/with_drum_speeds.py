@@ -7,7 +7,7 @@ with_drum_speed_fraction) was read from it (docs/scenes.md "Discs moving with th
 The frame holds no angular velocity: give the rate after the spin-up (a frame inside the spin-up
 would be judged against the wrong wall speed).
 
-    python3 scripts/with_drum_speeds.py FRAME.vtu --rpm 150 [--counter-clockwise]
+    python3 scripts/with_drum_speeds.py FRAME.vtu --rpm 150 [--counter-clockwise] [--threshold 0.005]
 """
 import argparse
 import math
@@ -29,6 +29,7 @@ def main():
     ap.add_argument("frame")
     ap.add_argument("--rpm", type=float, required=True, help="drum.rotation_rpm (after the spin-up)")
     ap.add_argument("--counter-clockwise", action="store_true", help="drum.clockwise = false")
+    ap.add_argument("--threshold", type=float, default=0.005, help="with_drum_speed_fraction (default 0.005)")
     args = ap.parse_args()
     a = arrays(args.frame)
     cx, cy = a["drum_centre_m"][0], a["drum_centre_m"][1]
@@ -42,7 +43,9 @@ def main():
         vx, vy = velocity[3 * i], velocity[3 * i + 1]
         rel.append(math.hypot(vx + omega * ry, vy - omega * rx) / (abs(omega) * radius))
     rel.sort()
-    print(f"{args.frame}: {n} discs, rotations {a['rotations'][0]:.2f}, {args.rpm:g} rpm")
+    below = sum(x < args.threshold for x in rel)
+    print(f"{args.frame}: {n} discs, rotations {a['rotations'][0]:.2f}, {args.rpm:g} rpm; "
+          f"below {args.threshold:g}: {below} ({below / n:.1%})")
     print("quantiles: " + ", ".join(f"{q:.0%} {rel[min(n - 1, int(q * n))]:.2e}" for q in
                                    (0.01, 0.05, 0.1, 0.25, 0.5, 0.75, 0.9, 0.95, 0.99)))
     edges = [0] + [10 ** (k / 4) for k in range(-20, 1)]  # quarter decades from 1e-5 to 1
