@@ -41,12 +41,11 @@ def with_error(entry, digits=3):
     return f"{entry['mean']:.{digits}f}" + (f" ± {se:.{digits}f}" if se is not None else "")
 
 
-def flow_table(report, report_path):
-    """The flow-regime table (see the module's docstring)."""
+def flow_rows(report, report_path):
+    """The finished points of a flow-regime sweep as dicts (see the module's docstring), and the
+    number not finished."""
     here = os.path.dirname(os.path.abspath(report_path))
-    print("| rpm | Fr = Ω²R/g | with the drum | free flight | χ | orbital ω_b / ω_s [rad/s] | wall Ω [rad/s] | rotations |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
-    unfinished = 0
+    rows, unfinished = [], 0
     for p in report["points"]:
         if p.get("status") != "finished":
             unfinished += 1
@@ -55,13 +54,24 @@ def flow_table(report, report_path):
             scene = tomllib.load(f)
         drum = scene["drum"]
         omega = 2 * math.pi * drum["rotation_rpm"] / 60
-        fr = omega ** 2 * drum["diameter_m"] / 2 / scene["gravity_m_s2"]
         big, small = list(p["orbital_rad_s"].keys())[:2]
-        sign = -1 if drum.get("clockwise", True) else 1
-        print(f"| {drum['rotation_rpm']:g} | {fr:.2f} | {with_error(p.get('with_drum_fraction'))} "
-              f"| {with_error(p.get('free_flight_fraction'))} | {with_error(p['chi'])} "
-              f"| {p['orbital_rad_s'][big]['mean']:.2f} / {p['orbital_rad_s'][small]['mean']:.2f} "
-              f"| {sign * omega:.2f} | {p['rotations']:.0f} |")
+        rows.append({"rpm": drum["rotation_rpm"], "fr": omega ** 2 * drum["diameter_m"] / 2 / scene["gravity_m_s2"],
+                     "wall_rad_s": (-1 if drum.get("clockwise", True) else 1) * omega,
+                     "with_drum": p.get("with_drum_fraction"), "free_flight": p.get("free_flight_fraction"),
+                     "chi": p["chi"], "orbital_big": p["orbital_rad_s"][big]["mean"],
+                     "orbital_small": p["orbital_rad_s"][small]["mean"], "rotations": p["rotations"]})
+    return sorted(rows, key=lambda r: r["rpm"]), unfinished
+
+
+def flow_table(report, report_path):
+    """The flow-regime table (see the module's docstring)."""
+    rows, unfinished = flow_rows(report, report_path)
+    print("| rpm | Fr = Ω²R/g | with the drum | free flight | χ | orbital ω_b / ω_s [rad/s] | wall Ω [rad/s] | rotations |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        print(f"| {r['rpm']:g} | {r['fr']:.2f} | {with_error(r['with_drum'])} | {with_error(r['free_flight'])} "
+              f"| {with_error(r['chi'])} | {r['orbital_big']:.2f} / {r['orbital_small']:.2f} "
+              f"| {r['wall_rad_s']:.2f} | {r['rotations']:.0f} |")
     if unfinished:
         print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
 
