@@ -14,7 +14,7 @@ fractions of discs moving with the drum and in free flight and chi, each with it
 standard error (summary.json), and the orbital angular velocities against the wall's -Omega or +Omega.
 
     python3 scripts/sweep_table.py DIR/sweep.json [--seed-key fill.seed] [--study CHI,HB_MM,HS_MM]
-    python3 scripts/sweep_table.py DIR/sweep.json --flow
+    python3 scripts/sweep_table.py DIR/sweep.json [MORE/sweep.json ...] --flow
 """
 import argparse
 import json
@@ -41,16 +41,25 @@ def with_error(entry, digits=3):
     return f"{entry['mean']:.{digits}f}" + (f" ± {se:.{digits}f}" if se is not None else "")
 
 
-def flow_rows(report, report_path):
-    """The finished points of a flow-regime sweep as dicts (see the module's docstring), and the
-    number not finished."""
-    here = os.path.dirname(os.path.abspath(report_path))
+def read_points(report_paths):
+    """The points of one or more reports, each with the folder of its report as "report_dir"."""
+    points = []
+    for path in report_paths:
+        with open(path) as f:
+            for p in json.load(f)["points"]:
+                points.append(dict(p, report_dir=os.path.dirname(os.path.abspath(path))))
+    return points
+
+
+def flow_rows(points):
+    """The finished points of flow-regime sweeps as dicts in rate order (see the module's
+    docstring), and the number not finished."""
     rows, unfinished = [], 0
-    for p in report["points"]:
+    for p in points:
         if p.get("status") != "finished":
             unfinished += 1
             continue
-        with open(os.path.join(here, p["folder"], "scene.toml"), "rb") as f:
+        with open(os.path.join(p["report_dir"], p["folder"], "scene.toml"), "rb") as f:
             scene = tomllib.load(f)
         drum = scene["drum"]
         omega = 2 * math.pi * drum["rotation_rpm"] / 60
@@ -63,9 +72,9 @@ def flow_rows(report, report_path):
     return sorted(rows, key=lambda r: r["rpm"]), unfinished
 
 
-def flow_table(report, report_path):
+def flow_table(points):
     """The flow-regime table (see the module's docstring)."""
-    rows, unfinished = flow_rows(report, report_path)
+    rows, unfinished = flow_rows(points)
     print("| rpm | Fr = Ω²R/g | with the drum | free flight | χ | orbital ω_b / ω_s [rad/s] | wall Ω [rad/s] | rotations |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
@@ -78,20 +87,19 @@ def flow_table(report, report_path):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("report")
+    ap.add_argument("report", nargs="+", help="DIR/sweep.json; several: their points together")
     ap.add_argument("--seed-key", default="fill.seed")
     ap.add_argument("--study", help="the study's chi,h_b[mm],h_s[mm] for a last row")
     ap.add_argument("--flow", action="store_true", help="the flow-regime table (see above)")
     args = ap.parse_args()
-    with open(args.report) as f:
-        report = json.load(f)
+    points = read_points(args.report)
     if args.flow:
-        flow_table(report, args.report)
+        flow_table(points)
         return
 
     rows = {}  # key: the non-seed values; value: the finished points
     unfinished = 0
-    for p in report["points"]:
+    for p in points:
         if p.get("status") != "finished":
             unfinished += 1
             continue
