@@ -46,7 +46,7 @@ set key outside right
 set title 'Flow regimes of the S-type system ({len(rows)} rates)'
 set xlabel 'rotation rate [rpm]'
 set ylabel 'fraction of the discs, χ, orbital ω / Ω'
-set yrange [-0.05:1.05]
+set yrange [-0.2:1.05]
 set offsets graph 0.03, graph 0.03, 0, 0
 plot '{dat}' using 1:3:4 with yerrorlines lc rgb '#2ca02c' pt 7 title 'with the drum', \\
      '{dat}' using 1:5:6 with yerrorlines lc rgb '#ff7f0e' pt 5 title 'free flight', \\

@@ -37,8 +37,8 @@ def with_error(entry, digits=3):
     """A summary.json time average as "mean ± se", or "—" without a mean (not recorded)."""
     if entry is None or entry.get("mean") is None:
         return "—"
-    se = entry.get("standard_error")
-    return f"{entry['mean']:.{digits}f}" + (f" ± {se:.{digits}f}" if se is not None else "")
+    se = entry.get("standard_error")  # to two significant figures: a small one is not shown as 0
+    return f"{entry['mean']:.{digits}f}" + (f" ± {se:.2g}" if se is not None else "")
 
 
 def read_points(report_paths):
@@ -78,7 +78,7 @@ def flow_table(points):
     print("| rpm | Fr = Ω²R/g | with the drum | free flight | χ | orbital ω_b / ω_s [rad/s] | wall Ω [rad/s] | rotations |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
-        print(f"| {r['rpm']:g} | {r['fr']:.2f} | {with_error(r['with_drum'])} | {with_error(r['free_flight'])} "
+        print(f"| {r['rpm']:g} | {r['fr']:.2f} | {with_error(r['with_drum'], 4)} | {with_error(r['free_flight'], 4)} "
               f"| {with_error(r['chi'])} | {r['orbital_big']:.2f} / {r['orbital_small']:.2f} "
               f"| {r['wall_rad_s']:.2f} | {r['rotations']:.0f} |")
     if unfinished:
