@@ -8,13 +8,21 @@ independent fills), or, with one seed, the run's block-averaged standard error (
 "Error bars"), marked "(1 seed)". The per-seed chi follow in the last column. Species are read as
 the scene names them: the first is the big one (h_b), the second the small one (h_s).
 
+With --flow, a table of the flow regime instead, one row per finished point: the rotation rate, the
+Froude number Fr = Omega^2 R / g (R and g from the point's scene.toml beside sweep.json), the
+fractions of discs moving with the drum and in free flight and chi, each with its block-averaged
+standard error (summary.json), and the orbital angular velocities against the wall's -Omega or +Omega.
+
     python3 scripts/sweep_table.py DIR/sweep.json [--seed-key fill.seed] [--study CHI,HB_MM,HS_MM]
+    python3 scripts/sweep_table.py DIR/sweep.json [MORE/sweep.json ...] --flow
 """
 import argparse
 import json
 import math
+import os
 import statistics
 import sys
+import tomllib
 
 
 def mean_error(values, single_error):
@@ -25,18 +33,73 @@ def mean_error(values, single_error):
     return m, single_error
 
 
+def with_error(entry, digits=3):
+    """A summary.json time average as "mean ± se", or "—" without a mean (not recorded)."""
+    if entry is None or entry.get("mean") is None:
+        return "—"
+    se = entry.get("standard_error")  # to two significant figures: a small one is not shown as 0
+    return f"{entry['mean']:.{digits}f}" + (f" ± {se:.2g}" if se is not None else "")
+
+
+def read_points(report_paths):
+    """The points of one or more reports, each with the folder of its report as "report_dir"."""
+    points = []
+    for path in report_paths:
+        with open(path) as f:
+            for p in json.load(f)["points"]:
+                points.append(dict(p, report_dir=os.path.dirname(os.path.abspath(path))))
+    return points
+
+
+def flow_rows(points):
+    """The finished points of flow-regime sweeps as dicts in rate order (see the module's
+    docstring), and the number not finished."""
+    rows, unfinished = [], 0
+    for p in points:
+        if p.get("status") != "finished":
+            unfinished += 1
+            continue
+        with open(os.path.join(p["report_dir"], p["folder"], "scene.toml"), "rb") as f:
+            scene = tomllib.load(f)
+        drum = scene["drum"]
+        omega = 2 * math.pi * drum["rotation_rpm"] / 60
+        big, small = list(p["orbital_rad_s"].keys())[:2]
+        rows.append({"rpm": drum["rotation_rpm"], "fr": omega ** 2 * drum["diameter_m"] / 2 / scene["gravity_m_s2"],
+                     "wall_rad_s": (-1 if drum.get("clockwise", True) else 1) * omega,
+                     "with_drum": p.get("with_drum_fraction"), "free_flight": p.get("free_flight_fraction"),
+                     "chi": p["chi"], "orbital_big": p["orbital_rad_s"][big]["mean"],
+                     "orbital_small": p["orbital_rad_s"][small]["mean"], "rotations": p["rotations"]})
+    return sorted(rows, key=lambda r: r["rpm"]), unfinished
+
+
+def flow_table(points):
+    """The flow-regime table (see the module's docstring)."""
+    rows, unfinished = flow_rows(points)
+    print("| rpm | Fr = Ω²R/g | with the drum | free flight | χ | orbital ω_b / ω_s [rad/s] | wall Ω [rad/s] | rotations |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        print(f"| {r['rpm']:g} | {r['fr']:.2f} | {with_error(r['with_drum'], 4)} | {with_error(r['free_flight'], 4)} "
+              f"| {with_error(r['chi'])} | {r['orbital_big']:.2f} / {r['orbital_small']:.2f} "
+              f"| {r['wall_rad_s']:.2f} | {r['rotations']:.0f} |")
+    if unfinished:
+        print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("report")
+    ap.add_argument("report", nargs="+", help="DIR/sweep.json; several: their points together")
     ap.add_argument("--seed-key", default="fill.seed")
     ap.add_argument("--study", help="the study's chi,h_b[mm],h_s[mm] for a last row")
+    ap.add_argument("--flow", action="store_true", help="the flow-regime table (see above)")
     args = ap.parse_args()
-    with open(args.report) as f:
-        report = json.load(f)
+    points = read_points(args.report)
+    if args.flow:
+        flow_table(points)
+        return
 
     rows = {}  # key: the non-seed values; value: the finished points
     unfinished = 0
-    for p in report["points"]:
+    for p in points:
         if p.get("status") != "finished":
             unfinished += 1
             continue
