@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -156,6 +157,43 @@ TEST(Checkpoint, AFormatFiveCheckpointIsReadWithTheWithDrumCountNotRecorded) {
   const Checkpoint after = read_checkpoint(dir + "/checkpoint.bin");
   EXPECT_EQ(after.format_version, 6u);
   for (const Observables& o : after.run.samples) EXPECT_FALSE(o.with_drum.has_value());
+  // timeseries.csv is under today's header: the kept rows got with_drum = nan, every other field
+  // as the older drumdem wrote it, and the appended rows match the header.
+  std::istringstream csv(slurp(dir + "/timeseries.csv")), old(slurp(data + "/timeseries_v5_small_test.csv"));
+  std::string header, old_header, row, old_row;
+  std::getline(csv, header);
+  std::getline(old, old_header);
+  EXPECT_NE(header.find(",free_flight,with_drum,"), std::string::npos) << header;
+  auto count = [](const std::string& l) { return std::count(l.begin(), l.end(), ','); };
+  std::size_t kept = 0, rows = 0;
+  while (std::getline(csv, row)) {
+    ++rows;
+    EXPECT_EQ(count(row), count(header)) << "row " << rows << ": " << row;
+    if (std::getline(old, old_row) && !old_row.empty()) {
+      ++kept;
+      const std::size_t at = row.find(",nan,");
+      ASSERT_NE(at, std::string::npos) << row;
+      EXPECT_EQ(row.substr(0, at) + row.substr(at + 4), old_row);  // the older row with ",nan" taken out
+    }
+  }
+  EXPECT_GE(kept, 2u);
+  // Extended beyond its end, the older run appends rows of today's layout below the rewritten ones.
+  const std::string longer = fresh_dir("format5_extended");
+  fs::copy_file(data + "/checkpoint_v5_small_test.bin", longer + "/checkpoint.bin");
+  fs::copy_file(data + "/timeseries_v5_small_test.csv", longer + "/timeseries.csv");
+  const double total = parse_scene(c.scene_toml, "v5").output.rotations;
+  RunOptions extend = quiet(longer);
+  extend.resume_dir = longer;
+  ASSERT_TRUE(run_drum(resume_scene(longer, "", {"output.rotations=" + std::to_string(2 * total)}), extend).finished);
+  std::istringstream ext(slurp(longer + "/timeseries.csv"));
+  std::getline(ext, row);
+  EXPECT_EQ(row, header);
+  std::size_t appended = 0;
+  for (std::size_t k = 0; std::getline(ext, row); ++k) {
+    EXPECT_EQ(count(row), count(header)) << row;
+    if (k >= kept) appended += row.find(",nan,") == std::string::npos ? 1 : 0;
+  }
+  EXPECT_GE(appended, 1u);
 }
 
 // (b) One flipped byte in the body.

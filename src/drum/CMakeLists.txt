@@ -13,6 +13,7 @@ add_library(drumdem_drum
   drum_settle.cpp
   drum_rotate.cpp
   drum_samples.cpp
+  timeseries_columns.cpp
   drum_summary.cpp
   block_average.cpp
   drum_run.cpp

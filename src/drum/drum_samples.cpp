@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
 #include "src/drum/drum_setup.hpp"
+#include "src/drum/timeseries_columns.hpp"
 #include "src/error.hpp"
 #include "src/output/atomic_output.hpp"
 #include "src/output/snapshot_png.hpp"
@@ -79,14 +81,23 @@ void SampleRecorder::reopen(const std::string& checkpoint_path) {
   const std::uint64_t bytes = run_.rc.csv_bytes;
   check_resume_timeseries(opt.resume_dir, bytes, checkpoint_path);
   const std::string source = (fs::path(opt.resume_dir) / "timeseries.csv").string();
-  if (same_folder(opt.resume_dir, opt.out_dir)) {
-    fs::resize_file(csv_path_, bytes);
+  std::ifstream in(source, std::ios::binary);
+  std::string head(bytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(bytes));
+  if (!in) throw std::runtime_error("cannot read " + source);
+  in.close();
+  // Rows of an older drumdem (a checkpoint of an earlier format) are rewritten under today's
+  // header, so that the rows appended below match the file's header.
+  std::ostringstream header;
+  write_csv_header(header, run_.species_names);
+  std::string now = header.str();
+  now.pop_back();  // the newline
+  const std::string kept = in_todays_columns(head, now, source);
+  if (kept != head || !same_folder(opt.resume_dir, opt.out_dir)) {
+    output::write_text_atomically(csv_path_, kept);
+    run_.rc.csv_bytes = kept.size();
   } else {
-    std::ifstream in(source, std::ios::binary);
-    std::string head(bytes, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(bytes));
-    if (!in) throw std::runtime_error("cannot read " + source);
-    output::write_text_atomically(csv_path_, head);
+    fs::resize_file(csv_path_, bytes);
   }
   csv_.open(csv_path_, std::ios::binary | std::ios::app);
   if (!csv_) reject("--out", opt.out_dir, "the output folder cannot be written");
