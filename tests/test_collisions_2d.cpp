@@ -11,6 +11,7 @@
 #include <map>
 
 #include "tests/collision_tolerances.hpp"
+#include "tests/figures.hpp"
 #include "tests/test_helpers.hpp"
 #include "verification/collision_run.hpp"
 
@@ -125,6 +126,9 @@ TEST(Kernel2d, OnsetPhaseErrorOfTheSpringIsSecondOrder) {
         "[ kernel 2-D ] %s: largest e_t error over the onset phase %.2e at t_c/200, %.2e at t_c/400 "
         "(order %.2f; issue #10: 2e-3)\n",
         id, worst[0], worst[1], order);
+    testing::record_figure(std::string(id) + ".e_t_error_tc200", worst[0]);
+    testing::record_figure(std::string(id) + ".e_t_error_tc400", worst[1]);
+    testing::record_figure(std::string(id) + ".order", order);
     EXPECT_LT(worst[0], 2e-3) << id;
     EXPECT_GE(order, 1.8) << id;
   }
@@ -155,6 +159,9 @@ TEST(Kernel2d, TheWallAsAParticleScalesTheContactAsHertzSays) {
   const CollisionOutcome a = run_collision(c, CollisionOptions{}), b = run_collision(convex, CollisionOptions{});
   std::printf("[ kernel 2-D ] wall as a particle / concave: t_c %.7f, xi_max %.7f (Hertz %.7f)\n",
               b.measured.at("t_c") / a.measured.at("t_c"), b.measured.at("xi_max") / a.measured.at("xi_max"), expected);
+  testing::record_figure("t_c_ratio", b.measured.at("t_c") / a.measured.at("t_c"));
+  testing::record_figure("xi_max_ratio", b.measured.at("xi_max") / a.measured.at("xi_max"));
+  testing::record_figure("hertz_ratio", expected);
   EXPECT_NEAR(b.measured.at("t_c") / a.measured.at("t_c"), expected, 1e-4);
   EXPECT_NEAR(b.measured.at("xi_max") / a.measured.at("xi_max"), expected, 1e-4);
   EXPECT_NEAR(b.reference.at("t_c") / a.reference.at("t_c"), expected, 1e-9);

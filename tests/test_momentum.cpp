@@ -7,10 +7,12 @@
 #include <cstdio>
 #include <limits>
 
+#include "tests/figures.hpp"
 #include "verification/momentum_cloud.hpp"
 
 namespace drumdem::verification {
 namespace {
+using testing::record_figure;
 
 const CloudResult& cloud() {
   static const CloudResult r = run_momentum_cloud(CloudOptions{});
@@ -21,6 +23,11 @@ TEST(MomentumCloud, ManyCollisionsHappen) {
   const CloudResult& r = cloud();
   std::printf("[ momentum ] %zu discs, %llu steps of %.3g s, ~%.0f contacts, largest overlap %.3f r\n", r.discs,
               static_cast<unsigned long long>(r.steps), r.dt_s, r.collisions_estimate, r.max_overlap_fraction);
+  record_figure("discs", static_cast<double>(r.discs));
+  record_figure("steps", static_cast<double>(r.steps));
+  record_figure("dt_s", r.dt_s);
+  record_figure("contacts", r.collisions_estimate);
+  record_figure("max_overlap_fraction", r.max_overlap_fraction);
   EXPECT_GT(r.collisions_estimate, 10.0 * static_cast<double>(r.discs));  // ~12 contacts per disc
   EXPECT_LT(r.max_overlap_fraction, 0.2);
 }
@@ -37,6 +44,10 @@ TEST(MomentumCloud, LinearMomentumIsKeptToRoundOff) {
       "[ momentum ] linear: |P_end - P_start| = %.2e N s = %.2e of sum m|v| (random-walk bound %.1e, "
       "worst case %.1e)\n",
       r.linear_change_Ns, relative, random_walk, r.linear_bound_Ns / r.momentum_scale_Ns);
+  record_figure("linear_change_Ns", r.linear_change_Ns);
+  record_figure("linear_change_relative", relative);
+  record_figure("random_walk_bound_relative", random_walk);
+  record_figure("worst_case_bound_relative", r.linear_bound_Ns / r.momentum_scale_Ns);
   EXPECT_LT(r.linear_change_Ns, r.linear_bound_Ns);
   EXPECT_LT(relative, random_walk);
 }
@@ -54,6 +65,11 @@ TEST(MomentumCloud, AngularMomentumChangesByTheUnbalancedLeverArmTorque) {
       "-int sum xi F_t dt = %.4e; int sum xi |F_t| dt = %.4e (%.2e per contact)\n",
       r.angular_change_Js, r.angular_change_Js / r.angular_scale_Js, r.torque_integral_Js, r.torque_bound_Js,
       r.torque_bound_Js / r.collisions_estimate);
+  record_figure("angular_change_Js", r.angular_change_Js);
+  record_figure("angular_change_relative", r.angular_change_Js / r.angular_scale_Js);
+  record_figure("torque_integral_Js", r.torque_integral_Js);
+  record_figure("torque_bound_Js", r.torque_bound_Js);
+  record_figure("torque_bound_per_contact_Js", r.torque_bound_Js / r.collisions_estimate);
   EXPECT_LT(std::abs(r.angular_change_Js), r.torque_bound_Js);
   EXPECT_LT(std::abs(r.angular_change_Js - r.torque_integral_Js), 2.5e-4 * r.torque_bound_Js);
   EXPECT_GT(std::abs(r.angular_change_Js), 1e6 * std::numeric_limits<double>::epsilon() * r.angular_scale_Js)
@@ -82,6 +98,11 @@ TEST(MomentumCloud, AngularMomentumIsKeptToRoundOffWithTheContactPointArm) {
       r.collisions_estimate, r.angular_change_Js, std::abs(r.angular_change_Js) / r.angular_scale_Js, relative,
       random_walk, r.angular_round_off_Js / r.angular_rounding_scale_Js,
       std::abs(cloud().angular_change_Js) / cloud().angular_scale_Js);
+  record_figure("angular_change_Js", r.angular_change_Js);
+  record_figure("angular_change_relative", std::abs(r.angular_change_Js) / r.angular_scale_Js);
+  record_figure("angular_change_over_rounding_scale", relative);
+  record_figure("random_walk_estimate_relative", random_walk);
+  record_figure("worst_case_bound_relative", r.angular_round_off_Js / r.angular_rounding_scale_Js);
   EXPECT_GT(r.collisions_estimate, 10.0 * static_cast<double>(r.discs));
   EXPECT_EQ(r.torque_bound_Js, 0.0);  // nothing left unbalanced
   EXPECT_LT(std::abs(r.angular_change_Js), r.angular_round_off_Js);

@@ -9,14 +9,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <numbers>
 #include <stdexcept>
 
+#include "tests/figures.hpp"
 #include "tests/test_helpers.hpp"
 #include "verification/collision_run.hpp"
 
 namespace drumdem::verification {
 namespace {
+using testing::record_figure;
 
 const std::vector<CollisionCase>& cases_2d() {
   static const auto c = load_cases(testing::data_path("public_cases_2d.json"));
@@ -63,63 +66,76 @@ TEST(Reference2d, ReproducesThePublic2dCases) {
     EXPECT_LT(std::abs(o.reference_energy_residual), 1e-10) << c.id;
   }
   std::printf("[ reference 2-D ] largest relative difference from public_cases_2d.json: %.2e\n", worst);
+  record_figure("largest_difference", worst);
 }
 
 // The generated cases are this solver's own output (regression): reproduced to round-off.
 TEST(Reference2d, ReproducesItsGeneratedCases) {
+  double worst = 0;
   for (const CollisionCase& c : generated_2d()) {
     SCOPED_TRACE(c.id);
     CollisionOutcome o;
     attach_reference(c, o);
-    for (const auto& [key, want] : c.published)
-      EXPECT_LT(scaled_error(o.reference.at(key), want, output_scale(key, c, o)), 1e-12) << c.id << " " << key;
+    for (const auto& [key, want] : c.published) {
+      const double err = scaled_error(o.reference.at(key), want, output_scale(key, c, o));
+      EXPECT_LT(err, 1e-12) << c.id << " " << key;
+      worst = std::max(worst, err);
+    }
   }
+  record_figure("largest_difference", worst);
 }
 
 // Where the normal cannot turn (flat wall; head-on discs without spin) the 2-D solution is the 1-D
 // one; and with the turning switched off (fixed_normal) every case reduces to the 1-D problem. Both
-// solvers at eps 1e-13: the brief's 1e-9 holds with room (measured <= 4e-15).
-void expect_matches_1d(const CollisionCase& c, bool fixed_normal) {
+// solvers at eps 1e-13: the brief's 1e-9 holds with room (measured <= 4e-15). Returns the largest
+// of the compared differences.
+double expect_matches_1d(const CollisionCase& c, bool fixed_normal) {
   SCOPED_TRACE(c.id + (fixed_normal ? " (fixed normal)" : ""));
   Reference2dInputs in = reference_2d_inputs(c);
   in.fixed_normal = fixed_normal;
   const Reference2dResult r2 = solve_reference_collision_2d(in);
   const ReferenceInputs in1 = reference_inputs(c);
   const ReferenceResult r1 = solve_reference_collision(in1);
-  EXPECT_LT(std::abs(r2.t_c_s / r1.t_c_s - 1), 1e-9);
-  EXPECT_LT(std::abs(r2.xi_max_m / r1.xi_max_m - 1), 1e-9);
-  EXPECT_LT(std::abs(r2.t_xi_max_s / r1.t_xi_max_s - 1), 1e-9);
-  EXPECT_LT(std::abs(r2.e_n - r1.e_n), 1e-9);
-  EXPECT_LT(std::abs(r2.xi_end_m - r1.xi_end_m) / r1.xi_max_m, 1e-9);
   // the 1-D slip is along +x = -t at the touch
   const double v_s_scale = std::max(std::abs(in1.v_s0_m_s), 1e-3 * c.impact_speed_m_s);
+  const double d[] = {std::abs(r2.t_c_s / r1.t_c_s - 1),
+                      std::abs(r2.xi_max_m / r1.xi_max_m - 1),
+                      std::abs(r2.t_xi_max_s / r1.t_xi_max_s - 1),
+                      std::abs(r2.e_n - r1.e_n),
+                      std::abs(r2.xi_end_m - r1.xi_end_m) / r1.xi_max_m,
+                      std::abs(-r2.v_s_final_m_s - r1.v_s_final_m_s) / v_s_scale};
+  for (const double x : d) EXPECT_LT(x, 1e-9);
   EXPECT_LT(std::abs(-r2.v_s0_m_s - in1.v_s0_m_s) / v_s_scale, 1e-12);
-  EXPECT_LT(std::abs(-r2.v_s_final_m_s - r1.v_s_final_m_s) / v_s_scale, 1e-9);
   if (!fixed_normal) {
     EXPECT_EQ(r2.turn_rad, 0.0);
   }
+  return *std::max_element(std::begin(d), std::end(d));
 }
 
 TEST(Reference2d, IsThe1dSolutionWhereTheNormalStaysFixed) {
+  double worst = 0;
   for (const CollisionCase& c : testing::public_cases()) {
     const bool fixed_anyway = c.partner == Partner::flat_wall || (c.impact_angle_deg == 0 && c.omega0_rad_s == 0);
     ASSERT_TRUE(fixed_anyway) << c.id;  // every published 1-D case is one
-    expect_matches_1d(c, false);
+    worst = std::max(worst, expect_matches_1d(c, false));
   }
+  record_figure("largest_difference", worst);
 }
 
 // Both tangential laws: the 1-D solver has the untruncated law too (its own "capped" mode), and
 // every case is also solved under the other law, so that each law is checked on every kind of case.
 TEST(Reference2d, WithTheTurningSwitchedOffIsThe1dSolution) {
   int untruncated = 0;
+  double worst = 0;
   for (const auto* set : {&testing::public_cases(), &cases_2d(), &generated_2d()})
     for (CollisionCase c : *set)
       for (const TangentialLaw law : {TangentialLaw::truncated, TangentialLaw::untruncated}) {
         c.tangential_law = law;
-        expect_matches_1d(c, true);
+        worst = std::max(worst, expect_matches_1d(c, true));
         untruncated += law == TangentialLaw::untruncated;
       }
   EXPECT_GT(untruncated, 20);
+  record_figure("largest_difference", worst);
 }
 
 // The two laws differ where a contact reaches the cap and then sticks again: on LQ2 (the public
@@ -167,6 +183,8 @@ TEST(Reference2d, EnergyBudgetCloses) {
   }
   std::printf("[ reference 2-D ] energy budget: largest residual %.1e of the initial kinetic energy in %d runs\n",
               worst, runs);
+  record_figure("largest_residual", worst);
+  record_figure("runs", runs);
 }
 
 // A wall moving at U along its surface is, seen from a frame moving with it, a wall at rest hit at
@@ -201,6 +219,8 @@ TEST(Reference2d, MovingNearlyFlatWallIsAWallAtRestSeenFromAMovingFrame) {
     }
     std::printf("[ reference 2-D ] moving wall R = %g m: largest difference from the wall at rest %.2e (bound %.1e)\n",
                 radius_m, diff, bound);
+    record_figure("difference_R" + std::to_string(static_cast<int>(radius_m)) + "m", diff);
+    record_figure("bound_R" + std::to_string(static_cast<int>(radius_m)) + "m", bound);
     previous = diff;
   }
 }
@@ -244,10 +264,13 @@ TEST(Reference2d, FrictionlessElasticObliqueContactKeepsItsSpeeds) {
   const Reference2dResult r = solve_reference_collision_2d(in);
   EXPECT_NEAR(r.e_n, 1.0, 1e-12);
   EXPECT_LT(r.turn_rad, -0.01);  // it did turn
+  record_figure("e_n_minus_1", std::abs(r.e_n - 1));
+  record_figure("turn_rad", r.turn_rad);
   // final relative velocity along the turned tangent equals the initial tangential speed
   const double th = r.turn_rad, tx = -std::cos(th), ty = -std::sin(th);
   const double ux = r.v_i_final_x_m_s - r.v_j_final_x_m_s, uy = r.v_i_final_y_m_s - r.v_j_final_y_m_s;
   EXPECT_NEAR(ux * tx + uy * ty, -in.v_i_x_m_s, 1e-12);
+  record_figure("tangential_speed_change_m_s", std::abs(ux * tx + uy * ty + in.v_i_x_m_s));
   EXPECT_EQ(r.omega_i_final_rad_s, 0.0);
 }
 
