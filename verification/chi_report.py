@@ -5,10 +5,11 @@ results/<name>/, regenerated from a finished `drumdem verify --full --json RUN/v
 Usage: python3 verification/chi_report.py RUN [NAME]   (NAME default: the folder's name, e.g. converge_stype)
 
 Copies the small files of the run folder to results/NAME/ (verify.json, chi_convergence.json and
-.png, every run's scene and summary.json), writes docs/verification.json (the same verify.json,
-its folders relative to results/NAME) and replaces the Markdown between the chi-table markers of
-docs/verification.md with the table of chi against step and integrator, the seeds and the
-recommended step. Nothing is computed here: every number is drumdem's.
+.png, every run's scene and summary.json), puts the same verify.json (its folders relative to
+results/NAME) under chi_convergence.NAME of docs/verification.json, leaving its other sections, and
+writes docs/verification.md's tables from that JSON (verification/report_lib/page.py; the chi
+table is `table` below, between the markers `generated: chi-NAME`). Nothing is computed here: every
+number is drumdem's. verification/report.py reads results/NAME/verify.json again when it runs.
 """
 import json
 import os
@@ -16,7 +17,6 @@ import shutil
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-BEGIN, END = "<!-- chi-table begin (verification/chi_report.py) -->", "<!-- chi-table end -->"
 
 
 def relative(report, run):
@@ -91,15 +91,20 @@ def main():
     with open(os.path.join(run, "verify.json")) as f:
         report = relative(json.load(f), run)
     copy_results(run, os.path.join(ROOT, "results", name), report)
-    with open(os.path.join(ROOT, "docs", "verification.json"), "w") as out:
-        json.dump({"chi_convergence": {name: report}}, out, indent=2)
+    path = os.path.join(ROOT, "docs", "verification.json")
+    with open(path) as f:
+        everything = json.load(f)
+    everything.setdefault("chi_convergence", {})[name] = report
+    with open(path, "w") as out:
+        json.dump(everything, out, indent=2)
         out.write("\n")
-    page = os.path.join(ROOT, "docs", "verification.md")
-    with open(page) as f:
+    from report_lib import page  # here: report_lib.tables imports this file
+
+    md = os.path.join(ROOT, "docs", "verification.md")
+    with open(md) as f:
         text = f.read()
-    start, stop = text.index(BEGIN) + len(BEGIN), text.index(END)
-    with open(page, "w") as f:
-        f.write(text[:start] + "\n" + table(report, name) + "\n" + text[stop:])
+    with open(md, "w") as f:
+        f.write(page.render(text, everything))
 
 
 if __name__ == "__main__":
