@@ -83,9 +83,10 @@ TEST(Gate, CollisionsCarryTheScenesTangentialLawAndWallGeometry) {
 }
 
 TEST(Gate, StabilityBoundRefusesAStepTheDrumDoesNotSurvive) {
-  // verlet blew up while settling the small scene at 0.2 t_c and ran through at 0.15
-  // (docs/verification.md): the bound is 0.15 / 2; 0.1 is within the hard bound 0.2 but fails the
-  // gate's stability check.
+  // verlet blew up while settling the small scene at 0.2 t_c and the S-type scene at 0.15, and ran
+  // through at 0.15 and 0.12 (docs/verification.md "Stability in the drum"): the bound is the
+  // smaller over the margin, 0.12 / 2; 0.1 is within the hard bound 0.2 but fails the gate's
+  // stability check.
   const drum::Scene s = drum::load_scene(small_scene, {"time_step.fraction_of_tc=0.1"});
   const verification::GateResult r = verification::run_gate(s, {true, false, {}});
   EXPECT_FALSE(r.passed);
@@ -93,7 +94,9 @@ TEST(Gate, StabilityBoundRefusesAStepTheDrumDoesNotSurvive) {
   for (const verification::GateCheck& g : r.checks)
     if (g.kind == "stability") {
       stability_failed = !g.passed;
-      EXPECT_DOUBLE_EQ(g.tolerance, 0.075);
+      EXPECT_DOUBLE_EQ(g.tolerance, 0.06);
+      EXPECT_DOUBLE_EQ(g.numbers.at("measured_small_test_dt_over_tc").get<double>(), 0.15);
+      EXPECT_DOUBLE_EQ(g.numbers.at("measured_s_type_dt_over_tc").get<double>(), 0.12);
     }
   EXPECT_TRUE(stability_failed);
 }

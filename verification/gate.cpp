@@ -206,19 +206,32 @@ bool all_passed(const std::vector<CollisionVerdict>& v) {
   return true;
 }
 
-std::optional<double> measured_stable_dt_over_tc(const std::string& integrator) {
-  // docs/verification.md "Stability in the drum": the largest dt/t_c(1 m/s) of the ladder 0.05,
-  // 0.07, 0.1, 0.12, 0.15, 0.2 at which the small test scene (settling, spin-up, half a rotation)
-  // ran through for fill seeds 1 and 2 (arkode-fixed: the whole ladder); every failure came while
-  // settling, by the run's energy-gain check. Measured with friction booked by its work (issue #10
-  // item 3); booked at the truncations, the over-booked budget had tripped that check at smaller
-  // steps (0.1, 0.1, 0.07, 0.05, 0.15). In a 300-disc pile (docs/integrators.md "Stability") the
-  // same integrators survived up to 2-7x larger steps.
-  static const std::map<std::string, double> drum = {
-      {"verlet", 0.15}, {"gear5", 0.15}, {"gear6", 0.12}, {"odeint-rkn", 0.15}, {"arkode-fixed", 0.2}};
+std::optional<DrumStability> drum_stability(const std::string& integrator) {
+  // docs/verification.md "Stability in the drum" (scripts/drum_stability_ladder.sh): the largest
+  // dt/t_c(1 m/s) of the ladder 0.05, 0.07, 0.1, 0.12, 0.15, 0.2 at which the scene ran through,
+  // with every finer rung, for fill seeds 1 and 2. Small test scene: 227 discs, settling <= 0.3 s,
+  // spin-up, half a rotation. S-type: the study-size scene, 3,620 discs, settling <= 1.5 s, spin-up
+  // 0.5 s, 3 rotations; odeint-rkn failed its first rung, 0.05, and passed 0.035 (the ladder goes
+  // down from a failed first rung). 0.2 is the ladder's top (scene validation refuses more), not a
+  // failure. Every failure was the run's energy-gain check, while settling but for one in spin-up
+  // (gear5, S-type, seed 2, 0.12); the S-type scene is the less forgiving. Friction booked by its work
+  // (issue #10 item 3); booked at the truncations, the over-booked budget had tripped that check at
+  // smaller steps. In a 300-disc pile (docs/integrators.md "Stability") the same integrators
+  // survived 2.5-4x larger steps (verlet, gear5, gear6) and at least 1.0 t_c (odeint-rkn, arkode-fixed).
+  static const std::map<std::string, DrumStability> drum = {{"verlet", {0.15, 0.12}},
+                                                            {"gear5", {0.15, 0.1}},
+                                                            {"gear6", {0.12, 0.05}},
+                                                            {"odeint-rkn", {0.15, 0.035}},
+                                                            {"arkode-fixed", {0.2, 0.2}}};
   const auto it = drum.find(integrator);
   if (it == drum.end()) return std::nullopt;
   return it->second;
+}
+
+std::optional<double> measured_stable_dt_over_tc(const std::string& integrator) {
+  const std::optional<DrumStability> d = drum_stability(integrator);
+  if (!d) return std::nullopt;
+  return std::min(d->small_test_dt_over_tc, d->s_type_dt_over_tc);  // the less forgiving scene
 }
 
 std::optional<double> stability_bound_dt_over_tc(const std::string& integrator) {
@@ -278,9 +291,14 @@ GateResult run_gate(const drum::Scene& scene, const GateOptions& options) {
                  {"margin", g.tolerance / g.value},
                  {"hard_bound_dt_over_tc", kHardBoundDtOverTc}};
     if (measured) {
+      const DrumStability d = *drum_stability(scene.integrator);
       g.numbers["measured_stable_dt_over_tc"] = *measured;
+      g.numbers["measured_small_test_dt_over_tc"] = d.small_test_dt_over_tc;
+      g.numbers["measured_s_type_dt_over_tc"] = d.s_type_dt_over_tc;
       g.numbers["safety_factor"] = kStabilityMargin;
-      g.numbers["source"] = "docs/verification.md Stability in the drum: small test scene, fill seeds 1 and 2";
+      g.numbers["source"] =
+          "docs/verification.md Stability in the drum: the smaller of the small test and the S-type scene, "
+          "fill seeds 1 and 2";
     } else {
       g.numbers["source"] =
           "adaptive integrator: its step is its own; dt is the output interval, held to the hard bound";

@@ -56,10 +56,17 @@ std::vector<CollisionVerdict> judge_collisions(const std::vector<SceneCollision>
 bool all_passed(const std::vector<CollisionVerdict>& v);
 
 // The largest stable dt / t_c(1 m/s) measured in the drum for a fixed-step integrator
-// (docs/verification.md "Stability in the drum"), and the bound the gate applies: that over
-// kStabilityMargin, never above the hard bound 0.2 of scene validation. Empty for adaptive ones.
+// (docs/verification.md "Stability in the drum"), on the small test scene and on the study-size
+// S-type scene; measured_stable_dt_over_tc is the smaller of the two, and the bound the gate applies
+// is that over kStabilityMargin, never above the hard bound 0.2 of scene validation. Empty for
+// adaptive integrators: their step follows their tolerance, dt is only their output interval.
 constexpr double kStabilityMargin = 2.0;
 constexpr double kHardBoundDtOverTc = 0.2;
+struct DrumStability {
+  double small_test_dt_over_tc;
+  double s_type_dt_over_tc;
+};
+std::optional<DrumStability> drum_stability(const std::string& integrator);
 std::optional<double> measured_stable_dt_over_tc(const std::string& integrator);
 std::optional<double> stability_bound_dt_over_tc(const std::string& integrator);
 
