@@ -2,14 +2,16 @@
 # The largest stable dt/t_c(1 m/s) of each fixed-step integrator in the drum itself
 # (docs/verification.md "Stability in the drum"; issue #10 item 6): runs SCENE (settling, spin-up,
 # flow) up a ladder of time_step.fraction_of_tc per integrator and fill seed, the gate skipped (it
-# would refuse the coarse steps), one thread, and stops a seed at its first failure. Per rung it
-# records passed, or the failure message with the phase (settling, spin-up, flow) and the time.
+# would refuse the coarse steps), one thread, and stops a seed at its first failure. When the first
+# rung fails already, the seed goes down the finer rungs of LADDER_BELOW until one passes. Per rung
+# it records passed, or the failure message with the phase (settling, spin-up, flow) and the time.
 # Adaptive integrators have no such bound: their step follows their tolerance, and dt is only
 # their output interval.
 #
 # Usage: scripts/drum_stability_ladder.sh SCENE OUT_DIR [extra --set key=value ...]
 # Environment: INTEGRATORS (default: the five fixed-step ones), SEEDS (default "1 2"),
 #   LADDER (default "0.05 0.07 0.1 0.12 0.15 0.2"; scene validation refuses steps above 0.2),
+#   LADDER_BELOW (default "0.035 0.025 0.02 0.015 0.01", fine to finer),
 #   DRUMDEM (default build/src/cli/drumdem).
 # Output: one line per rung on stdout and in OUT_DIR/ladder.tsv (integrator, seed, dt/t_c, result,
 #   phase, t_s, message); each rung's run and log in OUT_DIR/<integrator>/seed<S>/<dt/t_c>/. A rung
@@ -26,6 +28,7 @@ exe=${DRUMDEM:-build/src/cli/drumdem}
 integrators=${INTEGRATORS:-verlet gear5 gear6 odeint-rkn arkode-fixed}
 seeds=${SEEDS:-1 2}
 ladder=${LADDER:-0.05 0.07 0.1 0.12 0.15 0.2}
+below=${LADDER_BELOW:-0.035 0.025 0.02 0.015 0.01}
 mkdir -p "$out"
 
 # The phase of a failure at time t, from the run's log: no "settled at" line yet is settling;
@@ -65,13 +68,25 @@ rung() {  # integrator seed fraction -> writes DIR/result.tsv
   printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$integ" "$seed" "$f" "$result" "$phase" "$t" "$msg" >"$dir/result.tsv"
 }
 
+passes() {  # integrator seed fraction [--set ...]: runs the rung unless done, prints it, passed?
+  local result="$out/$1/seed$2/$3/result.tsv"
+  [ -f "$result" ] || rung "$@"
+  cat "$result"
+  [ "$(cut -f4 "$result")" = passed ]
+}
+
 for integ in $integrators; do
   for seed in $seeds; do
+    first=yes
     for f in $ladder; do
-      [ -f "$out/$integ/seed$seed/$f/result.tsv" ] || rung "$integ" "$seed" "$f" "$@"
-      cat "$out/$integ/seed$seed/$f/result.tsv"
-      [ "$(cut -f4 "$out/$integ/seed$seed/$f/result.tsv")" = passed ] || break
+      passes "$integ" "$seed" "$f" "$@" || break
+      first=no
     done
+    if [ $first = yes ]; then
+      for f in $below; do
+        ! passes "$integ" "$seed" "$f" "$@" || break
+      done
+    fi
   done
 done | tee "$out/ladder.tsv.part"
 {

@@ -19,3 +19,9 @@ add_dependencies(test_sweep drumdem)
 if(MPIEXEC_EXECUTABLE)
   target_compile_definitions(test_sweep PRIVATE DRUMDEM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
+
+# docs/verification.md's generated tables against the committed docs/verification.json: runs
+# nothing but the table writer (verification/report.py --check), so a stale page fails.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME VerificationReport.PageMatchesJson
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/verification/report.py --check)

@@ -16,7 +16,8 @@ The chi convergence takes hours: it is read from the committed results/converge_
 (rerun it with the `drumdem verify --full` command of the page, then verification/chi_report.py).
 
 --quick keeps the drum ladders' sections (stability, drum_energy) from the committed JSON and runs
-the rest (about a minute). Drum runs go to --runs (default build/verification-runs); a stability
+the rest (seconds). From scratch the command takes about 1.7 h of wall time on a shared 2-core
+machine, nearly all of it the study-size stability ladder (38 runs of 3,620 discs). Drum runs go to --runs (default build/verification-runs); a stability
 rung whose result is there is not run again. --check runs nothing: it fails (exit 1) when a table
 of the page differs from what the committed JSON gives (the ctest VerificationReport.PageMatchesJson).
 """
@@ -81,7 +82,7 @@ def collect(tools, quick):
         start = time.monotonic()
         print(f"report: {name} ...", file=sys.stderr, flush=True)
         report[name] = run()
-        sources[name] = "measured, %.0f s" % (time.monotonic() - start)
+        sources[name] = "measured, %.1f s" % (time.monotonic() - start)
     report["stability"]["gate_mismatches"] = drum.gate_mismatches(report["stability"])
     for problem in report["stability"]["gate_mismatches"]:
         print(f"report: warning: {problem}", file=sys.stderr)
@@ -115,8 +116,9 @@ def main():
     with open(JSON_PATH, "w") as f:
         json.dump(report, f, indent=2)
         f.write("\n")
+    text = page.render(read(PAGE_PATH), report)  # read before the file is opened for writing
     with open(PAGE_PATH, "w") as f:
-        f.write(page.render(read(PAGE_PATH), report))
+        f.write(text)
     print(f"report: docs/verification.json and docs/verification.md written in {report['about']['seconds']} s",
           file=sys.stderr)
     for name, source in sources.items():

@@ -36,19 +36,19 @@ def energy_ladder(tools):
 
 
 def summarise_ladder(rows):
-    """Per integrator: the largest rung every seed ran through with every finer rung, and the failures."""
+    """Per integrator and seed, the largest rung that passed below every failed one (the ladder goes
+    up to its first failure, or down from a failed first rung to the first that passes), the
+    smallest over the seeds, and the failures."""
     out = {}
     for integ in dict.fromkeys(r["integrator"] for r in rows):
         mine = [r for r in rows if r["integrator"] == integ]
-        stable, failures = {}, []
+        stable = {}
         for seed in dict.fromkeys(r["seed"] for r in mine):
-            passed = None
-            for r in (r for r in mine if r["seed"] == seed):
-                if r["result"] != "passed":
-                    failures.append(r)
-                    break
-                passed = r["dt_over_tc"]
-            stable[seed] = passed
+            runs = [r for r in mine if r["seed"] == seed]
+            worst = min((r["dt_over_tc"] for r in runs if r["result"] != "passed"), default=float("inf"))
+            stable[seed] = max((r["dt_over_tc"] for r in runs if r["result"] == "passed" and r["dt_over_tc"] < worst),
+                               default=None)
+        failures = [r for r in mine if r["result"] != "passed"]
         values = list(stable.values())
         out[integ] = {"largest_stable_dt_over_tc": None if None in values else min(values),
                       "every_rung_passed": not failures, "top_rung": max(r["dt_over_tc"] for r in mine),

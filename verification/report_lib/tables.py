@@ -147,8 +147,8 @@ def _where(failures):
         return "–"
     phases = sorted({f["phase"] for f in failures})
     times = sorted(f["t_s"] for f in failures if f["t_s"] is not None)
-    t = "" if not times else ", t = %.2g s" % times[0] if times[0] == times[-1] else \
-        ", t = %.2g–%.2g s" % (times[0], times[-1])
+    t = "" if not times else ", t = %.3g s" % times[0] if times[0] == times[-1] else \
+        ", t = %.3g–%.3g s" % (times[0], times[-1])
     return " / ".join(phases) + t
 
 
@@ -180,7 +180,7 @@ def stability(j):
         rows.append(row)
     header = ["integrator"]
     for n in scenes:
-        header += [f"`{n}`: largest stable (both seeds)", "first failure", "where"]
+        header += [f"`{n}`: largest stable (both seeds)", "failed at", "where"]
     text = lines(header + ["gate: the smaller", "gate bound (÷ %g)" % gate["safety_factor"]], rows)
     if st["gate_mismatches"]:
         text += "\n\n**verification/gate.cpp differs from the ladders**: " + "; ".join(st["gate_mismatches"]) + "."
