@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The study's Figs. 5 and 6 from the phase-diagram sweep (plans/phase_diagram.toml, issue 11 item 3).
 
-    python3 scripts/phase_diagram.py RESULTS_DIR [--out DIR]
+    python3 scripts/phase_diagram.py RESULTS_DIR [--out DIR] [--single-seed-sd SD]
 
 RESULTS_DIR is a sweep folder after `drumdem sweep ... --report` (or its copy under results/ made by
 scripts/collect_sweep_results.sh): sweep.json and points/*/summary.json. Unfinished points are left
@@ -15,8 +15,11 @@ out and counted. Writes into --out (default RESULTS_DIR):
 * the Markdown tables on stdout, for docs/reproduction.md.
 
 Errors: the mean over seeds has the standard error sd/sqrt(n) (independent fills); one seed has the
-run's block-averaged standard error (docs/verification.md, "Error bars"). A point is BNE when chi is
-more than two errors above 0, RBNE when more than two below, else undecided. The crossing is the
+run's block-averaged standard error (docs/verification.md, "Error bars"), combined in quadrature with
+--single-seed-sd when given (the spread of chi over fills, which one run cannot show; default 0). A point is BNE when chi is
+more than two errors above 0, RBNE when more than two below, else undecided; the same against the
+cell's baseline (chi of the settled fill before the drum turns, docs/model.md) gives "mixed" where
+chi does not differ from that baseline by two errors. The crossing is the
 linear interpolation between the two neighbouring rhob/rhos values where the mean chi changes sign,
 x0 = x1 - chi1 (x2 - x1)/(chi2 - chi1), its error propagated from the two points' errors:
 sigma_x0 = (x2 - x1)/(chi2 - chi1)^2 sqrt(chi2^2 s1^2 + chi1^2 s2^2) (the interpolation's own error,
@@ -72,13 +75,15 @@ def load_points(run):
     return report, cells, unfinished
 
 
-def cell_stats(runs):
+def cell_stats(runs, single_seed_sd=0.0):
     chis = [r["summary"]["chi"]["mean"] for r in runs]
-    se1 = runs[0]["summary"]["chi"]["standard_error"] or 0.0
+    se1 = math.hypot(runs[0]["summary"]["chi"]["standard_error"] or 0.0, single_seed_sd)
     mean, err = mean_error(chis, se1)
     baseline = [r["summary"].get("chi_baseline_mixed_fill") for r in runs]
     baseline = [b for b in baseline if b is not None]
     verdict = "BNE" if mean - 2 * err > 0 else "RBNE" if mean + 2 * err < 0 else "undecided"
+    b = sum(baseline) / len(baseline) if baseline else None
+    against_baseline = (None if b is None else "BNE" if mean - 2 * err > b else "RBNE" if mean + 2 * err < b else "mixed")
     return {
         "seeds": sorted(r["seed"] for r in runs),
         "chi_per_seed": [r["summary"]["chi"]["mean"] for r in sorted(runs, key=lambda r: r["seed"])],
@@ -89,6 +94,7 @@ def cell_stats(runs):
         "rotations": min(r["summary"]["rotations"] for r in runs),
         "discs": runs[0]["summary"].get("discs"),
         "verdict": verdict,
+        "verdict_against_baseline": against_baseline,
     }
 
 
@@ -154,11 +160,12 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run")
     ap.add_argument("--out")
+    ap.add_argument("--single-seed-sd", type=float, default=0.0)
     args = ap.parse_args()
     out = args.out or args.run
     os.makedirs(out, exist_ok=True)
     report, cells, unfinished = load_points(args.run)
-    table = {k: cell_stats(v) for k, v in cells.items()}
+    table = {k: cell_stats(v, args.single_seed_sd) for k, v in cells.items()}
     crossings = {}
     for r in sorted({k[0] for k in table}):
         curve = [(k[1], table[k]["chi_mean"], table[k]["chi_error"]) for k in sorted(table) if k[0] == r]
@@ -167,6 +174,7 @@ def main():
         "plan": report.get("name"),
         "finished_cells": len(table),
         "unfinished_points": unfinished,
+        "single_seed_sd": args.single_seed_sd,
         "cells": [{"rb_over_rs": k[0], "rhob_over_rhos": k[1], **table[k]} for k in sorted(table)],
         "crossings": [{"rb_over_rs": r, **(c or {})} for r, c in crossings.items()],
         "method": __doc__.split("Errors:", 1)[1].strip(),
@@ -176,15 +184,15 @@ def main():
     if table:
         write_figures(out, table, crossings)
 
-    print("| r_b/r_s | ρ_b/ρ_s | seeds | rotations | χ | baseline χ (mixed fill) | verdict | χ per seed |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| r_b/r_s | ρ_b/ρ_s | seeds | rotations | χ | baseline χ (settled fill) | against 0 | against the baseline | χ per seed |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for k in sorted(table):
         c = table[k]
         base = "—" if c["chi_baseline_mixed_fill"] is None else f"{c['chi_baseline_mixed_fill']:.3f}"
         per = ", ".join(f"{x:.3f}" for x in c["chi_per_seed"])
         one = " (1 seed)" if len(c["seeds"]) == 1 else ""
         print(f"| {k[0]:g} | {k[1]:g} | {len(c['seeds'])} | {c['rotations']:.3g} | {c['chi_mean']:.3f} ± "
-              f"{c['chi_error']:.3f}{one} | {base} | {c['verdict']} | {per} |")
+              f"{c['chi_error']:.3f}{one} | {base} | {c['verdict']} | {c['verdict_against_baseline'] or '—'} | {per} |")
     print("\n| r_b/r_s | crossing χ = 0 at ρ_b/ρ_s | between |")
     print("| --- | --- | --- |")
     for r, c in crossings.items():
@@ -193,7 +201,7 @@ def main():
         if c.get("rho_ratio") is None:
             print(f"| {r:g} | — | {c['note']} |")
         else:
-            print(f"| {r:g} | {c['rho_ratio']:.2f} ± {c['error']:.2f} | {c['between'][0]:g} and {c['between'][1]:g} |")
+            print(f"| {r:g} | {c['rho_ratio']:.3f} ± {c['error']:.2g} | {c['between'][0]:g} and {c['between'][1]:g} |")
     if unfinished:
         print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
 
