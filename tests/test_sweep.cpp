@@ -253,6 +253,8 @@ TEST(Sweep, BadPlansExitTwoNamingTheKeyAndRunNothing) {
        "variant \"a\" set.fill.seed", "an [axes] key"},
       {base + "[[variant]]\nname = \"a\"\nset = { \"drum.rotation_rmp\" = 100 }\n", "drum.rotation_rmp", "unknown key"},
       {base + "variant = 3\n", "variant", "must be [[variant]] tables"},
+      {base + "[axes]\nbase = [\"" + std::string(DRUMDEM_SCENES) + "/small_test.toml\"]\n", "axes.\"base\"",
+       "a top-level base or a base axis, not both"},
   };
   int i = 0;
   for (const Case& c : cases) {

@@ -319,6 +319,9 @@ Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
       if (sets_key(f, a.key))
         reject(quoted_key("axes", a.key), "(also in [set])",
                "a key is either fixed in [set] or swept in [axes], not both (" + path + ")");
+    if (a.key == "base" && !plan.base_scene.empty())
+      reject("axes.\"base\"", "[...]",
+             "the plan gives a base already; allowed: a top-level base or a base axis, not both (" + path + ")");
   }
   if (const toml::node* variants = t.get("variant")) {
     const std::size_t swept = plan.axes.size();
