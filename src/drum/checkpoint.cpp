@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "src/drum/scene_io.hpp"
+#include "src/drum/scene_writer.hpp"
 #include "src/error.hpp"
 #include "src/output/atomic_output.hpp"
 
@@ -499,6 +500,12 @@ Checkpoint read_checkpoint(const std::string& path) {
   if (!in) throw InputError("checkpoint " + path + ": cannot be read (" + std::strerror(errno) + "); " + kAllowed);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return decode_checkpoint(bytes, path);
+}
+
+bool extends_run(Scene saved, const Scene& given) {
+  if (!(given.output.rotations > saved.output.rotations)) return false;
+  saved.output.rotations = given.output.rotations;
+  return to_toml(saved) == to_toml(given);
 }
 
 Scene resume_scene(const std::string& dir, const std::string& scene_path_or_empty,

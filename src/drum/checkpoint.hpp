@@ -97,6 +97,11 @@ struct SceneDifference {
 };
 SceneDifference first_scene_difference(const std::string& checkpoint_toml, const std::string& given_toml);
 
+// Whether `given` is `saved` with a larger output.rotations and nothing else changed: the scene of
+// a resume (or of a sweep's point) that extends the run to the new total (docs/checkpoint.md
+// "Resuming").
+bool extends_run(Scene saved, const Scene& given);
+
 // The scene to resume the run whose checkpoint is in `dir` with: the checkpoint's own when neither
 // a scene file nor overrides are given; else that file with the overrides, or, with no file, the
 // checkpoint's scene with the overrides. run_drum refuses any scene that differs from the

@@ -38,13 +38,9 @@ Checkpoint checkpoint_to_resume(const RunOptions& opt, const Scene& scene, const
   Checkpoint c = read_checkpoint(path);
   // Compared in today's resolved form: a checkpoint written before a key existed holds that key's
   // default (its scene text lacks it), so it resumes unless the given scene sets another value.
-  Scene saved = parse_scene(c.scene_toml, "checkpoint " + path);
+  const Scene saved = parse_scene(c.scene_toml, "checkpoint " + path);
   const std::string checkpoint_scene = to_toml(saved);
-  extends = false;
-  if (checkpoint_scene != resolved) {
-    saved.output.rotations = scene.output.rotations;
-    extends = scene.output.rotations > c.run.rotations_target && to_toml(saved) == resolved;
-  }
+  extends = checkpoint_scene != resolved && extends_run(saved, scene);
   if (checkpoint_scene != resolved && !extends) {
     const SceneDifference d = first_scene_difference(checkpoint_scene, resolved);
     throw InputError("--resume " + opt.resume_dir + ": the scene differs from the checkpoint's at " +

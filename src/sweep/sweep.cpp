@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "src/drum/checkpoint.hpp"
 #include "src/drum/drum_run.hpp"
 #include "src/drum/scene_io.hpp"
 #include "src/error.hpp"
@@ -53,11 +54,9 @@ std::vector<std::string> check_points(const Plan& plan, const std::string& out_d
     const std::string text = read_text(echo);
     if (text == scenes.back()) continue;
     bool extends = false;
-    try {  // the folder's scene with the plan's total: the same scene?
-      drum::Scene earlier = drum::parse_scene(text, echo.string());
-      const bool grows = earlier.output.rotations < scene.output.rotations;
-      earlier.output.rotations = scene.output.rotations;
-      extends = grows && drum::to_toml(earlier) == scenes.back() && fs::is_regular_file(folder / "checkpoint.bin");
+    try {
+      extends = drum::extends_run(drum::parse_scene(text, echo.string()), scene) &&
+                fs::is_regular_file(folder / "checkpoint.bin");
     } catch (const InputError&) {  // not a scene: not this point's run
     }
     if (!extends)
