@@ -39,6 +39,13 @@ output::Frame frame_of(const DrumRun& run, double rotations) {
   return f;
 }
 
+// timeseries.csv's header line, with its newline.
+std::string csv_header(const std::vector<std::string>& species_names) {
+  std::ostringstream os;
+  write_csv_header(os, species_names);
+  return os.str();
+}
+
 bool same_folder(const std::string& a, const std::string& b) {
   std::error_code ec;
   return fs::equivalent(a, b, ec);
@@ -67,10 +74,9 @@ void SampleRecorder::start() {
   RunCounters& rc = run_.rc;
   csv_.open(csv_path_, std::ios::binary | std::ios::trunc);
   if (!csv_) reject("--out", run_.options.out_dir, "the output folder cannot be written");
-  std::ostringstream header;
-  write_csv_header(header, run_.species_names);
-  csv_ << header.str();
-  rc.csv_bytes = header.str().size();
+  const std::string header = csv_header(run_.species_names);
+  csv_ << header;
+  rc.csv_bytes = header.size();
   rc.pvd.clear();
   rc.samples.clear();
   open_pvd();
@@ -88,9 +94,7 @@ void SampleRecorder::reopen(const std::string& checkpoint_path) {
   in.close();
   // Rows of an older drumdem (a checkpoint of an earlier format) are rewritten under today's
   // header, so that the rows appended below match the file's header.
-  std::ostringstream header;
-  write_csv_header(header, run_.species_names);
-  std::string now = header.str();
+  std::string now = csv_header(run_.species_names);
   now.pop_back();  // the newline
   const std::string kept = in_todays_columns(head, now, source);
   if (kept != head || !same_folder(opt.resume_dir, opt.out_dir)) {
