@@ -31,28 +31,11 @@ import math
 import os
 import subprocess
 import sys
+import tomllib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from sweep_table import mean_error  # noqa: E402  (the same seed statistics as the sweep table)
 
-RB_KEY, RS_KEY = "species[0].radius_m", "species[1].radius_m"
-RHOB_KEY, RHOS_KEY = "species[0].density_kg_m3", "species[1].density_kg_m3"
-
-
-def scene_value(scene_text, table, index, key):
-    """A value of the point's resolved scene.toml ([[species]] index `index`, key `key`)."""
-    entries, current = [], None
-    for line in scene_text.splitlines():
-        s = line.split("#", 1)[0].strip()
-        if s == f"[[{table}]]":
-            current = {}
-            entries.append(current)
-        elif s.startswith("["):
-            current = None
-        elif current is not None and "=" in s:
-            k, v = (x.strip() for x in s.split("=", 1))
-            current[k] = v
-    return float(entries[index][key])
 
 
 def load_points(run):
@@ -66,10 +49,10 @@ def load_points(run):
             continue
         with open(os.path.join(folder, "summary.json")) as f:
             summary = json.load(f)
-        with open(os.path.join(folder, "scene.toml")) as f:
-            scene = f.read()
-        rb, rs = scene_value(scene, "species", 0, "radius_m"), scene_value(scene, "species", 1, "radius_m")
-        rhob, rhos = (scene_value(scene, "species", i, "density_kg_m3") for i in (0, 1))
+        with open(os.path.join(folder, "scene.toml"), "rb") as f:
+            species = tomllib.load(f)["species"]  # the point's resolved scene
+        rb, rs = species[0]["radius_m"], species[1]["radius_m"]
+        rhob, rhos = species[0]["density_kg_m3"], species[1]["density_kg_m3"]
         key = (round(rb / rs, 6), round(rhob / rhos, 6))
         cells.setdefault(key, []).append({"seed": p["values"].get("fill.seed"), "summary": summary})
     return report, cells, unfinished
