@@ -12,7 +12,11 @@ out and counted. Writes into --out (default RESULTS_DIR):
 * fig5.png (chi against rhob/rhos, one curve per rb/rs, error bars) and fig6.png (the rb/rs-rhob/rhos
   plane: BNE and RBNE markers, the interpolated boundary with its error), each with its gnuplot
   script and data file;
-* the Markdown tables on stdout, for docs/reproduction.md.
+* the Markdown tables on stdout, for docs/reproduction.md, with the study's two claims tested:
+  "the curve shifts up as rb/rs grows" (per rhob/rhos, chi of each larger rb/rs minus chi of the
+  next smaller one, with its error, and the crossings' order) and "BNE upper left, RBNE lower right"
+  (every pair of cells that contradicts it: a BNE cell at a larger rhob/rhos and a smaller or equal
+  rb/rs than an RBNE cell).
 
 Errors: the mean over seeds has the standard error sd/sqrt(n) (independent fills); one seed has the
 run's block-averaged standard error (docs/verification.md, "Error bars"), combined in quadrature with
@@ -97,6 +101,47 @@ def crossing(curve):
     return {"rho_ratio": None, "note": f"no sign change on the grid: chi stays {sign} 0 from {curve[0][0]} to {curve[-1][0]}"}
 
 
+def claims(table, crossings):
+    """The study's claims about Figs. 5 and 6, tested on the finished cells (see the docstring)."""
+    ratios = sorted({k[0] for k in table})
+    shifts = []
+    for lo, hi in zip(ratios, ratios[1:]):
+        for x in sorted({k[1] for k in table if k[0] == lo} & {k[1] for k in table if k[0] == hi}):
+            a, b = table[(lo, x)], table[(hi, x)]
+            d, e = b["chi_mean"] - a["chi_mean"], math.hypot(a["chi_error"], b["chi_error"])
+            shifts.append({"rb_over_rs": [lo, hi], "rhob_over_rhos": x, "chi_difference": d, "error": e,
+                           "verdict": "up" if d - 2 * e > 0 else "down" if d + 2 * e < 0 else "undecided"})
+    crossing_order = []
+    known = [(r, crossings[r]) for r in ratios if crossings.get(r) and crossings[r].get("rho_ratio") is not None]
+    for (lo, c1), (hi, c2) in zip(known, known[1:]):
+        d, e = c2["rho_ratio"] - c1["rho_ratio"], math.hypot(c1["error"], c2["error"])
+        crossing_order.append({"rb_over_rs": [lo, hi], "crossing_difference": d, "error": e,
+                               "verdict": "right" if d - 2 * e > 0 else "left" if d + 2 * e < 0 else "undecided"})
+    bne = [k for k in table if table[k]["verdict"] == "BNE"]
+    rbne = [k for k in table if table[k]["verdict"] == "RBNE"]
+    contradictions = [{"BNE": list(p), "RBNE": list(q)} for p in bne for q in rbne if p[1] >= q[1] and p[0] <= q[0]]
+    return {"shift_with_rb_over_rs": shifts, "crossing_order": crossing_order,
+            "layout_contradictions": contradictions, "bne_cells": len(bne), "rbne_cells": len(rbne)}
+
+
+def print_claims(c):
+    if c["shift_with_rb_over_rs"]:
+        print("\n| r_b/r_s from → to | ρ_b/ρ_s | χ difference | verdict |")
+        print("| --- | --- | --- | --- |")
+        for s in c["shift_with_rb_over_rs"]:
+            print(f"| {s['rb_over_rs'][0]:g} → {s['rb_over_rs'][1]:g} | {s['rhob_over_rhos']:g} | "
+                  f"{s['chi_difference']:+.3f} ± {s['error']:.3f} | {s['verdict']} |")
+        v = [s["verdict"] for s in c["shift_with_rb_over_rs"]]
+        print(f"\nThe curve shifts up with r_b/r_s: {v.count('up')} of {len(v)} pairs up by more than two errors, "
+              f"{v.count('down')} down, {v.count('undecided')} undecided.")
+    for o in c["crossing_order"]:
+        print(f"The crossing moves from r_b/r_s = {o['rb_over_rs'][0]:g} to {o['rb_over_rs'][1]:g} by "
+              f"{o['crossing_difference']:+.3f} ± {o['error']:.3f} in ρ_b/ρ_s ({o['verdict']}).")
+    print(f"BNE upper left, RBNE lower right: {c['bne_cells']} BNE and {c['rbne_cells']} RBNE cells, "
+          f"{len(c['layout_contradictions'])} pair(s) contradicting it"
+          + "".join(f"; BNE at {x['BNE']} against RBNE at {x['RBNE']}" for x in c["layout_contradictions"]) + ".")
+
+
 def gnuplot(script, cwd):
     subprocess.run(["gnuplot", script], cwd=cwd, check=True)
 
@@ -160,6 +205,7 @@ def main():
         "single_seed_sd": args.single_seed_sd,
         "cells": [{"rb_over_rs": k[0], "rhob_over_rhos": k[1], **table[k]} for k in sorted(table)],
         "crossings": [{"rb_over_rs": r, **(c or {})} for r, c in crossings.items()],
+        "claims": claims(table, crossings),
         "method": __doc__.split("Errors:", 1)[1].strip(),
     }
     with open(os.path.join(out, "phase_diagram.json"), "w") as f:
@@ -185,6 +231,7 @@ def main():
             print(f"| {r:g} | — | {c['note']} |")
         else:
             print(f"| {r:g} | {c['rho_ratio']:.3f} ± {c['error']:.2g} | {c['between'][0]:g} and {c['between'][1]:g} |")
+    print_claims(doc["claims"])
     if unfinished:
         print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
 
