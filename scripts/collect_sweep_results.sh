@@ -1,12 +1,19 @@
 #!/usr/bin/env bash
 # Copies the small files of a finished sweep (drumdem sweep PLAN --out RUN, then --report) into
 # results/NAME/ for committing: RUN/sweep.json and plan.toml, and per finished point its
-# summary.json, timeseries.csv, timeseries.png and scene.toml (not checkpoints, VTK or snapshots).
-#   bash scripts/collect_sweep_results.sh RUN NAME
+# summary.json, timeseries.csv, timeseries.png and scene.toml (not checkpoints, VTK or snapshots);
+# with --final also its final.png (the last snapshot, ~0.6 MB: for the figures of the four systems).
+#   bash scripts/collect_sweep_results.sh RUN NAME [--final]
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-run=${1:?usage: collect_sweep_results.sh RUN NAME}
-name=${2:?usage: collect_sweep_results.sh RUN NAME}
+run=${1:?usage: collect_sweep_results.sh RUN NAME [--final]}
+name=${2:?usage: collect_sweep_results.sh RUN NAME [--final]}
+files="summary.json timeseries.csv timeseries.png scene.toml"
+case "${3:-}" in
+  "") ;;
+  --final) files="$files final.png" ;;
+  *) echo "collect_sweep_results.sh: unknown option '$3'; allowed: --final" >&2; exit 2 ;;
+esac
 dest="$here/results/$name"
 mkdir -p "$dest/points"
 for f in sweep.json plan.toml chi.png; do
@@ -16,7 +23,7 @@ for point in "$run"/points/*/; do
   [ -f "$point/summary.json" ] || continue  # unfinished
   p="$dest/points/$(basename "$point")"
   mkdir -p "$p"
-  for f in summary.json timeseries.csv timeseries.png scene.toml; do
+  for f in $files; do
     [ -f "$point/$f" ] && cp "$point/$f" "$p/"
   done
 done

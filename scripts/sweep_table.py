@@ -51,6 +51,48 @@ def read_points(report_paths):
     return points
 
 
+def group_rows(points, seed_key):
+    """The finished points by the values of every axis but the seed's, and the number unfinished."""
+    rows, unfinished = {}, 0
+    for p in points:
+        if p.get("status") != "finished":
+            unfinished += 1
+            continue
+        key = tuple((k, v) for k, v in sorted(p["values"].items()) if k != seed_key)
+        rows.setdefault(key, []).append(p)
+    return rows, unfinished
+
+
+def row_stats(points, seed_key):
+    """One row's means over its seeds, with errors (see the module's docstring); h in mm."""
+    big, small = list(points[0]["h_m"].keys())[:2]
+
+    def stat(get, err, scale=1.0):
+        return mean_error([get(p) * scale for p in points], err(points[0]) * scale)
+
+    seeds = sorted(points, key=lambda p: p["values"].get(seed_key, 0))
+    return {
+        "seeds": len(points),
+        "rotations": min(p["rotations"] for p in points),
+        "chi": stat(lambda p: p["chi"]["mean"], lambda p: p["chi"]["standard_error"]),
+        "h_b_mm": stat(lambda p: p["h_m"][big]["mean"], lambda p: p["h_m"][big]["standard_error"], 1e3),
+        "h_s_mm": stat(lambda p: p["h_m"][small]["mean"], lambda p: p["h_m"][small]["standard_error"], 1e3),
+        "orbital": tuple(statistics.fmean(p["orbital_rad_s"][s]["mean"] for p in points) for s in (big, small)),
+        "spin": tuple(statistics.fmean(p["omega_rad_s"][s]["mean"] for p in points) for s in (big, small)),
+        "chi_per_seed": [p["chi"]["mean"] for p in seeds],
+        "species": (big, small),
+    }
+
+
+def markdown_cells(s):
+    """A row's cells from its row_stats, after the setting: seeds | rotations | chi | ... | chi per seed."""
+    one = " (1 seed)" if s["seeds"] == 1 else ""
+    (c, ce), (hb, hbe), (hs, hse) = s["chi"], s["h_b_mm"], s["h_s_mm"]
+    return (f"{s['seeds']} | {s['rotations']:.0f} | {c:.3f} ± {ce:.3f}{one} | {hb:.2f} ± {hbe:.2f} | {hs:.2f} ± {hse:.2f} "
+            f"| {s['orbital'][0]:.2f} / {s['orbital'][1]:.2f} | {s['spin'][0]:.2f} / {s['spin'][1]:.2f} "
+            f"| {', '.join(f'{x:.3f}' for x in s['chi_per_seed'])}")
+
+
 def flow_rows(points):
     """The finished points of flow-regime sweeps as dicts in rate order (see the module's
     docstring), and the number not finished."""
@@ -97,39 +139,13 @@ def main():
         flow_table(points)
         return
 
-    rows = {}  # key: the non-seed values; value: the finished points
-    unfinished = 0
-    for p in points:
-        if p.get("status") != "finished":
-            unfinished += 1
-            continue
-        key = tuple((k, v) for k, v in sorted(p["values"].items()) if k != args.seed_key)
-        rows.setdefault(key, []).append(p)
-
+    rows, unfinished = group_rows(points, args.seed_key)
     print("| setting | seeds | rotations | χ | h_b [mm] | h_s [mm] | orbital ω_b / ω_s [rad/s] | spin ω_b / ω_s [rad/s] | χ per seed |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-    for key, points in rows.items():
-        species = list(points[0]["h_m"].keys())
-        big, small = species[0], species[1]
-
-        def stat(get, err, scale=1.0):
-            m, e = mean_error([get(p) * scale for p in points], err(points[0]) * scale)
-            return m, e
-
-        chi = stat(lambda p: p["chi"]["mean"], lambda p: p["chi"]["standard_error"])
-        hb = stat(lambda p: p["h_m"][big]["mean"], lambda p: p["h_m"][big]["standard_error"], 1e3)
-        hs = stat(lambda p: p["h_m"][small]["mean"], lambda p: p["h_m"][small]["standard_error"], 1e3)
-        wb = statistics.fmean(p["orbital_rad_s"][big]["mean"] for p in points)
-        ws = statistics.fmean(p["orbital_rad_s"][small]["mean"] for p in points)
-        sb = statistics.fmean(p["omega_rad_s"][big]["mean"] for p in points)
-        ss = statistics.fmean(p["omega_rad_s"][small]["mean"] for p in points)
-        seeds = sorted(points, key=lambda p: p["values"].get(args.seed_key, 0))
-        per_seed = ", ".join(f"{p['chi']['mean']:.3f}" for p in seeds)
+    for key, group in rows.items():
+        s = row_stats(group, args.seed_key)
         name = ", ".join(f"{k} = {v}" for k, v in key) or "(all)"
-        one = " (1 seed)" if len(points) == 1 else ""
-        rot = min(p["rotations"] for p in points)
-        print(f"| {name} | {len(points)} | {rot:.0f} | {chi[0]:.3f} ± {chi[1]:.3f}{one} | {hb[0]:.2f} ± {hb[1]:.2f} "
-              f"| {hs[0]:.2f} ± {hs[1]:.2f} | {wb:.2f} / {ws:.2f} | {sb:.2f} / {ss:.2f} | {per_seed} |")
+        print(f"| {name} | {markdown_cells(s)} |")
     if args.study:
         c, hb, hs = (float(x) for x in args.study.split(","))
         print(f"| the study | — | 500 | ≈ {c:.2f} | {hb:.2f} | {hs:.2f} | — | — | — |")

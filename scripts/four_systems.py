@@ -1,0 +1,119 @@
+#!/usr/bin/env python3
+"""The study's four systems (S, D, S+D, S-D; issue 11 item 2) beside the study's values, from the
+reports of plans/four_systems_100_seeds.toml and plans/four_systems_500.toml (DIR/sweep.json after
+`drumdem sweep PLAN --out DIR --report`, or their copies under results/).
+
+    python3 scripts/four_systems.py REPORT.json [REPORT.json ...] [--json OUT.json] [--single-seed-sd SD]
+
+Rows: per system and run length, chi, h_b and h_s with errors as scripts/sweep_table.py gives them
+(sd/sqrt(n) over seeds; one seed: the run's block-averaged standard error, marked "(1 seed)", its
+chi's combined with --single-seed-sd), and
+the orbital and spin angular velocities' magnitudes (the drum turns clockwise, so drumdem's are
+negative; the study quotes magnitudes), then the study's row. "b" is species[0] of the scene: the
+big discs, but the LIGHT ones in the D-type scene (scenes/d_type.toml), so that chi > 0 there means
+light discs inside, as in the study.
+
+The study's values (after 500 rotations; docs/model.md, "The study's systems"): S-type h_b = 22.06
+mm, h_s = 15.12 mm, omega_b = 15.45, omega_s = 15.67 1/s; D-type h_light = 31.89 mm, h_heavy =
+11.24 mm, omega_light = 12.99, omega_heavy = 15.58 1/s; S+D "clearer BNE rings than S-type"; S-D
+reversed (RBNE). Its claims are tested on the longest runs of each system: S-type chi > 0, D-type
+chi > 0, S+D chi > S-type chi, S-D chi < 0, each by more than two errors.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sweep_table import group_rows, read_points, row_stats  # noqa: E402
+
+
+def chi(h_b, h_s):
+    return 2 * (h_b - h_s) / (h_b + h_s)
+
+
+# (name, scene file stem, the study's h_b, h_s [mm], |omega_b|, |omega_s| [1/s]) (docs/model.md)
+SYSTEMS = [
+    ("S-type", "s_type", (22.06, 15.12), (15.45, 15.67)),
+    ("D-type", "d_type", (31.89, 11.24), (12.99, 15.58)),
+    ("S+D", "s_plus_d", None, None),
+    ("S−D", "s_minus_d", None, None),
+]
+STUDY_TEXT = {"S+D": "clearer BNE rings than S-type", "S−D": "reversed: big discs outside (RBNE)"}
+
+
+def system_of(point):
+    base = os.path.splitext(os.path.basename(str(point["values"].get("base", ""))))[0]
+    return next((name for name, stem, _, _ in SYSTEMS if stem == base), None)
+
+
+def verdict(d, e):
+    return "holds" if d - 2 * e > 0 else "contradicted" if d + 2 * e < 0 else "undecided"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("report", nargs="+", help="sweep.json of the four-systems plans")
+    ap.add_argument("--seed-key", default="fill.seed")
+    ap.add_argument("--json", help="also write the rows and the claims here")
+    ap.add_argument("--single-seed-sd", type=float, default=0.0,
+                    help="combined in quadrature with a one-seed row's chi error (the spread over fills, "
+                         "which one run cannot show; as scripts/phase_diagram.py)")
+    args = ap.parse_args()
+    points = read_points(args.report)
+    rows, unfinished = group_rows(points, args.seed_key)
+    by_system = {}  # name -> [(rotations, stats)], in run length order
+    for group in rows.values():
+        name = system_of(group[0])
+        if name is None:
+            continue
+        # the plans differ in output.rotations only: one row per (system, run length)
+        for length in sorted({round(p["rotations"]) for p in group}):
+            s = row_stats([p for p in group if round(p["rotations"]) == length], args.seed_key)
+            if s["seeds"] == 1:
+                s["chi"] = (s["chi"][0], math.hypot(s["chi"][1], args.single_seed_sd))
+            by_system.setdefault(name, []).append((length, s))
+    for v in by_system.values():
+        v.sort(key=lambda r: r[0])
+
+    print("| system | run | seeds | χ | h_b [mm] | h_s [mm] | orbital \\|ω_b\\| / \\|ω_s\\| [1/s] | spin \\|ω_b\\| / \\|ω_s\\| [1/s] | χ per seed |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    out = {"rows": [], "claims": []}
+    for name, _, h, w in SYSTEMS:
+        for length, s in by_system.get(name, []):
+            (c, ce), (hb, hbe), (hs, hse) = s["chi"], s["h_b_mm"], s["h_s_mm"]
+            one = " (1 seed)" if s["seeds"] == 1 else ""
+            print(f"| {name} | drumdem, {length} rotations | {s['seeds']} | {c:.3f} ± {ce:.3f}{one} | {hb:.2f} ± {hbe:.2f} "
+                  f"| {hs:.2f} ± {hse:.2f} | {abs(s['orbital'][0]):.2f} / {abs(s['orbital'][1]):.2f} "
+                  f"| {abs(s['spin'][0]):.2f} / {abs(s['spin'][1]):.2f} | {', '.join(f'{x:.3f}' for x in s['chi_per_seed'])} |")
+            out["rows"].append({"system": name, "rotations": length, **{k: v for k, v in s.items()}})
+        if h:
+            print(f"| {name} | the study, 500 rotations | — | {chi(*h):.3f} | {h[0]:.2f} | {h[1]:.2f} | {w[0]:.2f} / {w[1]:.2f} | — | — |")
+        else:
+            print(f"| {name} | the study, 500 rotations | — | {STUDY_TEXT[name]} | — | — | — | — | — |")
+
+    longest = {name: v[-1][1] for name, v in by_system.items() if v}
+    tests = [("S-type: BNE (χ > 0)", ["S-type"], lambda c: c["S-type"]),
+             ("D-type: light discs inside (χ > 0)", ["D-type"], lambda c: c["D-type"]),
+             ("S+D: clearer BNE than S-type (χ above S-type's)", ["S+D", "S-type"], lambda c: c["S+D"] - c["S-type"]),
+             ("S−D: RBNE (χ < 0)", ["S−D"], lambda c: -c["S−D"])]
+    print()
+    for text, needs, diff in tests:
+        if not all(n in longest for n in needs):
+            print(f"* {text}: not yet run")
+            continue
+        d = diff({n: longest[n]["chi"][0] for n in needs})
+        e = math.sqrt(sum(longest[n]["chi"][1] ** 2 for n in needs))
+        runs = ", ".join(f"{n} {longest[n]['rotations']:.0f} rotations, {longest[n]['seeds']} seed(s)" for n in needs)
+        print(f"* {text}: {verdict(d, e)} (margin {d:+.3f} ± {e:.3f}; {runs})")
+        out["claims"].append({"claim": text, "margin": d, "error": e, "verdict": verdict(d, e)})
+    if unfinished:
+        print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(out, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
