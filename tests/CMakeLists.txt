@@ -25,3 +25,15 @@ endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME VerificationReport.PageMatchesJson
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/verification/report.py --check)
+
+# Every shipped sweep plan reads and every one of its points resolves to a valid scene
+# (`drumdem sweep PLAN --list` checks both and runs nothing), so a plan broken by a change of a
+# scene key is found here, not hours into a study. Run from an empty folder: --list also checks
+# point folders of the default --out, of which there are none there.
+file(GLOB DRUMDEM_PLANS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plans/*.toml)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plan-listing)
+foreach(plan IN LISTS DRUMDEM_PLANS)
+  get_filename_component(name ${plan} NAME_WE)
+  add_test(NAME ShippedPlan.${name}.ListsValidPoints COMMAND drumdem sweep ${plan} --list
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plan-listing)
+endforeach()
