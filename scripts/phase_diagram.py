@@ -98,7 +98,7 @@ def crossing(curve):
     if not curve:
         return None
     sign = "above" if curve[0][1] > 0 else "below"
-    return {"rho_ratio": None, "note": f"no sign change on the grid: chi stays {sign} 0 from {curve[0][0]} to {curve[-1][0]}"}
+    return {"rho_ratio": None, "note": f"no sign change on the finished cells: chi stays {sign} 0 from {curve[0][0]} to {curve[-1][0]}"}
 
 
 def claims(table, crossings):
