@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The study's Figs. 5 and 6 from the phase-diagram sweep (plans/phase_diagram.toml, issue 11 item 3).
 
-    python3 scripts/phase_diagram.py RESULTS_DIR [--out DIR] [--single-seed-sd SD]
+    python3 scripts/phase_diagram.py RESULTS_DIR [--out DIR] [--single-seed-sd SD] [--tables-only]
 
 RESULTS_DIR is a sweep folder after `drumdem sweep ... --report` (or its copy under results/ made by
 scripts/collect_sweep_results.sh): sweep.json and points/*/summary.json. Unfinished points are left
@@ -189,9 +189,10 @@ def main():
     ap.add_argument("run")
     ap.add_argument("--out")
     ap.add_argument("--single-seed-sd", type=float, default=0.0)
+    ap.add_argument("--tables-only", action="store_true",
+                    help="print the tables and write nothing (scripts/reproduction_tables.py)")
     args = ap.parse_args()
     out = args.out or args.run
-    os.makedirs(out, exist_ok=True)
     report, cells, unfinished = load_points(args.run)
     table = {k: cell_stats(v, args.single_seed_sd) for k, v in cells.items()}
     crossings = {}
@@ -208,10 +209,12 @@ def main():
         "claims": claims(table, crossings),
         "method": __doc__.split("Errors:", 1)[1].strip(),
     }
-    with open(os.path.join(out, "phase_diagram.json"), "w") as f:
-        json.dump(doc, f, indent=1)
-    if table:
-        write_figures(out, table, crossings)
+    if not args.tables_only:
+        os.makedirs(out, exist_ok=True)
+        with open(os.path.join(out, "phase_diagram.json"), "w") as f:
+            json.dump(doc, f, indent=1)
+        if table:
+            write_figures(out, table, crossings)
 
     print("| r_b/r_s | ρ_b/ρ_s | seeds | rotations | χ | baseline χ (settled fill) | against 0 | against the baseline | χ per seed |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")

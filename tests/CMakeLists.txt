@@ -37,3 +37,8 @@ foreach(plan IN LISTS DRUMDEM_PLANS)
   add_test(NAME ShippedPlan.${name}.ListsValidPoints COMMAND drumdem sweep ${plan} --list
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plan-listing)
 endforeach()
+
+# docs/reproduction.md's generated tables against the committed results/ (their scripts, nothing
+# simulated): a number edited by hand, or results committed without the page, fails.
+add_test(NAME ReproductionPage.TablesMatchResults
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/reproduction_tables.py --check)

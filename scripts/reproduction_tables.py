@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""The generated tables of docs/reproduction.md, made again from the committed results: each block
+between `<!-- NAME -->` and `<!-- end NAME -->` is the output of its command below, run from the
+repository's root. Without options the blocks are rewritten; with --check nothing is written and
+the exit status is 1 if a block differs from its command's output (ctest
+ReproductionPage.TablesMatchResults), so a number edited by hand, or results committed without the
+page, fails the suite.
+
+    python3 scripts/reproduction_tables.py [--check]
+"""
+import argparse
+import difflib
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+PAGE = ROOT / "docs" / "reproduction.md"
+BLOCKS = {  # marker name: the command whose stdout the block is
+    "phase-diagram table": ["scripts/phase_diagram.py", "results/phase_diagram", "--single-seed-sd", "0.024",
+                            "--tables-only"],
+}
+
+
+def block_span(text, name):
+    start, end = f"<!-- {name} -->\n", f"<!-- end {name} -->"
+    a = text.find(start)
+    b = text.find(end, a + len(start)) if a >= 0 else -1
+    if a < 0 or b < 0:
+        sys.exit(f"{PAGE}: no block '{start.strip()}' ... '{end}'")
+    return a + len(start), b
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--check", action="store_true", help="compare only; exit 1 on a difference")
+    args = ap.parse_args()
+    text = PAGE.read_text()
+    stale = []
+    for name, command in BLOCKS.items():
+        run = subprocess.run([sys.executable] + command, cwd=ROOT, capture_output=True, text=True)
+        if run.returncode != 0:
+            sys.exit(f"{' '.join(command)} failed (exit {run.returncode}):\n{run.stderr}")
+        want = run.stdout.strip() + "\n"
+        a, b = block_span(text, name)
+        if text[a:b] != want:
+            stale.append(name)
+            if args.check:
+                sys.stdout.writelines(difflib.unified_diff(text[a:b].splitlines(True), want.splitlines(True),
+                                                           f"{PAGE.name} ({name})", " ".join(command)))
+            text = text[:a] + want + text[b:]
+    if args.check:
+        if stale:
+            print(f"\n{PAGE}: stale block(s): {', '.join(stale)}; run python3 scripts/reproduction_tables.py")
+        return 1 if stale else 0
+    PAGE.write_text(text)
+    print(f"{PAGE}: {len(stale)} block(s) rewritten" if stale else f"{PAGE}: up to date")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
