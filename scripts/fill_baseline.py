@@ -50,10 +50,18 @@ def frame_report(path, shuffles, seed):
     c = chi_of(species)
     sd = st.stdev(shuffled)
     sum_b = sum(zi for zi, s in zip(z, species) if s == 0)
+    # The wall keeps a big disc's centre r_b - r_s further off than a small one's: in a perfectly
+    # mixed bed only the discs on the wall (centre within 5 % of its radius of contact) feel it.
+    radii = a["radius"]
+    r_b = next(r for r, s in zip(radii, species) if s == 0)
+    r_s = next(r for r, s in zip(radii, species) if s == 1)
+    on_wall = sum(1 for zi, r in zip(z, radii) if zi < 1.05 * r)
+    exclusion = on_wall / len(z) * (r_b - r_s) / (total / len(z))
     print(f"{path}: rotations {a['rotations'][0]:g}, {n_b} + {len(z) - n_b} discs; chi {c:+.4f} "
           f"(h_b {1e3 * sum_b / n_b:.2f} mm, h_s {1e3 * (total - sum_b) / (len(z) - n_b):.2f} mm); "
           f"over {shuffles} relabellings: mean {st.mean(shuffled):+.4f}, sd {sd:.4f}; "
-          f"this frame at {c / sd:+.2f} sd")
+          f"this frame at {c / sd:+.2f} sd; {on_wall} discs on the wall ({on_wall / len(z):.1%}): "
+          f"the wall's exclusion alone gives a mixed bed chi of about {exclusion:+.4f}")
 
 
 def runs_report(folders):
