@@ -14,17 +14,24 @@ case "${3:-}" in
   --final) files="$files final.png" ;;
   *) echo "collect_sweep_results.sh: unknown option '$3'; allowed: --final" >&2; exit 2 ;;
 esac
+[ -f "$run/sweep.json" ] || { echo "collect_sweep_results.sh: no $run/sweep.json: run drumdem sweep PLAN --out $run --report first" >&2; exit 2; }
 dest="$here/results/$name"
 mkdir -p "$dest/points"
 for f in sweep.json plan.toml chi.png; do
   [ -f "$run/$f" ] && cp "$run/$f" "$dest/"
 done
-for point in "$run"/points/*/; do
-  [ -f "$point/summary.json" ] || continue  # unfinished
+# the points sweep.json lists as finished for this plan (scripts/sweep_table.py read_points: a run
+# copied in to be extended to a larger output.rotations is not finished yet)
+finished=$(python3 -c 'import sys; sys.path.insert(0, sys.argv[1])
+from sweep_table import read_points
+for p in read_points([sys.argv[2]]):
+    if p.get("status") == "finished": print(p["folder"])' "$here/scripts" "$run/sweep.json")
+for folder in $finished; do
+  point="$run/$folder"
   p="$dest/points/$(basename "$point")"
   mkdir -p "$p"
   for f in $files; do
     [ -f "$point/$f" ] && cp "$point/$f" "$p/"
   done
 done
-echo "copied $(ls "$dest/points" | wc -l) finished point(s) of $run to $dest"
+echo "copied $(echo "$finished" | grep -c .) finished point(s) of $run to $dest"

@@ -6,8 +6,8 @@ reports of plans/four_systems_100_seeds.toml and plans/four_systems_500.toml (DI
     python3 scripts/four_systems.py REPORT.json [REPORT.json ...] [--json OUT.json] [--single-seed-sd SD]
 
 Rows: per system and run length, chi, h_b and h_s with errors as scripts/sweep_table.py gives them
-(sd/sqrt(n) over seeds; one seed: the run's block-averaged standard error, marked "(1 seed)", its
-chi's combined with --single-seed-sd), and
+(sd/sqrt(n) over seeds; one seed: the run's block-averaged standard error, marked "(1 seed)";
+chi's error uses --single-seed-sd as sweep_table.mean_error's known spread over fills), and
 the orbital and spin angular velocities' magnitudes (the drum turns clockwise, so drumdem's are
 negative; the study quotes magnitudes), then the study's row. "b" is species[0] of the scene: the
 big discs, but the LIGHT ones in the D-type scene (scenes/d_type.toml), so that chi > 0 there means
@@ -16,8 +16,9 @@ light discs inside, as in the study.
 The study's values (after 500 rotations; docs/model.md, "The study's systems"): S-type h_b = 22.06
 mm, h_s = 15.12 mm, omega_b = 15.45, omega_s = 15.67 1/s; D-type h_light = 31.89 mm, h_heavy =
 11.24 mm, omega_light = 12.99, omega_heavy = 15.58 1/s; S+D "clearer BNE rings than S-type"; S-D
-reversed (RBNE). Its claims are tested on the longest runs of each system: S-type chi > 0, D-type
-chi > 0, S+D chi > S-type chi, S-D chi < 0, each by more than two errors.
+reversed (RBNE). Its claims are tested at the longest run length that the systems of a claim all
+have: S-type chi > 0, D-type chi > 0, S+D chi > S-type chi, S-D chi < 0, each by more than two
+errors. A run found in two reports (copied from one plan into the other) counts once.
 """
 import argparse
 import json
@@ -26,7 +27,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sweep_table import group_rows, read_points, row_stats  # noqa: E402
+from sweep_table import read_points, row_stats  # noqa: E402
 
 
 def chi(h_b, h_s):
@@ -58,30 +59,28 @@ def main():
     ap.add_argument("--seed-key", default="fill.seed")
     ap.add_argument("--json", help="also write the rows and the claims here")
     ap.add_argument("--single-seed-sd", type=float, default=0.0,
-                    help="combined in quadrature with a one-seed row's chi error (the spread over fills, "
-                         "which one run cannot show; as scripts/phase_diagram.py)")
+                    help="the sd of chi over fills, which one run cannot show (sweep_table.mean_error; "
+                         "as scripts/phase_diagram.py)")
     args = ap.parse_args()
     points = read_points(args.report)
-    rows, unfinished = group_rows(points, args.seed_key)
-    by_system = {}  # name -> [(rotations, stats)], in run length order
-    for group in rows.values():
-        name = system_of(group[0])
-        if name is None:
-            continue
-        # the plans differ in output.rotations only: one row per (system, run length)
-        for length in sorted({round(p["rotations"]) for p in group}):
-            s = row_stats([p for p in group if round(p["rotations"]) == length], args.seed_key)
-            if s["seeds"] == 1:
-                s["chi"] = (s["chi"][0], math.hypot(s["chi"][1], args.single_seed_sd))
-            by_system.setdefault(name, []).append((length, s))
-    for v in by_system.values():
-        v.sort(key=lambda r: r[0])
+    # one run per (system, seed, run length): the 100- and 500-rotation plans hold the same scenes,
+    # and a run copied from one into the other is the same run
+    runs, unfinished = {}, 0
+    for p in points:
+        name = system_of(p)
+        if p.get("status") != "finished":
+            unfinished += 1
+        elif name is not None:
+            runs.setdefault((name, round(p["rotations"])), {}).setdefault(p["values"].get(args.seed_key), p)
+    by_system = {}  # name -> {run length: stats}
+    for (name, length), seeds in runs.items():
+        by_system.setdefault(name, {})[length] = row_stats(list(seeds.values()), args.seed_key, args.single_seed_sd)
 
     print("| system | run | seeds | χ | h_b [mm] | h_s [mm] | orbital \\|ω_b\\| / \\|ω_s\\| [1/s] | spin \\|ω_b\\| / \\|ω_s\\| [1/s] | χ per seed |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     out = {"rows": [], "claims": []}
     for name, _, h, w in SYSTEMS:
-        for length, s in by_system.get(name, []):
+        for length, s in sorted(by_system.get(name, {}).items()):
             (c, ce), (hb, hbe), (hs, hse) = s["chi"], s["h_b_mm"], s["h_s_mm"]
             one = " (1 seed)" if s["seeds"] == 1 else ""
             print(f"| {name} | drumdem, {length} rotations | {s['seeds']} | {c:.3f} ± {ce:.3f}{one} | {hb:.2f} ± {hbe:.2f} "
@@ -93,21 +92,24 @@ def main():
         else:
             print(f"| {name} | the study, 500 rotations | — | {STUDY_TEXT[name]} | — | — | — | — | — |")
 
-    longest = {name: v[-1][1] for name, v in by_system.items() if v}
     tests = [("S-type: BNE (χ > 0)", ["S-type"], lambda c: c["S-type"]),
              ("D-type: light discs inside (χ > 0)", ["D-type"], lambda c: c["D-type"]),
              ("S+D: clearer BNE than S-type (χ above S-type's)", ["S+D", "S-type"], lambda c: c["S+D"] - c["S-type"]),
              ("S−D: RBNE (χ < 0)", ["S−D"], lambda c: -c["S−D"])]
     print()
     for text, needs, diff in tests:
-        if not all(n in longest for n in needs):
+        # at the longest run length every system of the claim has (chi grows with rotations)
+        common = set.intersection(*(set(by_system.get(n, {})) for n in needs))
+        if not common:
             print(f"* {text}: not yet run")
             continue
-        d = diff({n: longest[n]["chi"][0] for n in needs})
-        e = math.sqrt(sum(longest[n]["chi"][1] ** 2 for n in needs))
-        runs = ", ".join(f"{n} {longest[n]['rotations']:.0f} rotations, {longest[n]['seeds']} seed(s)" for n in needs)
-        print(f"* {text}: {verdict(d, e)} (margin {d:+.3f} ± {e:.3f}; {runs})")
-        out["claims"].append({"claim": text, "margin": d, "error": e, "verdict": verdict(d, e)})
+        length = max(common)
+        at = {n: by_system[n][length] for n in needs}
+        d = diff({n: s["chi"][0] for n, s in at.items()})
+        e = math.sqrt(sum(s["chi"][1] ** 2 for s in at.values()))
+        seeds = ", ".join(f"{n} {s['seeds']} seed(s)" for n, s in at.items())
+        print(f"* {text}: {verdict(d, e)} (margin {d:+.3f} ± {e:.3f}; {length} rotations; {seeds})")
+        out["claims"].append({"claim": text, "rotations": length, "margin": d, "error": e, "verdict": verdict(d, e)})
     if unfinished:
         print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
     if args.json:

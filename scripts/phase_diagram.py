@@ -15,12 +15,14 @@ out and counted. Writes into --out (default RESULTS_DIR):
 * the Markdown tables on stdout, for docs/reproduction.md, with the study's two claims tested:
   "the curve shifts up as rb/rs grows" (per rhob/rhos, chi of each larger rb/rs minus chi of the
   next smaller one, with its error, and the crossings' order) and "BNE upper left, RBNE lower right"
-  (every pair of cells that contradicts it: a BNE cell at a larger rhob/rhos and a smaller or equal
-  rb/rs than an RBNE cell).
+  (every pair of cells that contradicts it: a BNE cell at a larger or equal rhob/rhos and a smaller
+  or equal rb/rs than an RBNE cell).
 
-Errors: the mean over seeds has the standard error sd/sqrt(n) (independent fills); one seed has the
+Errors: the mean over seeds has the standard error sd/sqrt(n) (independent fills), with sd at least
+--single-seed-sd (two or three fills that agree by luck do not show the spread); one seed has the
 run's block-averaged standard error (docs/verification.md, "Error bars"), combined in quadrature with
---single-seed-sd when given (the spread of chi over fills, which one run cannot show; default 0). A point is BNE when chi is
+--single-seed-sd when given (the spread of chi over fills, which one run cannot show; default 0), or
+an infinite error if the run recorded none (sweep_table.mean_error). A point is BNE when chi is
 more than two errors above 0, RBNE when more than two below, else undecided; the same against the
 cell's baseline (chi of the settled fill before the drum turns, docs/model.md) gives "mixed" where
 chi does not differ from that baseline by two errors. The crossing is the
@@ -64,8 +66,7 @@ def load_points(run):
 
 def cell_stats(runs, single_seed_sd=0.0):
     chis = [r["summary"]["chi"]["mean"] for r in runs]
-    se1 = math.hypot(runs[0]["summary"]["chi"]["standard_error"] or 0.0, single_seed_sd)
-    mean, err = mean_error(chis, se1)
+    mean, err = mean_error(chis, runs[0]["summary"]["chi"]["standard_error"], single_seed_sd)
     baseline = [r["summary"].get("chi_baseline_mixed_fill") for r in runs]
     baseline = [b for b in baseline if b is not None]
     verdict = "BNE" if mean - 2 * err > 0 else "RBNE" if mean + 2 * err < 0 else "undecided"
@@ -86,15 +87,18 @@ def cell_stats(runs, single_seed_sd=0.0):
 
 
 def crossing(curve):
-    """The chi = 0 crossing of one rb/rs curve [(x, chi, err)] sorted by x, or a bound."""
+    """The first chi = 0 crossing of one rb/rs curve [(x, chi, err)] sorted by x, with the number of
+    sign changes along it (more than one: a noisy or non-monotone curve, said in the table), or a
+    bound."""
+    changes = sum(1 for (_, c1, _), (_, c2, _) in zip(curve, curve[1:]) if (c1 > 0) != (c2 > 0))
     for (x1, c1, s1), (x2, c2, s2) in zip(curve, curve[1:]):
         if c1 == 0:
-            return {"rho_ratio": x1, "error": s1, "between": [x1, x1]}
+            return {"rho_ratio": x1, "error": s1, "between": [x1, x1], "sign_changes": changes}
         if (c1 > 0) != (c2 > 0):
             d = c2 - c1
             x0 = x1 - c1 * (x2 - x1) / d
             err = (x2 - x1) / d**2 * math.sqrt(c2**2 * s1**2 + c1**2 * s2**2)
-            return {"rho_ratio": x0, "error": err, "between": [x1, x2]}
+            return {"rho_ratio": x0, "error": err, "between": [x1, x2], "sign_changes": changes}
     if not curve:
         return None
     sign = "above" if curve[0][1] > 0 else "below"
@@ -105,8 +109,12 @@ def claims(table, crossings):
     """The study's claims about Figs. 5 and 6, tested on the finished cells (see the docstring)."""
     ratios = sorted({k[0] for k in table})
     shifts = []
-    for lo, hi in zip(ratios, ratios[1:]):
-        for x in sorted({k[1] for k in table if k[0] == lo} & {k[1] for k in table if k[0] == hi}):
+    for hi in ratios:
+        for x in sorted(k[1] for k in table if k[0] == hi):
+            below = [r for r in ratios if r < hi and (r, x) in table]  # the nearest finished smaller ratio
+            if not below:
+                continue
+            lo = below[-1]
             a, b = table[(lo, x)], table[(hi, x)]
             d, e = b["chi_mean"] - a["chi_mean"], math.hypot(a["chi_error"], b["chi_error"])
             shifts.append({"rb_over_rs": [lo, hi], "rhob_over_rhos": x, "chi_difference": d, "error": e,
@@ -233,7 +241,8 @@ def main():
         if c.get("rho_ratio") is None:
             print(f"| {r:g} | — | {c['note']} |")
         else:
-            print(f"| {r:g} | {c['rho_ratio']:.3f} ± {c['error']:.2g} | {c['between'][0]:g} and {c['between'][1]:g} |")
+            more = f" (the first of {c['sign_changes']} sign changes)" if c.get("sign_changes", 1) > 1 else ""
+            print(f"| {r:g} | {c['rho_ratio']:.3f} ± {c['error']:.2g}{more} | {c['between'][0]:g} and {c['between'][1]:g} |")
     print_claims(doc["claims"])
     if unfinished:
         print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)

@@ -5,8 +5,13 @@ velocities as the mean over that row's seeds.
 
 The error of a row is the standard error of the mean over its seeds, sd/sqrt(n) (the runs are
 independent fills), or, with one seed, the run's block-averaged standard error (docs/verification.md,
-"Error bars"), marked "(1 seed)". The per-seed chi follow in the last column. Species are read as
-the scene names them: the first is the big one (h_b), the second the small one (h_s).
+"Error bars"), marked "(1 seed)". The per-seed chi follow in the last column. Species are taken in
+the scene's order (the point's summary.json "species"): the first is b (h_b), the second s (h_s).
+
+A row is one combination of values and one run length: a point of a plan whose output.rotations
+was raised (its summary still that of the shorter run, before the sweep extends it) is not
+finished for that plan and is left out, and the same run given twice (one folder in two reports)
+counts once.
 
 With --flow, a table of the flow regime instead, one row per finished point: the rotation rate, the
 Froude number Fr = Omega^2 R / g (R and g from the point's scene.toml beside sweep.json), the
@@ -25,12 +30,15 @@ import sys
 import tomllib
 
 
-def mean_error(values, single_error):
-    """The mean of `values` over seeds and its error (see the module's docstring)."""
+def mean_error(values, single_error, spread=0.0):
+    """The mean of `values` over seeds and its error (see the module's docstring). `spread` is a
+    known sd of a run's result over fills: one seed's error is its own (`single_error`, None if
+    not recorded: an infinite error) combined with it, and n seeds' error is at least
+    spread/sqrt(n), since two or three seeds that agree by luck do not show the spread."""
     m = statistics.fmean(values)
     if len(values) > 1:
-        return m, statistics.stdev(values) / math.sqrt(len(values))
-    return m, single_error
+        return m, max(statistics.stdev(values), spread) / math.sqrt(len(values))
+    return m, math.inf if single_error is None else math.hypot(single_error, spread)
 
 
 def with_error(entry, digits=3):
@@ -41,13 +49,38 @@ def with_error(entry, digits=3):
     return f"{entry['mean']:.{digits}f}" + (f" ± {se:.2g}" if se is not None else "")
 
 
+def plan_rotations(report):
+    """The plan's output.rotations from its [set] (None if an axis varies it or it is not set)."""
+    for s in report.get("set", []):
+        key, _, value = s.partition("=")
+        if key == "output.rotations":
+            return float(value)
+    return None
+
+
 def read_points(report_paths):
-    """The points of one or more reports, each with the folder of its report as "report_dir"."""
-    points = []
+    """The points of one or more reports, each with the folder of its report as "report_dir" and
+    its species in the scene's order as "species"; a finished point whose run is shorter than its
+    plan's output.rotations (copied in to be extended) is marked "status": "to extend", and a
+    folder already read from another report is skipped."""
+    points, seen = [], set()
     for path in report_paths:
         with open(path) as f:
-            for p in json.load(f)["points"]:
-                points.append(dict(p, report_dir=os.path.dirname(os.path.abspath(path))))
+            report = json.load(f)
+        total = plan_rotations(report)
+        for p in report["points"]:
+            report_dir = os.path.dirname(os.path.abspath(path))
+            folder = os.path.realpath(os.path.join(report_dir, p["folder"]))
+            if folder in seen:
+                continue
+            seen.add(folder)
+            p = dict(p, report_dir=report_dir)
+            if p.get("status") == "finished":
+                with open(os.path.join(folder, "summary.json")) as f:
+                    p["species"] = json.load(f)["species"]
+                if total is not None and p["rotations"] < total - 0.5:
+                    p["status"] = "to extend"
+            points.append(p)
     return points
 
 
@@ -59,22 +92,24 @@ def group_rows(points, seed_key):
             unfinished += 1
             continue
         key = tuple((k, v) for k, v in sorted(p["values"].items()) if k != seed_key)
-        rows.setdefault(key, []).append(p)
+        rows.setdefault(key + (("rotations", round(p["rotations"])),), []).append(p)
     return rows, unfinished
 
 
-def row_stats(points, seed_key):
-    """One row's means over its seeds, with errors (see the module's docstring); h in mm."""
-    big, small = list(points[0]["h_m"].keys())[:2]
+def row_stats(points, seed_key, spread=0.0):
+    """One row's means over its seeds, with errors (see the module's docstring); h in mm. `spread`
+    (mean_error) applies to chi."""
+    big, small = points[0]["species"][:2]
 
-    def stat(get, err, scale=1.0):
-        return mean_error([get(p) * scale for p in points], err(points[0]) * scale)
+    def stat(get, err, scale=1.0, known=0.0):
+        e = err(points[0])
+        return mean_error([get(p) * scale for p in points], None if e is None else e * scale, known)
 
     seeds = sorted(points, key=lambda p: p["values"].get(seed_key, 0))
     return {
         "seeds": len(points),
         "rotations": min(p["rotations"] for p in points),
-        "chi": stat(lambda p: p["chi"]["mean"], lambda p: p["chi"]["standard_error"]),
+        "chi": stat(lambda p: p["chi"]["mean"], lambda p: p["chi"]["standard_error"], known=spread),
         "h_b_mm": stat(lambda p: p["h_m"][big]["mean"], lambda p: p["h_m"][big]["standard_error"], 1e3),
         "h_s_mm": stat(lambda p: p["h_m"][small]["mean"], lambda p: p["h_m"][small]["standard_error"], 1e3),
         "orbital": tuple(statistics.fmean(p["orbital_rad_s"][s]["mean"] for p in points) for s in (big, small)),
@@ -105,7 +140,7 @@ def flow_rows(points):
             scene = tomllib.load(f)
         drum = scene["drum"]
         omega = 2 * math.pi * drum["rotation_rpm"] / 60
-        big, small = list(p["orbital_rad_s"].keys())[:2]
+        big, small = p["species"][:2]
         rows.append({"rpm": drum["rotation_rpm"], "fr": omega ** 2 * drum["diameter_m"] / 2 / scene["gravity_m_s2"],
                      "wall_rad_s": (-1 if drum.get("clockwise", True) else 1) * omega,
                      "with_drum": p.get("with_drum_fraction"), "free_flight": p.get("free_flight_fraction"),
@@ -144,7 +179,7 @@ def main():
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for key, group in rows.items():
         s = row_stats(group, args.seed_key)
-        name = ", ".join(f"{k} = {v}" for k, v in key) or "(all)"
+        name = ", ".join(f"{k} = {v}" for k, v in key if k != "rotations") or "(all)"
         print(f"| {name} | {markdown_cells(s)} |")
     if args.study:
         c, hb, hs = (float(x) for x in args.study.split(","))
