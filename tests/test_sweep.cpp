@@ -330,6 +330,16 @@ TEST(Sweep, ARaisedTotalExtendsFinishedPointsToTheLongerRunsResult) {
   const fs::path short_plan = write_plan(dir, axes, 0.1, "short.toml"),
                  long_plan = write_plan(dir, axes, 0.2, "long.toml");
   ASSERT_EQ(run({"sweep", short_plan.string(), "--out", out.string(), "--workers", "2"}).status, 0);
+  // Before the rerun the longer plan's report lists the shorter runs as to be extended, not finished.
+  ASSERT_EQ(run({"sweep", long_plan.string(), "--out", out.string(), "--report"}).status, 0);
+  const nlohmann::json before = read_json(out / "sweep.json");
+  ASSERT_EQ(before["points"].size(), 2u);
+  for (const nlohmann::json& p : before["points"]) {
+    EXPECT_EQ(p["status"], "to extend") << p.dump();
+    EXPECT_FALSE(p.contains("chi")) << p.dump();
+    // the shorter run's rotations (it stops at the first step past 0.1), not the plan's 0.2
+    EXPECT_NEAR(p["rotations"].get<double>(), 0.1, 1e-3) << p.dump();
+  }
   const Result extended = run({"sweep", long_plan.string(), "--out", out.string(), "--workers", "2"});
   ASSERT_EQ(extended.status, 0) << extended.output;
   EXPECT_NE(extended.output.find("ran 2, skipped 0"), std::string::npos) << extended.output;

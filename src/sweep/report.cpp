@@ -26,7 +26,7 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(in, nullptr, false);
 }
 
-nlohmann::json point_entry(const Plan& plan, const std::string& out_dir, std::size_t k) {
+nlohmann::json point_entry(const Plan& plan, const std::string& out_dir, std::size_t k, const std::string& scene) {
   const std::string folder = point_folder(plan, out_dir, k);
   nlohmann::json e;
   e["index"] = k;
@@ -36,10 +36,14 @@ nlohmann::json point_entry(const Plan& plan, const std::string& out_dir, std::si
   e["base"] = base.empty() ? nlohmann::json(nullptr) : nlohmann::json(base);
   const nlohmann::json record = read_point_record(folder);
   const nlohmann::json summary = read_json(fs::path(folder) / "summary.json");
-  const bool finished = summary.is_object() && summary.contains("chi");
-  if (finished)
+  const bool summarised = summary.is_object() && summary.contains("chi");
+  const bool finished = summarised && folder_state(folder, scene) == FolderState::finished;
+  if (finished) {
     e["status"] = "finished";
-  else if (record.is_object() && record.contains("last"))
+  } else if (summarised) {  // a shorter run of this scene, to be extended to the plan's total
+    e["status"] = "to extend";
+    if (summary.contains("rotations")) e["rotations"] = summary["rotations"];
+  } else if (record.is_object() && record.contains("last"))
     e["status"] = record["last"].value("status", "unknown");
   else
     e["status"] = "not run";
@@ -145,7 +149,7 @@ std::string figure_script(const Plan& plan, const Figure& f, const std::string& 
 
 }  // namespace
 
-ReportResult write_report(const Plan& plan, const std::string& out_dir) {
+ReportResult write_report(const Plan& plan, const std::string& out_dir, const std::vector<std::string>& scenes) {
   ReportResult r;
   r.points = point_count(plan);
   nlohmann::json j;
@@ -161,7 +165,7 @@ ReportResult write_report(const Plan& plan, const std::string& out_dir) {
   }
   j["points"] = nlohmann::json::array();
   for (std::size_t k = 0; k < r.points; ++k) {
-    j["points"].push_back(point_entry(plan, out_dir, k));
+    j["points"].push_back(point_entry(plan, out_dir, k, scenes.at(k)));
     if (j["points"].back()["status"] == "finished") ++r.finished;
   }
   const Figure f = choose_axes(plan);

@@ -11,6 +11,7 @@
 // without a numeric axis to put along x: the report says so and writes sweep.json alone.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "src/sweep/plan.hpp"
 
@@ -24,8 +25,11 @@ struct ReportResult {
 };
 
 // Writes OUT/sweep.json (atomically) and, where the plan allows one, OUT/chi.png (.dat and .gp
-// beside it). A gnuplot failure is a warning in plot_note, not an error.
-ReportResult write_report(const Plan& plan, const std::string& out_dir);
+// beside it). A gnuplot failure is a warning in plot_note, not an error. `scenes` are the points'
+// resolved scenes (check_points): a point whose summary.json belongs to a run of the same scene
+// with a smaller output.rotations (the plan raised it; the sweep extends the run) is "to extend",
+// with its run's rotations but not its results, never "finished".
+ReportResult write_report(const Plan& plan, const std::string& out_dir, const std::vector<std::string>& scenes);
 
 // OUT/sweep.json as written by write_report; null when it is missing or damaged.
 nlohmann::json read_report(const std::string& out_dir);

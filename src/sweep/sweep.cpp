@@ -119,10 +119,11 @@ void list_points(const Plan& plan, const std::string& out_dir) {
   throw drum::RunInterrupted(sig, os.str());
 }
 
-void report_and_finish(const Plan& plan, const SweepOptions& o, const std::string& out_dir, std::size_t ran,
-                       std::size_t skipped, const std::vector<std::string>& failures, std::size_t failed, int sig) {
+void report_and_finish(const SweepContext& ctx, const SweepOptions& o, std::size_t ran, std::size_t skipped,
+                       const std::vector<std::string>& failures, std::size_t failed, int sig) {
+  const std::string& out_dir = ctx.out_dir;
   if (sig == 0 && !o.point) {
-    const ReportResult r = write_report(plan, out_dir);
+    const ReportResult r = write_report(*ctx.plan, out_dir, ctx.scenes);
     std::cerr << "drumdem sweep: " << r.finished << " of " << r.points << " points finished; " << r.json_path << "; "
               << r.plot_note << "\n";
   }
@@ -152,7 +153,7 @@ void run_sweep(const SweepOptions& o) {
 
   if (o.list) return list_points(plan, out_dir);
   if (o.report) {
-    const ReportResult r = write_report(plan, out_dir);
+    const ReportResult r = write_report(plan, out_dir, scenes);
     std::cout << r.json_path << ": " << r.finished << " of " << r.points << " points finished\n"
               << (r.plot_path.empty() ? "" : r.plot_path + ": ") << r.plot_note << "\n";
     return;
@@ -174,7 +175,7 @@ void run_sweep(const SweepOptions& o) {
     const MpiOutcome m = run_mpi(ctx, o.workers > 0 ? o.workers : 1);
     if (m.rank == 0) {
       output::write_text_atomically((fs::path(out_dir) / "plan.toml").string(), read_text(o.plan_path));
-      report_and_finish(plan, o, out_dir, m.ran, m.skipped, m.local.failures, m.failed, m.interrupted_by);
+      report_and_finish(ctx, o, m.ran, m.skipped, m.local.failures, m.failed, m.interrupted_by);
     } else if (m.local.interrupted_by) {
       interrupted(m.local.interrupted_by, o.plan_path, out_dir);
     }
@@ -186,7 +187,7 @@ void run_sweep(const SweepOptions& o) {
   const int slots = o.point ? 1 : o.workers > 0 ? o.workers : std::max(1, cores / threads);
   CountingSource source(o.point.value_or(0), o.point ? *o.point + 1 : n);
   const PoolResult r = run_pool(ctx, source, slots);
-  report_and_finish(plan, o, out_dir, r.ran, r.skipped, r.failures, r.failures.size(), r.interrupted_by);
+  report_and_finish(ctx, o, r.ran, r.skipped, r.failures, r.failures.size(), r.interrupted_by);
 }
 
 }  // namespace drumdem::sweep
