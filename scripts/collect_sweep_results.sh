@@ -20,12 +20,11 @@ mkdir -p "$dest/points"
 for f in sweep.json plan.toml chi.png; do
   [ -f "$run/$f" ] && cp "$run/$f" "$dest/"
 done
-# the points sweep.json lists as finished for this plan (scripts/sweep_table.py read_points: a run
-# copied in to be extended to a larger output.rotations is not finished yet)
-finished=$(python3 -c 'import sys; sys.path.insert(0, sys.argv[1])
-from sweep_table import read_points
-for p in read_points([sys.argv[2]]):
-    if p.get("status") == "finished": print(p["folder"])' "$here/scripts" "$run/sweep.json")
+# the points sweep.json lists as finished for this plan (a shorter run waiting to be extended to
+# a raised output.rotations is "to extend" there, docs/sweep.md "Report")
+finished=$(python3 -c 'import json, sys
+for p in json.load(open(sys.argv[1]))["points"]:
+    if p.get("status") == "finished": print(p["folder"])' "$run/sweep.json")
 for folder in $finished; do
   point="$run/$folder"
   p="$dest/points/$(basename "$point")"

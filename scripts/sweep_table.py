@@ -8,10 +8,10 @@ independent fills), or, with one seed, the run's block-averaged standard error (
 "Error bars"), marked "(1 seed)". The per-seed chi follow in the last column. Species are taken in
 the scene's order (the point's summary.json "species"): the first is b (h_b), the second s (h_s).
 
-A row is one combination of values and one run length: a point of a plan whose output.rotations
-was raised (its summary still that of the shorter run, before the sweep extends it) is not
-finished for that plan and is left out, and the same run given twice (one folder in two reports)
-counts once.
+A row is one combination of values and one run length, of the points the report lists as
+finished (a shorter run waiting to be extended to a raised output.rotations is "to extend" in a
+report of drumdem 753bbe4 or later, and left out); the same run given twice (one folder in two
+reports) counts once.
 
 With --flow, a table of the flow regime instead, one row per finished point: the rotation rate, the
 Froude number Fr = Omega^2 R / g (R and g from the point's scene.toml beside sweep.json), the
@@ -49,25 +49,14 @@ def with_error(entry, digits=3):
     return f"{entry['mean']:.{digits}f}" + (f" ± {se:.2g}" if se is not None else "")
 
 
-def plan_rotations(report):
-    """The plan's output.rotations from its [set] (None if an axis varies it or it is not set)."""
-    for s in report.get("set", []):
-        key, _, value = s.partition("=")
-        if key == "output.rotations":
-            return float(value)
-    return None
-
-
 def read_points(report_paths):
     """The points of one or more reports, each with the folder of its report as "report_dir" and
-    its species in the scene's order as "species"; a finished point whose run is shorter than its
-    plan's output.rotations (copied in to be extended) is marked "status": "to extend", and a
-    folder already read from another report is skipped."""
+    a finished point's species in the scene's order as "species"; a folder already read from
+    another report is skipped."""
     points, seen = [], set()
     for path in report_paths:
         with open(path) as f:
             report = json.load(f)
-        total = plan_rotations(report)
         for p in report["points"]:
             report_dir = os.path.dirname(os.path.abspath(path))
             folder = os.path.realpath(os.path.join(report_dir, p["folder"]))
@@ -78,8 +67,6 @@ def read_points(report_paths):
             if p.get("status") == "finished":
                 with open(os.path.join(folder, "summary.json")) as f:
                     p["species"] = json.load(f)["species"]
-                if total is not None and p["rotations"] < total - 0.5:
-                    p["status"] = "to extend"
             points.append(p)
     return points
 
