@@ -60,7 +60,7 @@ def load_points(run):
         rb, rs = species[0]["radius_m"], species[1]["radius_m"]
         rhob, rhos = species[0]["density_kg_m3"], species[1]["density_kg_m3"]
         key = (round(rb / rs, 6), round(rhob / rhos, 6))
-        cells.setdefault(key, []).append({"seed": p["values"].get("fill.seed"), "summary": summary})
+        cells.setdefault(key, []).append({"seed": p["values"].get("fill.seed"), "summary": summary, "folder": folder})
     return report, cells, unfinished
 
 

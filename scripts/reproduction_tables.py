@@ -19,6 +19,7 @@ PAGE = ROOT / "docs" / "reproduction.md"
 BLOCKS = {  # marker name: the command whose stdout the block is
     "phase-diagram table": ["scripts/phase_diagram.py", "results/phase_diagram", "--single-seed-sd", "0.024",
                             "--tables-only"],
+    "chi windows table": ["scripts/chi_windows.py", "results/phase_diagram"],
 }
 
 

@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""Does 100 rotations settle Figs. 5 and 6? chi of every finished phase-diagram cell in successive
+windows of rotations, the crossing chi = 0 of each rb/rs curve in each window, and the slope of chi
+over the run's second half: how far the conclusions drawn at rotation 100 still move with time (the
+study's values are after 500 rotations; docs/reproduction.md).
+
+    python3 scripts/chi_windows.py RESULTS_DIR [--windows 20-40,40-60,60-80,80-100] [--slope-from 50]
+
+RESULTS_DIR as for scripts/phase_diagram.py (sweep.json, points/*/summary.json and timeseries.csv,
+one sample per rotation). Prints Markdown tables on stdout and writes nothing. A cell with several
+fills shows the mean over them of each window's chi and of the slope.
+
+A window lo-hi holds the samples after rotation lo up to rotation hi (20 samples for 80-100, the
+last-20-rotations average of summary.json when the run's samples fall just after whole rotations).
+
+Errors: a window's mean chi over its per-rotation samples has the standard error of the means of
+blocks of the size the run's own block averaging chose for its last window (summary.json
+chi.block_size_samples; docs/verification.md, "Error bars"). These are the errors of one fill's
+time average only: the windows of one run share its fill, so the fill-to-fill spread (0.024) is
+common to them and cancels when one window is compared with another (over several fills: the
+fills' own errors combined, sqrt(sum se^2)/n). The crossings are
+phase_diagram.crossing's interpolation with these errors. The slope is the least-squares line
+through the samples from --slope-from to the run's end, its standard error from the residuals as
+if the samples were independent (they are, to the block averaging's resolution, in these runs).
+"""
+import argparse
+import csv
+import math
+import os
+import statistics
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from phase_diagram import crossing, load_points  # noqa: E402
+
+
+def samples(folder):
+    """(rotation, chi) per row of a point's timeseries.csv."""
+    with open(os.path.join(folder, "timeseries.csv")) as f:
+        return [(float(r["rotations"]), float(r["chi"])) for r in csv.DictReader(f)]
+
+
+def window_mean(rows, lo, hi, block):
+    x = [c for n, c in rows if lo + 0.5 < n <= hi + 0.5]  # (lo, hi]: the windows do not share a sample
+    blocks = [statistics.fmean(x[i:i + block]) for i in range(0, len(x) - block + 1, block)]
+    if len(blocks) < 2:
+        return None
+    return statistics.fmean(x), statistics.stdev(blocks) / math.sqrt(len(blocks))
+
+
+def slope(rows, start):
+    """chi's least-squares slope per 100 rotations from rotation `start` on, with its standard error."""
+    pts = [(n, c) for n, c in rows if n >= start - 1e-6]
+    if len(pts) < 3:
+        return None
+    mn, mc = statistics.fmean(n for n, _ in pts), statistics.fmean(c for _, c in pts)
+    sxx = sum((n - mn) ** 2 for n, _ in pts)
+    b = sum((n - mn) * (c - mc) for n, c in pts) / sxx
+    res = sum((c - mc - b * (n - mn)) ** 2 for n, c in pts) / (len(pts) - 2)
+    return 100 * b, 100 * math.sqrt(res / sxx)
+
+
+def combine(entries):
+    """The mean over a cell's fills of (value, error) entries and the error of that mean from the
+    fills' own errors (their time averages' noise; the fills' spread is common to all windows)."""
+    if not entries or any(e is None for e in entries):
+        return None
+    n = len(entries)
+    return statistics.fmean(v for v, _ in entries), math.sqrt(sum(e * e for _, e in entries)) / n
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run")
+    ap.add_argument("--windows", default="20-40,40-60,60-80,80-100")
+    ap.add_argument("--slope-from", type=float, default=50.0)
+    args = ap.parse_args()
+    windows = [tuple(float(v) for v in w.split("-")) for w in args.windows.split(",")]
+    _, cells, _ = load_points(args.run)
+    table = {}
+    for key, runs in cells.items():
+        per_run = []
+        for run in runs:
+            rows = samples(run["folder"])
+            block = run["summary"]["chi"].get("block_size_samples") or 1
+            per_run.append(([window_mean(rows, lo, hi, block) for lo, hi in windows], slope(rows, args.slope_from)))
+        table[key] = {"windows": [combine([w[i] for w, _ in per_run]) for i in range(len(windows))],
+                      "slope": combine([s for _, s in per_run]), "seeds": len(runs)}
+
+    def cell(w):
+        return "—" if w is None else f"{w[0]:.3f} ± {w[1]:.3f}"
+
+    names = [f"{lo:g}–{hi:g}" for lo, hi in windows]
+    print("| r_b/r_s | ρ_b/ρ_s | seeds | " + " | ".join(f"χ, rotations {n}" for n in names)
+          + f" | slope of χ from rotation {args.slope_from:g} [per 100 rotations] |")
+    print("| --- | --- | --- | " + " | ".join("---" for _ in names) + " | --- |")
+    for k in sorted(table):
+        t = table[k]
+        s = "—" if t["slope"] is None else f"{t['slope'][0]:+.3f} ± {t['slope'][1]:.3f}"
+        print(f"| {k[0]:g} | {k[1]:g} | {t['seeds']} | " + " | ".join(cell(w) for w in t["windows"]) + f" | {s} |")
+
+    print("\n| r_b/r_s | " + " | ".join(f"crossing χ = 0, rotations {n}" for n in names) + " |")
+    print("| --- | " + " | ".join("---" for _ in names) + " |")
+    for r in sorted({k[0] for k in table}):
+        out = []
+        for i in range(len(windows)):
+            curve = [(k[1], *table[k]["windows"][i]) for k in sorted(table) if k[0] == r and table[k]["windows"][i]]
+            c = crossing(curve)
+            out.append("—" if c is None or c.get("rho_ratio") is None else f"{c['rho_ratio']:.3f} ± {c['error']:.3f}")
+        print(f"| {r:g} | " + " | ".join(out) + " |")
+
+
+if __name__ == "__main__":
+    main()
