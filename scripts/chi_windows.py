@@ -10,18 +10,23 @@ RESULTS_DIR as for scripts/phase_diagram.py (sweep.json, points/*/summary.json a
 one sample per rotation). Prints Markdown tables on stdout and writes nothing. A cell with several
 fills shows the mean over them of each window's chi and of the slope.
 
-A window lo-hi holds the samples after rotation lo up to rotation hi (20 samples for 80-100, the
-last-20-rotations average of summary.json when the run's samples fall just after whole rotations).
+A window lo-hi holds the samples after rotation lo up to rotation hi: 20 samples for 80-100, where
+summary.json's average over the last 20 rotations may hold 21 (whether the sample at rotation 80
+falls inside its window depends on the rounding of the run's time), so this column and the
+phase-diagram table can differ in the third digit.
 
-Errors: a window's mean chi over its per-rotation samples has the standard error of the means of
-blocks of the size the run's own block averaging chose for its last window (summary.json
-chi.block_size_samples; docs/verification.md, "Error bars"). These are the errors of one fill's
-time average only: the windows of one run share its fill, so the fill-to-fill spread (0.024) is
-common to them and cancels when one window is compared with another (over several fills: the
-fills' own errors combined, sqrt(sum se^2)/n). The crossings are
-phase_diagram.crossing's interpolation with these errors. The slope is the least-squares line
-through the samples from --slope-from to the run's end, its standard error from the residuals as
-if the samples were independent (they are, to the block averaging's resolution, in these runs).
+Errors: the per-rotation samples of chi are correlated (the lag-1 autocorrelation of their
+residuals about the second half's trend is 0.4-0.7 in most cells), and a window of 20 samples is
+too short for block averaging to see it. So each run's lag-1 autocorrelation r is measured on the
+residuals about the least-squares line through its samples from --slope-from to its end, and the
+AR(1) factor sqrt((1 + r)/(1 - r)) (r < 0 taken as 0) widens both the standard error of a window's
+mean (sd/sqrt(n)) and that of the line's slope (from its residuals), per 100 rotations
+(Bartlett's large-sample variance of a mean of an AR(1) series; for a slope against time the same
+factor, the regressor being itself smooth). These are the errors of one fill's time average only:
+the windows of one run share its fill, so the fill-to-fill spread (0.024) is common to them and
+cancels when one window is compared with another (over several fills: the fills' own errors
+combined, sqrt(sum se^2)/n). The crossings are phase_diagram.crossing's interpolation with these
+errors.
 """
 import argparse
 import csv
@@ -40,24 +45,31 @@ def samples(folder):
         return [(float(r["rotations"]), float(r["chi"])) for r in csv.DictReader(f)]
 
 
-def window_mean(rows, lo, hi, block):
-    x = [c for n, c in rows if lo + 0.5 < n <= hi + 0.5]  # (lo, hi]: the windows do not share a sample
-    blocks = [statistics.fmean(x[i:i + block]) for i in range(0, len(x) - block + 1, block)]
-    if len(blocks) < 2:
-        return None
-    return statistics.fmean(x), statistics.stdev(blocks) / math.sqrt(len(blocks))
-
-
-def slope(rows, start):
-    """chi's least-squares slope per 100 rotations from rotation `start` on, with its standard error."""
-    pts = [(n, c) for n, c in rows if n >= start - 1e-6]
-    if len(pts) < 3:
+def trend(rows, start):
+    """The least-squares line through chi from rotation `start` on: (slope per rotation, its standard
+    error as if the samples were independent, the residuals' lag-1 autocorrelation)."""
+    pts = [(n, c) for n, c in rows if n > start - 0.5]
+    if len(pts) < 4:
         return None
     mn, mc = statistics.fmean(n for n, _ in pts), statistics.fmean(c for _, c in pts)
     sxx = sum((n - mn) ** 2 for n, _ in pts)
     b = sum((n - mn) * (c - mc) for n, c in pts) / sxx
-    res = sum((c - mc - b * (n - mn)) ** 2 for n, c in pts) / (len(pts) - 2)
-    return 100 * b, 100 * math.sqrt(res / sxx)
+    e = [c - mc - b * (n - mn) for n, c in pts]
+    ss = sum(x * x for x in e)
+    r = sum(x * y for x, y in zip(e, e[1:])) / ss if ss > 0 else 0.0
+    return b, math.sqrt(ss / (len(pts) - 2) / sxx), r
+
+
+def ar1_factor(r):
+    r = min(max(r, 0.0), 0.95)  # a negative estimate does not narrow the error
+    return math.sqrt((1 + r) / (1 - r))
+
+
+def window_mean(rows, lo, hi, factor):
+    x = [c for n, c in rows if lo + 0.5 < n <= hi + 0.5]  # (lo, hi]: the windows do not share a sample
+    if len(x) < 2:
+        return None
+    return statistics.fmean(x), factor * statistics.stdev(x) / math.sqrt(len(x))
 
 
 def combine(entries):
@@ -82,8 +94,10 @@ def main():
         per_run = []
         for run in runs:
             rows = samples(run["folder"])
-            block = run["summary"]["chi"].get("block_size_samples") or 1
-            per_run.append(([window_mean(rows, lo, hi, block) for lo, hi in windows], slope(rows, args.slope_from)))
+            t = trend(rows, args.slope_from)
+            f = ar1_factor(t[2]) if t else math.inf
+            per_run.append(([window_mean(rows, lo, hi, f) for lo, hi in windows],
+                            None if t is None else (100 * t[0], 100 * f * t[1])))
         table[key] = {"windows": [combine([w[i] for w, _ in per_run]) for i in range(len(windows))],
                       "slope": combine([s for _, s in per_run]), "seeds": len(runs)}
 
