@@ -18,8 +18,10 @@ phase-diagram table can differ in the third digit.
 Errors: the per-rotation samples of chi are correlated (the lag-1 autocorrelation of their
 residuals about the second half's trend is 0.4-0.7 in most cells), and a window of 20 samples is
 too short for block averaging to see it. So each run's lag-1 autocorrelation r is measured on the
-residuals about the least-squares line through its samples from --slope-from to its end, and the
-AR(1) factor sqrt((1 + r)/(1 - r)) (r < 0 taken as 0) widens both the standard error of a window's
+residuals about the least-squares line through its samples from --slope-from to its end, corrected
+for its small-sample bias as the engine's summary does (phi = (n r + 1)/(n - 3), Kendall 1954;
+docs/verification.md, "Error bars of time averages"), and the AR(1) factor
+sqrt((1 + phi)/(1 - phi)) (phi in [0, 0.95]) widens both the standard error of a window's
 mean (sd/sqrt(n)) and that of the line's slope (from its residuals), per 100 rotations
 (Bartlett's large-sample variance of a mean of an AR(1) series; for a slope against time the same
 factor, the regressor being itself smooth). These are the errors of one fill's time average only:
@@ -47,7 +49,7 @@ def samples(folder):
 
 def trend(rows, start):
     """The least-squares line through chi from rotation `start` on: (slope per rotation, its standard
-    error as if the samples were independent, the residuals' lag-1 autocorrelation)."""
+    error as if the samples were independent, the residuals' lag-1 autocorrelation, the samples)."""
     pts = [(n, c) for n, c in rows if n > start - 0.5]
     if len(pts) < 4:
         return None
@@ -57,12 +59,16 @@ def trend(rows, start):
     e = [c - mc - b * (n - mn) for n, c in pts]
     ss = sum(x * x for x in e)
     r = sum(x * y for x, y in zip(e, e[1:])) / ss if ss > 0 else 0.0
-    return b, math.sqrt(ss / (len(pts) - 2) / sxx), r
+    return b, math.sqrt(ss / (len(pts) - 2) / sxx), r, len(pts)
 
 
-def ar1_factor(r):
-    r = min(max(r, 0.0), 0.95)  # a negative estimate does not narrow the error
-    return math.sqrt((1 + r) / (1 - r))
+def ar1_factor(r, n):
+    """sqrt((1 + phi)/(1 - phi)) with phi the lag-1 autocorrelation r of n samples corrected for
+    its small-sample bias and taken in [0, 0.95], as the engine does (docs/verification.md, "Error
+    bars of time averages")."""
+    phi = (n * r + 1) / (n - 3) if n >= 8 else r
+    phi = min(max(phi, 0.0), 0.95)  # a negative estimate does not narrow the error
+    return math.sqrt((1 + phi) / (1 - phi))
 
 
 def window_mean(rows, lo, hi, factor):
@@ -95,7 +101,7 @@ def main():
         for run in runs:
             rows = samples(run["folder"])
             t = trend(rows, args.slope_from)
-            f = ar1_factor(t[2]) if t else math.inf
+            f = ar1_factor(t[2], t[3]) if t else math.inf
             per_run.append(([window_mean(rows, lo, hi, f) for lo, hi in windows],
                             None if t is None else (100 * t[0], 100 * f * t[1])))
         table[key] = {"windows": [combine([w[i] for w, _ in per_run]) for i in range(len(windows))],

@@ -4,7 +4,9 @@
 // large n), white noise (phi = 0), and the degenerate short series.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "src/drum/block_average.hpp"
@@ -55,6 +57,46 @@ TEST(BlockAverage, RecoversTheCorrelatedErrorOfAnAr1Series) {
   }
 }
 
+// A window of 20 samples (one a rotation, the drum's summary) of a series correlated from one
+// sample to the next: blocking alone cannot resolve it (its levels have 10 and 5 blocks, their
+// estimates too uncertain to rise above the naive one), the lag-1 widening does. Over 400 series
+// with phi = 0.6 (the drum's chi: 0.4-0.7 about its trend): the median ratio of the reported error
+// to the exact one, and that of blocking's own level.
+TEST(BlockAverage, AShortCorrelatedWindowIsWidenedByItsLag1Autocorrelation) {
+  const std::size_t n = 20;
+  const double phi = 0.6, sigma = 1.0;
+  const double exact = ar1_standard_error(n, phi, sigma);
+  std::vector<double> reported, blocking;
+  for (std::uint64_t seed = 1; seed <= 400; ++seed) {
+    const BlockAverage b = block_average(ar1(n, phi, sigma, seed));
+    ASSERT_TRUE(b.standard_error && b.ar1_standard_error && b.lag1_autocorrelation);
+    for (const BlockLevel& L : b.levels)
+      if (L.block_size == b.block_size) blocking.push_back(L.standard_error / exact);
+    reported.push_back(*b.standard_error / exact);
+    EXPECT_GE(*b.standard_error, b.levels[0].standard_error);  // never below the naive error
+    EXPECT_EQ(b.method, *b.ar1_standard_error > blocking.back() * exact ? "lag-1 (AR(1))" : "blocking");
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  // phi from 20 samples after the bias correction (block_average.cpp) still leaves the widened
+  // error ~10 % low (the naive error about the sample mean is low too); blocking alone is low by
+  // about the naive factor sqrt((1-phi)/(1+phi)) = 0.5
+  std::printf("median ratio to the exact error: reported %.3f, blocking alone %.3f\n", median(reported),
+              median(blocking));
+  EXPECT_GT(median(reported), 0.8);
+  EXPECT_LT(median(reported), 1.2);
+  EXPECT_LT(median(blocking), 0.65);
+  // white noise of the same length is not widened beyond a few per cent (phi < 0 is taken as 0)
+  std::vector<double> white;
+  for (std::uint64_t seed = 1; seed <= 400; ++seed)
+    white.push_back(*block_average(ar1(n, 0.0, sigma, seed)).standard_error / ar1_standard_error(n, 0.0, sigma));
+  std::printf("white noise: median ratio %.3f\n", median(white));
+  EXPECT_GT(median(white), 0.9);
+  EXPECT_LT(median(white), 1.15);
+}
+
 TEST(BlockAverage, WhiteNoiseKeepsTheNaiveError) {
   const std::size_t n = 1 << 14;
   const BlockAverage b = block_average(ar1(n, 0.0, 1.0, 5));
@@ -81,7 +123,10 @@ TEST(BlockAverage, ShortSeriesAreTreatedAsIndependentAndSaySo) {
   EXPECT_EQ(b.block_size, 1u);
   EXPECT_FALSE(b.plateau);
   // mean 7/3, sum of squares about it 14/3: SE = sqrt(14/3 / 2 / 3)
+  // mean 7/3, deviations -4/3, -1/3, 5/3: lag-1 sum 4/9 - 5/9 < 0, so no widening
   EXPECT_NEAR(*b.standard_error, std::sqrt(14.0 / 18.0), 1e-12);
+  EXPECT_NEAR(*b.lag1_autocorrelation, (-1.0 / 9) / (14.0 / 3), 1e-12);
+  EXPECT_EQ(b.method, "blocking");
   EXPECT_NE(b.reason.find("independent"), std::string::npos);
 }
 

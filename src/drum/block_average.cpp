@@ -1,6 +1,7 @@
 // Block averaging of a correlated series (src/drum/block_average.hpp; Flyvbjerg & Petersen 1989).
 #include "src/drum/block_average.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace drumdem::drum {
@@ -50,16 +51,38 @@ BlockAverage block_average(const std::vector<double>& series) {
     }
   }
   if (!r.plateau)
-    r.reason = considered == 1 ? "too few samples for blocks of more than one (fewer than " +
-                                     std::to_string(2 * kMinBlocks) + "): the samples are treated as independent"
-                               : "no plateau: the estimate still rises at the largest block size with " +
-                                     std::to_string(kMinBlocks) + " blocks, so it is a lower bound";
+    r.reason = considered == 1
+                   ? "too few samples for blocks of more than one (fewer than " + std::to_string(2 * kMinBlocks) +
+                         "): the samples are treated as independent but for their lag-1 autocorrelation"
+                   : "no plateau: the estimate still rises at the largest block size with " +
+                         std::to_string(kMinBlocks) + " blocks, so it is a lower bound";
   const BlockLevel& L = r.levels[chosen];
   r.block_size = L.block_size;
   r.standard_error = L.standard_error;
+  r.method = "blocking";
   const double naive = r.levels[0].standard_error;
-  r.n_eff = L.standard_error > 0
-                ? static_cast<double>(r.samples) * (naive / L.standard_error) * (naive / L.standard_error)
+  // The lag-1 autocorrelation about the mean and the AR(1) widening (see the header).
+  double c0 = 0, c1 = 0;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const double d = series[i] - *r.mean;
+    c0 += d * d;
+    if (i + 1 < series.size()) c1 += d * (series[i + 1] - *r.mean);
+  }
+  r.lag1_autocorrelation = c0 > 0 ? c1 / c0 : 0.0;
+  // r about the sample mean is biased low, E[r] = phi - (1 + 3 phi)/n (Kendall, Biometrika 41, 403
+  // (1954); Marriott & Pope, Biometrika 41, 390 (1954)): inverted, phi = (n r + 1)/(n - 3), from
+  // 2 kMinBlocks samples on (for fewer the inversion is too noisy to use).
+  const double n = static_cast<double>(series.size());
+  const double phi =
+      series.size() >= 2 * kMinBlocks ? (n * *r.lag1_autocorrelation + 1) / (n - 3) : *r.lag1_autocorrelation;
+  const double lag1 = std::clamp(phi, 0.0, kMaxLag1);
+  r.ar1_standard_error = naive * std::sqrt((1 + lag1) / (1 - lag1));
+  if (*r.ar1_standard_error > *r.standard_error) {
+    r.standard_error = r.ar1_standard_error;
+    r.method = "lag-1 (AR(1))";
+  }
+  r.n_eff = *r.standard_error > 0
+                ? static_cast<double>(r.samples) * (naive / *r.standard_error) * (naive / *r.standard_error)
                 : static_cast<double>(r.samples);
   return r;
 }

@@ -17,11 +17,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A time average with its block-averaged standard error (src/drum/block_average.hpp).
+// A time average with its standard error (src/drum/block_average.hpp: blocking, or the lag-1
+// widening where that is larger).
 nlohmann::json to_json(const BlockAverage& b) {
   auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); };
   nlohmann::json j = {{"mean", opt(b.mean)},   {"standard_error", opt(b.standard_error)}, {"samples", b.samples},
                       {"n_eff", opt(b.n_eff)}, {"block_size_samples", b.block_size},      {"plateau", b.plateau}};
+  if (b.lag1_autocorrelation) {
+    j["lag1_autocorrelation"] = *b.lag1_autocorrelation;
+    j["standard_error_method"] = b.method;
+  }
   if (!b.reason.empty()) j["reason"] = b.reason;
   return j;
 }
@@ -119,9 +124,12 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
                                 ? nlohmann::json{{"skipped", "the gate was not run (--no-verify, or a run from code)"}}
                                 : nlohmann::json::parse(run.options.verification_json);
   summary["standard_error_note"] =
-      "standard errors by block averaging (Flyvbjerg & Petersen, J. Chem. Phys. 91, 461 (1989)) of the samples in the "
-      "window (the last window_rotations, sampled every output.sample_every_rotations and output.fine_sample_s); "
-      "block_size_samples is the chosen block, n_eff = samples (naive SE / SE)^2; a single sample has none (null)";
+      "standard errors of the samples in the window (the last window_rotations, sampled every "
+      "output.sample_every_rotations and output.fine_sample_s): the larger of block averaging's (Flyvbjerg & "
+      "Petersen, J. Chem. Phys. 91, 461 (1989); block_size_samples is its chosen block) and the naive error widened "
+      "by the lag-1 autocorrelation, sqrt((1 + r)/(1 - r)) with r in [0, 0.95] (blocking cannot see a correlation in "
+      "a window of a few tens of samples); standard_error_method says which; n_eff = samples (naive SE / SE)^2; a "
+      "single sample has none (null)";
   output::write_text_atomically((fs::path(out_dir) / "summary.json").string(), summary.dump(2) + "\n");
 
   const IntegratorStats st = run.integrator->stats();
