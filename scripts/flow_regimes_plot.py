@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The flow-regime figure of a rotation-rate sweep (docs/reproduction.md "Flow regimes"): the
 fractions of discs moving with the drum and in free flight, and chi, against the rotation rate,
-each with its block-averaged standard error as the error bar, and each species' mean orbital
+each with its standard error as the error bar, and each species' mean orbital
 angular velocity over the wall's (1: turning with the wall on average) (the rows of
 `scripts/sweep_table.py --flow`). Writes OUT.dat and the rerunnable OUT.gp (run it in OUT's
 folder) beside OUT.png and runs gnuplot.

@@ -6,7 +6,7 @@ reports of plans/four_systems_100_seeds.toml and plans/four_systems_500.toml (DI
     python3 scripts/four_systems.py REPORT.json [REPORT.json ...] [--json OUT.json] [--single-seed-sd SD]
 
 Rows: per system and run length, chi, h_b and h_s with errors as scripts/sweep_table.py gives them
-(sd/sqrt(n) over seeds; one seed: the run's block-averaged standard error, marked "(1 seed)";
+(sd/sqrt(n) over seeds; one seed: the run's standard error of its time average, marked "(1 seed)";
 chi's error uses --single-seed-sd as sweep_table.mean_error's known spread over fills), and
 the orbital and spin angular velocities' magnitudes (the drum turns clockwise, so drumdem's are
 negative; the study quotes magnitudes), then the study's row. "b" is species[0] of the scene: the

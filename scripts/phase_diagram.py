@@ -20,7 +20,7 @@ out and counted. Writes into --out (default RESULTS_DIR):
 
 Errors: the mean over seeds has the standard error sd/sqrt(n) (independent fills), with sd at least
 --single-seed-sd (two or three fills that agree by luck do not show the spread); one seed has the
-run's block-averaged standard error (docs/verification.md, "Error bars"), combined in quadrature with
+run's standard error of its time average (docs/verification.md, "Error bars of time averages"), combined in quadrature with
 --single-seed-sd when given (the spread of chi over fills, which one run cannot show; default 0), or
 an infinite error if the run recorded none (sweep_table.mean_error). A point is BNE when chi is
 more than two errors above 0, RBNE when more than two below, else undecided; the same against the
@@ -77,7 +77,7 @@ def cell_stats(runs, single_seed_sd=0.0):
         "chi_per_seed": [r["summary"]["chi"]["mean"] for r in sorted(runs, key=lambda r: r["seed"])],
         "chi_mean": mean,
         "chi_error": err,
-        "error_kind": "sd/sqrt(n) over seeds" if len(runs) > 1 else "block-averaged standard error (1 seed)",
+        "error_kind": "sd/sqrt(n) over seeds" if len(runs) > 1 else "the run's standard error of its time average (1 seed)",
         "chi_baseline_mixed_fill": sum(baseline) / len(baseline) if baseline else None,
         "rotations": min(r["summary"]["rotations"] for r in runs),
         "discs": runs[0]["summary"].get("discs"),

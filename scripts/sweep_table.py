@@ -4,8 +4,8 @@ combination of the axes other than the seed axis, with chi, h_b, h_s and the orb
 velocities as the mean over that row's seeds.
 
 The error of a row is the standard error of the mean over its seeds, sd/sqrt(n) (the runs are
-independent fills), or, with one seed, the run's block-averaged standard error (docs/verification.md,
-"Error bars"), marked "(1 seed)". The per-seed chi follow in the last column. Species are taken in
+independent fills), or, with one seed, the run's standard error of its time average
+(docs/verification.md, "Error bars of time averages"), marked "(1 seed)". The per-seed chi follow in the last column. Species are taken in
 the scene's order (the point's summary.json "species"): the first is b (h_b), the second s (h_s).
 
 A row is one combination of values and one run length, of the points the report lists as
@@ -15,7 +15,7 @@ reports) counts once.
 
 With --flow, a table of the flow regime instead, one row per finished point: the rotation rate, the
 Froude number Fr = Omega^2 R / g (R and g from the point's scene.toml beside sweep.json), the
-fractions of discs moving with the drum and in free flight and chi, each with its block-averaged
+fractions of discs moving with the drum and in free flight and chi, each with its
 standard error (summary.json), and the orbital angular velocities against the wall's -Omega or +Omega.
 
     python3 scripts/sweep_table.py DIR/sweep.json [--seed-key fill.seed] [--study CHI,HB_MM,HS_MM]
