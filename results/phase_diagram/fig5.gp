@@ -7,4 +7,4 @@ set title "Segregation index against the density ratio (cf. the study's Fig. 5)"
 set key top right
 set xrange [0:4.5]
 f(x) = 0
-plot 'phase_diagram.dat' index 0 using 2:3:4 with yerrorlines pt 7 title 'r_b/r_s = 1.25', 'phase_diagram.dat' index 1 using 2:3:4 with yerrorlines pt 7 title 'r_b/r_s = 1.5', 'phase_diagram.dat' index 2 using 2:3:4 with yerrorlines pt 7 title 'r_b/r_s = 2', f(x) with lines dt 2 lc 'black' notitle
+plot 'phase_diagram.dat' index 0 using 2:3:4 with yerrorlines pt 7 title 'r_b/r_s = 1.25', 'phase_diagram.dat' index 1 using 2:3:4 with yerrorlines pt 7 title 'r_b/r_s = 1.5', 'phase_diagram.dat' index 2 using 2:3:4 with yerrorlines pt 7 title 'r_b/r_s = 1.75', 'phase_diagram.dat' index 3 using 2:3:4 with yerrorlines pt 7 title 'r_b/r_s = 2', f(x) with lines dt 2 lc 'black' notitle
