@@ -5,8 +5,9 @@ velocities as the mean over that row's seeds.
 
 The error of a row is the standard error of the mean over its seeds, sd/sqrt(n) (the runs are
 independent fills), or, with one seed, the run's standard error of its time average
-(docs/verification.md, "Error bars of time averages"), marked "(1 seed)". The per-seed chi follow in the last column. Species are taken in
-the scene's order (the point's summary.json "species"): the first is b (h_b), the second s (h_s).
+(docs/verification.md, "Error bars of time averages"), marked "(1 seed)". The per-seed chi follow
+in the last column. Species are taken in the scene's order (the point's summary.json "species"):
+the first is b (h_b), the second s (h_s).
 
 A row is one combination of values and one run length, of the points the report lists as
 finished (a shorter run waiting to be extended to a raised output.rotations is "to extend" in a
