@@ -4,6 +4,7 @@ reports of plans/four_systems_100_seeds.toml and plans/four_systems_500.toml (DI
 `drumdem sweep PLAN --out DIR --report`, or their copies under results/).
 
     python3 scripts/four_systems.py REPORT.json [REPORT.json ...] [--json OUT.json] [--single-seed-sd SD]
+                                    [--plot OUT.png]
 
 Rows: per system and run length, chi, h_b and h_s with errors as scripts/sweep_table.py gives them
 (sd/sqrt(n) over seeds; one seed: the run's standard error of its time average, marked "(1 seed)";
@@ -19,11 +20,17 @@ mm, h_s = 15.12 mm, omega_b = 15.45, omega_s = 15.67 1/s; D-type h_light = 31.89
 reversed (RBNE). Its claims are tested at the longest run length that the systems of a claim all
 have: S-type chi > 0, D-type chi > 0, S+D chi > S-type chi, S-D chi < 0, each by more than two
 errors. A run found in two reports (copied from one plan into the other) counts once.
+
+--plot draws chi against rotations for the longest run of each system (its lowest seed; the
+points' timeseries.csv), the study's chi after 500 rotations marked where it gives h_p (S-type,
+D-type), with its gnuplot script and data beside OUT.png.
 """
 import argparse
 import json
 import math
+import csv
 import os
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -53,11 +60,42 @@ def verdict(d, e):
     return "holds" if d - 2 * e > 0 else "contradicted" if d + 2 * e < 0 else "undecided"
 
 
+def plot(runs, png):
+    """chi(rotations) of each system's longest run, lowest seed, and the study's chi at 500."""
+    base = os.path.splitext(png)[0]
+    curves, marks = [], []
+    with open(base + ".dat", "w") as f:
+        f.write("# rotations chi, one gnuplot index per system (its longest run, lowest seed)\n")
+        for name, _, h, _ in SYSTEMS:
+            lengths = [n for (system, n) in runs if system == name]
+            if not lengths:
+                continue
+            seeds = runs[(name, max(lengths))]
+            p = seeds[min(seeds)]
+            with open(os.path.join(p["report_dir"], p["folder"], "timeseries.csv")) as t:
+                for row in csv.DictReader(t):
+                    f.write(f"{row['rotations']} {row['chi']}\n")
+            f.write("\n\n")
+            curves.append(f"'{os.path.basename(base)}.dat' index {len(curves)} using 1:2 with lines lw 1.5 "
+                          f"title '{name} (seed {min(seeds)})'")
+            if h:
+                marks.append(f"'+' using (500):({chi(*h):.4f}) every ::0::0 with points pt 7 ps 1.8 "
+                             f"lc {len(curves)} title 'the study, {name}, 500 rotations'")
+    with open(base + ".gp", "w") as f:
+        f.write(f"set terminal pngcairo size 900,600 font ',12'\nset output '{os.path.basename(png)}'\n"
+                "set xlabel 'rotations'\nset ylabel 'χ'\nset grid\nset key below\n"
+                'set title "The four systems: χ against rotations (cf. the study\'s Figs. 2b and 3b)"\n'
+                "set xrange [0:520]\nf(x) = 0\n"
+                f"plot {', '.join(curves + marks)}, f(x) with lines dt 2 lc 'black' notitle\n")
+    subprocess.run(["gnuplot", os.path.basename(base + ".gp")], check=True, cwd=os.path.dirname(os.path.abspath(png)))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("report", nargs="+", help="sweep.json of the four-systems plans")
     ap.add_argument("--seed-key", default="fill.seed")
     ap.add_argument("--json", help="also write the rows and the claims here")
+    ap.add_argument("--plot", help="also draw chi against rotations of each system's longest run here (PNG)")
     ap.add_argument("--single-seed-sd", type=float, default=0.0,
                     help="the sd of chi over fills, which one run cannot show (sweep_table.mean_error; "
                          "as scripts/phase_diagram.py)")
@@ -115,6 +153,8 @@ def main():
     if args.json:
         with open(args.json, "w") as f:
             json.dump(out, f, indent=1)
+    if args.plot:
+        plot(runs, args.plot)
 
 
 if __name__ == "__main__":

@@ -20,6 +20,8 @@ BLOCKS = {  # marker name: the command whose stdout the block is
     "phase-diagram table": ["scripts/phase_diagram.py", "results/phase_diagram", "--single-seed-sd", "0.024",
                             "--tables-only"],
     "chi windows table": ["scripts/chi_windows.py", "results/phase_diagram"],
+    "four systems table": ["scripts/four_systems.py", "results/four_systems_100_seeds/sweep.json",
+                           "--single-seed-sd", "0.024"],
 }
 
 
