@@ -4,11 +4,12 @@ reports of plans/four_systems_100_seeds.toml and plans/four_systems_500.toml (DI
 `drumdem sweep PLAN --out DIR --report`, or their copies under results/).
 
     python3 scripts/four_systems.py REPORT.json [REPORT.json ...] [--json OUT.json] [--single-seed-sd SD]
-                                    [--plot OUT.png]
+                                    [--single-seed-h-sd MM] [--plot OUT.png]
 
 Rows: per system and run length, chi, h_b and h_s with errors as scripts/sweep_table.py gives them
 (sd/sqrt(n) over seeds; one seed: the run's standard error of its time average, marked "(1 seed)";
-chi's error uses --single-seed-sd as sweep_table.mean_error's known spread over fills), and
+chi's error uses --single-seed-sd, and h_p's --single-seed-h-sd [mm], as sweep_table.mean_error's
+known spread over fills), the settled fills' chi (summary.json chi_baseline_mixed_fill), and
 the orbital and spin angular velocities' magnitudes (the drum turns clockwise, so drumdem's are
 negative; the study quotes magnitudes), then the study's row. "b" is species[0] of the scene: the
 big discs, but the LIGHT ones in the D-type scene (scenes/d_type.toml), so that chi > 0 there means
@@ -56,6 +57,11 @@ def system_of(point):
     return next((name for name, stem, _, _ in SYSTEMS if stem == base), None)
 
 
+def baseline(point):
+    with open(os.path.join(point["report_dir"], point["folder"], "summary.json")) as f:
+        return json.load(f)["chi_baseline_mixed_fill"]
+
+
 def verdict(d, e):
     return "holds" if d - 2 * e > 0 else "contradicted" if d + 2 * e < 0 else "undecided"
 
@@ -83,7 +89,7 @@ def plot(runs, png):
                              f"lc {len(curves)} title 'the study, {name}, 500 rotations'")
     with open(base + ".gp", "w") as f:
         f.write(f"set terminal pngcairo size 900,600 font ',12'\nset output '{os.path.basename(png)}'\n"
-                "set xlabel 'rotations'\nset ylabel 'χ'\nset grid\nset key below\n"
+                "set xlabel 'rotations'\nset ylabel 'χ (D-type: light against heavy discs)'\nset grid\nset key below\n"
                 'set title "The four systems: χ against rotations (cf. the study\'s Figs. 2b and 3b)"\n'
                 "set xrange [0:520]\nf(x) = 0\n"
                 f"plot {', '.join(curves + marks)}, f(x) with lines dt 2 lc 'black' notitle\n")
@@ -99,6 +105,8 @@ def main():
     ap.add_argument("--single-seed-sd", type=float, default=0.0,
                     help="the sd of chi over fills, which one run cannot show (sweep_table.mean_error; "
                          "as scripts/phase_diagram.py)")
+    ap.add_argument("--single-seed-h-sd", type=float, default=0.0,
+                    help="the same for h_b and h_s, in mm")
     args = ap.parse_args()
     points = read_points(args.report)
     # one run per (system, seed, run length): the 100- and 500-rotation plans hold the same scenes,
@@ -112,10 +120,14 @@ def main():
             runs.setdefault((name, round(p["rotations"])), {}).setdefault(p["values"].get(args.seed_key), p)
     by_system = {}  # name -> {run length: stats}
     for (name, length), seeds in runs.items():
-        by_system.setdefault(name, {})[length] = row_stats(list(seeds.values()), args.seed_key, args.single_seed_sd)
+        stats = row_stats(list(seeds.values()), args.seed_key, args.single_seed_sd, args.single_seed_h_sd)
+        # the chi of each settled fill before the drum turns, against which "mixed" is judged
+        stats["chi_baseline_per_seed"] = [baseline(seeds[k]) for k in sorted(seeds)]
+        by_system.setdefault(name, {})[length] = stats
 
-    print("| system | run | seeds | χ | h_b [mm] | h_s [mm] | orbital \\|ω_b\\| / \\|ω_s\\| [1/s] | spin \\|ω_b\\| / \\|ω_s\\| [1/s] | χ per seed |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| system | run | seeds | χ | h_b [mm] | h_s [mm] | orbital \\|ω_b\\| / \\|ω_s\\| [1/s] | spin \\|ω_b\\| / \\|ω_s\\| [1/s] "
+          "| χ per seed | the settled fill's χ per seed |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     out = {"rows": [], "claims": []}
     for name, _, h, w in SYSTEMS:
         for length, s in sorted(by_system.get(name, {}).items()):
@@ -123,12 +135,13 @@ def main():
             one = " (1 seed)" if s["seeds"] == 1 else ""
             print(f"| {name} | drumdem, {length} rotations | {s['seeds']} | {c:.3f} ± {ce:.3f}{one} | {hb:.2f} ± {hbe:.2f} "
                   f"| {hs:.2f} ± {hse:.2f} | {abs(s['orbital'][0]):.2f} / {abs(s['orbital'][1]):.2f} "
-                  f"| {abs(s['spin'][0]):.2f} / {abs(s['spin'][1]):.2f} | {', '.join(f'{x:.3f}' for x in s['chi_per_seed'])} |")
-            out["rows"].append({"system": name, "rotations": length, **{k: v for k, v in s.items()}})
+                  f"| {abs(s['spin'][0]):.2f} / {abs(s['spin'][1]):.2f} | {', '.join(f'{x:.3f}' for x in s['chi_per_seed'])} "
+                  f"| {', '.join(f'{x:+.3f}' for x in s['chi_baseline_per_seed'])} |")
+            out["rows"].append({**s, "system": name, "rotations": length})
         if h:
-            print(f"| {name} | the study, 500 rotations | — | {chi(*h):.3f} | {h[0]:.2f} | {h[1]:.2f} | {w[0]:.2f} / {w[1]:.2f} | — | — |")
+            print(f"| {name} | the study, 500 rotations | — | {chi(*h):.3f} | {h[0]:.2f} | {h[1]:.2f} | {w[0]:.2f} / {w[1]:.2f} | — | — | — |")
         else:
-            print(f"| {name} | the study, 500 rotations | — | {STUDY_TEXT[name]} | — | — | — | — | — |")
+            print(f"| {name} | the study, 500 rotations | — | {STUDY_TEXT[name]} | — | — | — | — | — | — |")
 
     tests = [("S-type: BNE (χ > 0)", ["S-type"], lambda c: c["S-type"]),
              ("D-type: light discs inside (χ > 0)", ["D-type"], lambda c: c["D-type"]),

@@ -21,7 +21,7 @@ BLOCKS = {  # marker name: the command whose stdout the block is
                             "--tables-only"],
     "chi windows table": ["scripts/chi_windows.py", "results/phase_diagram"],
     "four systems table": ["scripts/four_systems.py", "results/four_systems_100_seeds/sweep.json",
-                           "--single-seed-sd", "0.024"],
+                           "--single-seed-sd", "0.024", "--single-seed-h-sd", "0.22"],
 }
 
 

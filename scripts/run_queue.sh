@@ -1,36 +1,45 @@
 #!/usr/bin/env bash
 # Runs a queue of long jobs (sweep points) on this machine, WORKERS at a time under nice 19, in the
-# order of QUEUE: each non-blank line that is not a comment is one shell command, run by bash with
-# $DRUMDEM set (default: build/src/cli/drumdem; point it at a copy so that a rebuild cannot touch
-# running points). A worker takes the first line nobody has taken; a line that ends (any status)
-# goes to QUEUE.done as "STATUS<TAB>LINE"; lines with status 0 there are skipped when the queue is
-# started again, so after an interruption the same command resumes the unfinished lines (a sweep
-# point resumes from its checkpoint, docs/sweep.md). Edit QUEUE while it runs to add or reorder
-# lines not yet taken. Usage:
-#   setsid bash scripts/run_queue.sh QUEUE [WORKERS] > QUEUE.out 2>&1 &
+# order of QUEUE: each non-blank line that is not a comment is one shell command, run by bash in the
+# repository's root (relative paths resolve there) with $DRUMDEM set (default:
+# build/src/cli/drumdem; point it at a copy so that a rebuild cannot touch running points, and run
+# a copy of this script too, since bash reads a script as it goes). A worker takes the first line
+# nobody has taken; a line that ends (any status) goes to QUEUE.done as "STATUS<TAB>LINE"; lines
+# with status 0 there are skipped when the queue is started again, so after an interruption the
+# same command resumes the unfinished lines (a sweep point resumes from its checkpoint,
+# docs/sweep.md). Lines may be appended or reordered while it runs, but a worker that finds no
+# free line ends, so lines added after every worker has ended need a new start. One runner per
+# QUEUE (a second start is refused while the first or any of its commands lives). Usage:
+#   setsid bash COPY_OF_run_queue.sh QUEUE [WORKERS] > QUEUE.out 2>&1 &
+#   kill -TERM -- -PGID      # stop: the sweeps checkpoint their points (PGID: the runner's pid under setsid)
 # The lines of the issue-11 queue look like
 #   "$DRUMDEM" sweep plans/four_systems_100_seeds.toml --out /work/runs/four-100 --point 9
 set -euo pipefail
+[ $# -ge 1 ] || { echo "usage: run_queue.sh QUEUE [WORKERS]" >&2; exit 2; }
 queue=$(realpath "$1")
 workers=${2:-2}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 export DRUMDEM=${DRUMDEM:-$here/build/src/cli/drumdem}
+# Held while the runner or any command it started lives (they inherit the descriptor), so a
+# second start cannot take the lines that are running.
+exec 8> "$queue.run.lock"
+flock -n 8 || { echo "run_queue.sh: $queue is already being run (lock $queue.run.lock)" >&2; exit 1; }
 touch "$queue.done"
-: > "$queue.taken" # nothing is running now: lines taken by an earlier start are free again
+: > "$queue.taken" # nothing of an earlier start runs now: the lines it took are free again
 
 take() { # prints the first line neither done (status 0) nor taken, and marks it taken
   (
     flock 9
-    while IFS= read -r line; do
+    while IFS= read -r line || [[ -n "$line" ]]; do
       [[ -z "${line//[[:space:]]/}" || "$line" =~ ^[[:space:]]*# ]] && continue
-      grep -qxF "0	$line" "$queue.done" && continue
-      grep -qxF "$line" "$queue.taken" && continue
+      grep -qxF -e "0	$line" "$queue.done" && continue
+      grep -qxF -e "$line" "$queue.taken" && continue
       printf '%s\n' "$line" >> "$queue.taken"
       printf '%s\n' "$line"
       exit 0
     done < "$queue"
     exit 1
-  ) 9> "$queue.lock"
+  ) 9> "$queue.lock" 8>&-
 }
 
 worker() {

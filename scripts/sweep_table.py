@@ -84,9 +84,9 @@ def group_rows(points, seed_key):
     return rows, unfinished
 
 
-def row_stats(points, seed_key, spread=0.0):
+def row_stats(points, seed_key, spread=0.0, h_spread_mm=0.0):
     """One row's means over its seeds, with errors (see the module's docstring); h in mm. `spread`
-    (mean_error) applies to chi."""
+    (mean_error) applies to chi, `h_spread_mm` to both h_p."""
     big, small = points[0]["species"][:2]
 
     def stat(get, err, scale=1.0, known=0.0):
@@ -98,8 +98,9 @@ def row_stats(points, seed_key, spread=0.0):
         "seeds": len(points),
         "rotations": min(p["rotations"] for p in points),
         "chi": stat(lambda p: p["chi"]["mean"], lambda p: p["chi"]["standard_error"], known=spread),
-        "h_b_mm": stat(lambda p: p["h_m"][big]["mean"], lambda p: p["h_m"][big]["standard_error"], 1e3),
-        "h_s_mm": stat(lambda p: p["h_m"][small]["mean"], lambda p: p["h_m"][small]["standard_error"], 1e3),
+        "h_b_mm": stat(lambda p: p["h_m"][big]["mean"], lambda p: p["h_m"][big]["standard_error"], 1e3, h_spread_mm),
+        "h_s_mm": stat(lambda p: p["h_m"][small]["mean"], lambda p: p["h_m"][small]["standard_error"], 1e3,
+                       h_spread_mm),
         "orbital": tuple(statistics.fmean(p["orbital_rad_s"][s]["mean"] for p in points) for s in (big, small)),
         "spin": tuple(statistics.fmean(p["omega_rad_s"][s]["mean"] for p in points) for s in (big, small)),
         "chi_per_seed": [p["chi"]["mean"] for p in seeds],
