@@ -21,7 +21,8 @@ BLOCKS = {  # marker name: the command whose stdout the block is
                             "--tables-only"],
     "chi windows table": ["scripts/chi_windows.py", "results/phase_diagram"],
     "four systems table": ["scripts/four_systems.py", "results/four_systems_100_seeds/sweep.json",
-                           "--single-seed-sd", "0.024", "--single-seed-h-sd", "0.22"],
+                           "results/four_systems_500/sweep.json", "--single-seed-sd", "0.024",
+                           "--single-seed-h-sd", "0.22"],
 }
 
 

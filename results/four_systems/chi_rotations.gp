@@ -1,7 +1,7 @@
 set terminal pngcairo size 900,600 font ',12'
 set output 'chi_rotations.png'
 set xlabel 'rotations'
-set ylabel 'χ'
+set ylabel 'χ (D-type: light against heavy discs)'
 set grid
 set key below
 set title "The four systems: χ against rotations (cf. the study's Figs. 2b and 3b)"
