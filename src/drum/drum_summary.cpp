@@ -9,6 +9,7 @@
 
 #include "src/drum/block_average.hpp"
 #include "src/drum/drum_phases.hpp"
+#include "src/drum/summary_window.hpp"
 #include "src/output/atomic_output.hpp"
 #include "src/output/timeseries_plot.hpp"
 
@@ -88,8 +89,9 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
   std::size_t with_drum_not_recorded = 0;
   std::vector<std::vector<double>> h(names.size()), spin(names.size()), orbital(names.size());
   const Observables* energy_from = nullptr;  // the window's first sample, the mixed fill's included
+  const double step_rotations = run.dt_s * scene.drum.rotation_rpm / 60.0;
   for (const Observables& o : rc.samples) {
-    if (o.rotations < rot - window - 1e-9) continue;
+    if (!in_summary_window(o.rotations, rot, window, step_rotations)) continue;
     if (!energy_from) energy_from = &o;
     if (o.rotations <= 0) continue;
     chi.push_back(o.chi);
