@@ -11,8 +11,9 @@ one sample per rotation). Prints Markdown tables on stdout and writes nothing. A
 fills shows the mean over them of each window's chi and of the slope.
 
 A window lo-hi holds the samples after rotation lo up to rotation hi: 20 samples for 80-100, where
-summary.json's average over the last 20 rotations may hold 21 (whether the sample at rotation 80
-falls inside its window depends on the rounding of the run's time), so this column and the
+summary.json's average over the last 20 rotations holds 21 (rotation 80's too; a summary made by
+a build from before the mend of 2026-12-23 measured the window from the end's actual rotation
+count and may hold 20, docs/reproduction.md "The summary window's mend"), so this column and the
 phase-diagram table can differ in the third digit.
 
 Errors: the per-rotation samples of chi are correlated (the lag-1 autocorrelation of their

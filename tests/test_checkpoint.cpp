@@ -422,6 +422,37 @@ TEST(Checkpoint, ResumeWithALargerTotalExtendsTheRun) {
   EXPECT_EQ(read_checkpoint(b + "/checkpoint.bin").run.rotations_target, 0.3);
 }
 
+// A run whose first total is off the sampling grid (0.17 with a sample every 0.05) samples its
+// end, and its extension still takes every sample of the grid (0.2 included, which the end's sample
+// once moved the grid past), so a later window holds all its samples.
+TEST(Checkpoint, AnExtensionFromATotalOffTheSamplingGridKeepsTheGridsSamples) {
+  const std::vector<std::string> base = {"output.sample_every_rotations=0.05", "output.summary_last_rotations=0.1",
+                                         "output.checkpoint_every_rotations=0.05"};
+  auto with = [&](const std::string& rotations) {
+    std::vector<std::string> o = base;
+    o.push_back("output.rotations=" + rotations);
+    return load_scene(small_scene, o);
+  };
+  const std::string dir = fresh_dir("extend_off_grid");
+  ASSERT_TRUE(run_drum(with("0.17"), quiet(dir)).finished);
+  RunOptions resume = quiet(dir);
+  resume.resume_dir = dir;
+  ASSERT_TRUE(run_drum(with("0.3"), resume).finished);
+  std::vector<double> rotations;  // the second column of timeseries.csv
+  std::istringstream csv(slurp(dir + "/timeseries.csv"));
+  std::string line;
+  std::getline(csv, line);  // the header
+  while (std::getline(csv, line)) rotations.push_back(std::stod(line.substr(line.find(',') + 1)));
+  for (int k = 0; k <= 6; ++k) {
+    const double nominal = 0.05 * k;
+    const bool sampled = std::any_of(rotations.begin(), rotations.end(),
+                                     [&](double r) { return r >= nominal - 1e-9 && r < nominal + 1e-4; });
+    EXPECT_TRUE(sampled) << "no sample at rotation " << nominal;
+  }
+  EXPECT_EQ(rotations.size(), 8u);  // 0, 0.05, ..., 0.3 and the first run's end, 0.17
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir + "/summary.json"))["chi"]["samples"], 3);  // 0.2, 0.25, 0.3
+}
+
 // A checkpoint written before a scene key existed (here: its scene text without the two contact
 // options of issue #13 and the lever arm of issue #10) resumes, the key taking its default; it is
 // refused only if the given scene sets another value.

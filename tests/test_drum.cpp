@@ -209,15 +209,16 @@ TEST(DrumRun, SummaryAveragesTheFreeFlightAndWithDrumFractionsOverItsWindow) {
   const Timeseries ts = read_timeseries("drum_fractions");
   const std::size_t rotations = ts.column("rotations"), free = ts.column("free_flight"), with = ts.column("with_drum");
   ASSERT_FALSE(ts.rows.empty());
-  const double last = std::stod(ts.rows.back()[rotations]);  // the window: the last 1 rotation up to it
+  // the window: the last rotation before the nominal end (3), sampled every 0.25: 2, 2.25, ... 3
   std::vector<double> free_fraction, with_fraction;
   for (const std::vector<std::string>& cells : ts.rows) {
     const double rot = std::stod(cells[rotations]);
-    if (rot <= 0 || rot < last - 1.0 - 1e-9) continue;
+    if (rot <= 0 || rot < 3.0 - 1.0 - 1e-9) continue;
     free_fraction.push_back(std::stod(cells[free]) / 227);
     with_fraction.push_back(std::stod(cells[with]) / 227);
   }
-  ASSERT_GE(free_fraction.size(), 4u);
+  ASSERT_EQ(free_fraction.size(), 5u);
+  EXPECT_EQ(sum["chi"]["samples"], 5);
   EXPECT_GT(with_fraction.back(), 0.8);
   EXPECT_LT(free_fraction.back(), 0.05);
   auto mean = [](const std::vector<double>& v) {

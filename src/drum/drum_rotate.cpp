@@ -68,10 +68,12 @@ RotationLoop rotate(DrumRun& run, SampleRecorder& record) {
     run.step();
     ++loop.steps;
     rot = rotations_since(run.sys.time(), t0, scene.drum.spin_up_s, omega_abs);
-    const bool rotation_sample = rot >= rc.next_sample_rotations - 1e-12 || rot >= total;
-    if (rotation_sample || run.sys.time() >= rc.next_fine_sample_s) {
+    // The run's end is sampled too; only a sample of the grid moves the grid on, so that a run
+    // extended from a total off the grid still takes the grid's next sample.
+    const bool grid_sample = rot >= rc.next_sample_rotations - 1e-12;
+    if (grid_sample || rot >= total || run.sys.time() >= rc.next_fine_sample_s) {
       record.write(observe(run.sys, rot));
-      if (rotation_sample) rc.next_sample_rotations += scene.output.sample_every_rotations;
+      if (grid_sample) rc.next_sample_rotations += scene.output.sample_every_rotations;
       if (run.sys.time() >= rc.next_fine_sample_s) rc.next_fine_sample_s += scene.output.fine_sample_s;
     }
     record.snapshots_up_to(rot);

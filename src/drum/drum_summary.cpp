@@ -84,14 +84,14 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
   summary["settled_fill_height_over_D"] = rc.settled_fill_height_m / scene.drum.diameter_m;
   summary["chi_baseline_mixed_fill"] = rc.chi_baseline;
   // The samples of the window: the last summary_last_rotations (the mixed-fill sample excluded).
-  const double window = std::min(scene.output.summary_last_rotations, rot);
+  const SummaryWindow window =
+      summary_window(rot, scene.output.rotations, loop.finished, scene.output.summary_last_rotations);
   std::vector<double> chi, free_flight, with_drum;  // the fractions: of all discs
   std::size_t with_drum_not_recorded = 0;
   std::vector<std::vector<double>> h(names.size()), spin(names.size()), orbital(names.size());
   const Observables* energy_from = nullptr;  // the window's first sample, the mixed fill's included
-  const double step_rotations = run.dt_s * scene.drum.rotation_rpm / 60.0;
   for (const Observables& o : rc.samples) {
-    if (!in_summary_window(o.rotations, rot, window, step_rotations)) continue;
+    if (!window.contains(o.rotations)) continue;
     if (!energy_from) energy_from = &o;
     if (o.rotations <= 0) continue;
     chi.push_back(o.chi);
@@ -107,7 +107,7 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
       orbital[k].push_back(o.species[k].orbital_rad_s);
     }
   }
-  summary["window_rotations"] = window;
+  summary["window_rotations"] = window.length_rotations;
   summary["chi"] = to_json(block_average(chi));
   // The flow regime (docs/scenes.md "Discs moving with the drum"); a sample of a checkpoint older
   // than format 6 has no with-drum count and is left out of its average.

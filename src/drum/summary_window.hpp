@@ -1,18 +1,28 @@
 #pragma once
 // Which samples summary.json averages: those of the last output.summary_last_rotations.
+#include <algorithm>
 
 namespace drumdem::drum {
 
-// Whether a sample taken at `sample_rotations` lies in the window of the last `window_rotations`
-// of a run that ended at `run_rotations`. Samples and the run's end fall on step ends, so each
-// count overshoots its nominal value (a whole number of sample intervals) by up to one step of the
-// drum, `step_rotations` = dt x rpm / 60; the window's first sample, nominally at the run's end
-// minus the window, can therefore lie up to one step before that difference (a 500-rotation
-// D-type run: 480.0000040 against 500.0000066 - 20), and is kept. One step is far below any
-// sample interval, so no earlier sample is let in.
-inline bool in_summary_window(double sample_rotations, double run_rotations, double window_rotations,
-                              double step_rotations) {
-  return sample_rotations >= run_rotations - window_rotations - step_rotations;
+// The window of the last `last_rotations` of a run now at `rotations`, measured from the run's
+// nominal end `total_rotations` (output.rotations) once it is reached. A sample is taken at the
+// first step end at or past its nominal rotation count (src/drum/drum_rotate.cpp), and so is the
+// run's end, so both overshoot by up to one step of the drum (dt x rpm / 60, ~8e-6 rotations at
+// t_c/50); measured from the end's actual count, the window's first sample could fall before its
+// start and be left out (a 500-rotation D-type run: 480.0000040 against 500.0000066 - 20). No
+// sample falls short of its nominal count by more than the sampling test's 1e-12, so from the
+// nominal end the window holds its first sample whatever the overshoots, and no earlier one.
+// A run stopped early (stop_after_steps) is measured from where it stopped.
+struct SummaryWindow {
+  double start_rotations;
+  double length_rotations;
+  bool contains(double sample_rotations) const { return sample_rotations >= start_rotations - 1e-9; }
+};
+
+inline SummaryWindow summary_window(double rotations, double total_rotations, bool finished, double last_rotations) {
+  const double end = finished ? total_rotations : rotations;
+  const double length = std::min(last_rotations, end);
+  return {end - length, length};
 }
 
 }  // namespace drumdem::drum
