@@ -396,24 +396,24 @@ TEST(Checkpoint, MismatchedSceneOnResumeIsRefusedNamingTheKey) {
             read_checkpoint(dir + "/checkpoint.bin").scene_toml);
 }
 
+// The small scene sampled and checkpointed every 0.05 rotation, a summary over the last 0.1, run
+// to `rotations`: the runs that the extension tests continue.
+Scene extension_scene(const std::string& rotations) {
+  return load_scene(small_scene, {"output.sample_every_rotations=0.05", "output.summary_last_rotations=0.1",
+                                  "output.checkpoint_every_rotations=0.05", "output.rotations=" + rotations});
+}
+
 // Resuming a finished run with a larger output.rotations continues it to the new total: the
 // timeseries and the final checkpoint are bitwise those of a run made to that total at once, and
 // the finished run's summary.json is replaced, not left beside the new scene.
 TEST(Checkpoint, ResumeWithALargerTotalExtendsTheRun) {
-  const std::vector<std::string> base = {"output.sample_every_rotations=0.05", "output.summary_last_rotations=0.1",
-                                         "output.checkpoint_every_rotations=0.05"};
-  auto with = [&](const std::string& rotations) {
-    std::vector<std::string> o = base;
-    o.push_back("output.rotations=" + rotations);
-    return load_scene(small_scene, o);
-  };
   const std::string a = fresh_dir("extend_straight"), b = fresh_dir("extend_twice");
-  ASSERT_TRUE(run_drum(with("0.3"), quiet(a)).finished);
-  ASSERT_TRUE(run_drum(with("0.15"), quiet(b)).finished);
+  ASSERT_TRUE(run_drum(extension_scene("0.3"), quiet(a)).finished);
+  ASSERT_TRUE(run_drum(extension_scene("0.15"), quiet(b)).finished);
   const std::string short_summary = slurp(b + "/summary.json");
   RunOptions resume = quiet(b);
   resume.resume_dir = b;
-  const RunResult extended = run_drum(with("0.3"), resume);
+  const RunResult extended = run_drum(extension_scene("0.3"), resume);
   ASSERT_TRUE(extended.finished);
   EXPECT_TRUE(slurp(a + "/timeseries.csv") == slurp(b + "/timeseries.csv")) << "timeseries.csv differs";
   EXPECT_TRUE(slurp(a + "/checkpoint.bin") == slurp(b + "/checkpoint.bin")) << "final checkpoint files differ";
@@ -426,18 +426,11 @@ TEST(Checkpoint, ResumeWithALargerTotalExtendsTheRun) {
 // end, and its extension still takes every sample of the grid (0.2 included, which the end's sample
 // once moved the grid past), so a later window holds all its samples.
 TEST(Checkpoint, AnExtensionFromATotalOffTheSamplingGridKeepsTheGridsSamples) {
-  const std::vector<std::string> base = {"output.sample_every_rotations=0.05", "output.summary_last_rotations=0.1",
-                                         "output.checkpoint_every_rotations=0.05"};
-  auto with = [&](const std::string& rotations) {
-    std::vector<std::string> o = base;
-    o.push_back("output.rotations=" + rotations);
-    return load_scene(small_scene, o);
-  };
   const std::string dir = fresh_dir("extend_off_grid");
-  ASSERT_TRUE(run_drum(with("0.17"), quiet(dir)).finished);
+  ASSERT_TRUE(run_drum(extension_scene("0.17"), quiet(dir)).finished);
   RunOptions resume = quiet(dir);
   resume.resume_dir = dir;
-  ASSERT_TRUE(run_drum(with("0.3"), resume).finished);
+  ASSERT_TRUE(run_drum(extension_scene("0.3"), resume).finished);
   std::vector<double> rotations;  // the second column of timeseries.csv
   std::istringstream csv(slurp(dir + "/timeseries.csv"));
   std::string line;
