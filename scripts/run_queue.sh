@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Runs a queue of long jobs (sweep points) on this machine, WORKERS at a time under nice 19, in the
 # order of QUEUE: each non-blank line that is not a comment is one shell command, run by bash in the
-# repository's root (relative paths resolve there) with $DRUMDEM set (default:
-# build/src/cli/drumdem; point it at a copy so that a rebuild cannot touch running points, and run
-# a copy of this script too, since bash reads a script as it goes). A worker takes the first line
+# directory the runner was started from (start it in the repository's root, so that the plans'
+# relative paths resolve) with $DRUMDEM set (default: build/src/cli/drumdem there; point it at a
+# copy so that a rebuild cannot touch running points, and run a copy of this script too, since
+# bash reads a script as it goes). A worker takes the first line
 # nobody has taken; a line that ends (any status) goes to QUEUE.done as "STATUS<TAB>LINE"; lines
 # with status 0 there are skipped when the queue is started again, so after an interruption the
 # same command resumes the unfinished lines (a sweep point resumes from its checkpoint,
@@ -18,7 +19,7 @@ set -euo pipefail
 [ $# -ge 1 ] || { echo "usage: run_queue.sh QUEUE [WORKERS]" >&2; exit 2; }
 queue=$(realpath "$1")
 workers=${2:-2}
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+here=$(pwd) # where the commands run: a copy of this script may live anywhere
 export DRUMDEM=${DRUMDEM:-$here/build/src/cli/drumdem}
 # Held while the runner or any command it started lives (they inherit the descriptor), so a
 # second start cannot take the lines that are running.
