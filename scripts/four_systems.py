@@ -27,9 +27,9 @@ points' timeseries.csv), the study's chi after 500 rotations marked where it giv
 D-type), with its gnuplot script and data beside OUT.png.
 """
 import argparse
+import csv
 import json
 import math
-import csv
 import os
 import subprocess
 import sys
@@ -55,11 +55,6 @@ STUDY_TEXT = {"S+D": "clearer BNE rings than S-type", "S−D": "reversed: big di
 def system_of(point):
     base = os.path.splitext(os.path.basename(str(point["values"].get("base", ""))))[0]
     return next((name for name, stem, _, _ in SYSTEMS if stem == base), None)
-
-
-def baseline(point):
-    with open(os.path.join(point["report_dir"], point["folder"], "summary.json")) as f:
-        return json.load(f)["chi_baseline_mixed_fill"]
 
 
 def verdict(d, e):
@@ -122,7 +117,7 @@ def main():
     for (name, length), seeds in runs.items():
         stats = row_stats(list(seeds.values()), args.seed_key, args.single_seed_sd, args.single_seed_h_sd)
         # the chi of each settled fill before the drum turns, against which "mixed" is judged
-        stats["chi_baseline_per_seed"] = [baseline(seeds[k]) for k in sorted(seeds)]
+        stats["chi_baseline_per_seed"] = [seeds[k]["chi_baseline_mixed_fill"] for k in sorted(seeds)]
         by_system.setdefault(name, {})[length] = stats
 
     print("| system | run | seeds | χ | h_b [mm] | h_s [mm] | orbital \\|ω_b\\| / \\|ω_s\\| [1/s] | spin \\|ω_b\\| / \\|ω_s\\| [1/s] "

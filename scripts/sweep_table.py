@@ -51,9 +51,10 @@ def with_error(entry, digits=3):
 
 
 def read_points(report_paths):
-    """The points of one or more reports, each with the folder of its report as "report_dir" and
-    a finished point's species in the scene's order as "species"; a folder already read from
-    another report is skipped."""
+    """The points of one or more reports, each with the folder of its report as "report_dir" and,
+    for a finished point, from its summary.json, the species in the scene's order as "species" and
+    the settled fill's chi as "chi_baseline_mixed_fill"; a folder already read from another report
+    is skipped."""
     points, seen = [], set()
     for path in report_paths:
         with open(path) as f:
@@ -67,7 +68,9 @@ def read_points(report_paths):
             p = dict(p, report_dir=report_dir)
             if p.get("status") == "finished":
                 with open(os.path.join(folder, "summary.json")) as f:
-                    p["species"] = json.load(f)["species"]
+                    summary = json.load(f)
+                p["species"] = summary["species"]
+                p["chi_baseline_mixed_fill"] = summary.get("chi_baseline_mixed_fill")
             points.append(p)
     return points
 
