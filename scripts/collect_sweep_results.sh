@@ -2,18 +2,24 @@
 # Copies the small files of a finished sweep (drumdem sweep PLAN --out RUN, then --report) into
 # results/NAME/ for committing: RUN/sweep.json and plan.toml, and per finished point its
 # summary.json, timeseries.csv, timeseries.png and scene.toml (not checkpoints, VTK or snapshots);
-# with --final also its final.png (the last snapshot, ~0.6 MB: for the figures of the four systems).
-#   bash scripts/collect_sweep_results.sh RUN NAME [--final]
+# with --final also its final.png (the last snapshot, ~0.6 MB: for the figures of the four systems);
+# with --checkpoint also its final checkpoint, xz-compressed (~0.3-0.5 MB: the end state, which
+# scripts/segregation_ceiling.py reads and from which the run can be extended, docs/checkpoint.md).
+#   bash scripts/collect_sweep_results.sh RUN NAME [--final] [--checkpoint]
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-run=${1:?usage: collect_sweep_results.sh RUN NAME [--final]}
-name=${2:?usage: collect_sweep_results.sh RUN NAME [--final]}
+usage="usage: collect_sweep_results.sh RUN NAME [--final] [--checkpoint]"
+run=${1:?$usage}
+name=${2:?$usage}
 files="summary.json timeseries.csv timeseries.png scene.toml"
-case "${3:-}" in
-  "") ;;
-  --final) files="$files final.png" ;;
-  *) echo "collect_sweep_results.sh: unknown option '$3'; allowed: --final" >&2; exit 2 ;;
-esac
+checkpoint=false
+for option in "${@:3}"; do
+  case "$option" in
+    --final) files="$files final.png" ;;
+    --checkpoint) checkpoint=true ;;
+    *) echo "collect_sweep_results.sh: unknown option '$option'; allowed: --final, --checkpoint" >&2; exit 2 ;;
+  esac
+done
 [ -f "$run/sweep.json" ] || { echo "collect_sweep_results.sh: no $run/sweep.json: run drumdem sweep PLAN --out $run --report first" >&2; exit 2; }
 dest="$here/results/$name"
 mkdir -p "$dest/points"
@@ -32,5 +38,10 @@ for folder in $finished; do
   for f in $files; do
     [ -f "$point/$f" ] && cp "$point/$f" "$p/"
   done
+  if $checkpoint; then # through a temporary, so that an interrupted copy leaves no truncated file
+    [ -f "$point/checkpoint.bin" ] || { echo "collect_sweep_results.sh: $point has no checkpoint.bin" >&2; exit 2; }
+    xz -9 -c "$point/checkpoint.bin" > "$p/checkpoint.bin.xz.tmp"
+    mv "$p/checkpoint.bin.xz.tmp" "$p/checkpoint.bin.xz"
+  fi
 done
 echo "copied $(echo "$finished" | grep -c .) finished point(s) of $run to $dest"

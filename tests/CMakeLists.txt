@@ -42,3 +42,13 @@ endforeach()
 # simulated): a number edited by hand, or results committed without the page, fails.
 add_test(NAME ReproductionPage.TablesMatchResults
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/reproduction_tables.py --check)
+
+# scripts/checkpoint_frame.py reads a checkpoint's discs for the analysis scripts
+# (scripts/segregation_ceiling.py): on a fresh run of the small scene, the discs it reads must give
+# the counts and mean h of the run's last timeseries.csv row (the run's end is a sample), so a
+# change of the checkpoint format that the reader misses fails here.
+add_test(NAME CheckpointScript.ReadsTheDiscsTheRunSampled
+         COMMAND bash -c "rm -rf \"$0\" && \"$1\" run \"$2\" --no-verify --quiet --out \"$0\" && \"$3\" \"$4\" \"$0\""
+                 ${CMAKE_CURRENT_BINARY_DIR}/checkpoint-script-run $<TARGET_FILE:drumdem>
+                 ${PROJECT_SOURCE_DIR}/scenes/small_test.toml ${Python3_EXECUTABLE}
+                 ${PROJECT_SOURCE_DIR}/scripts/checkpoint_frame.py)
