@@ -15,10 +15,14 @@ distance of a disc's centre from the wall, as src/drum/observables.cpp measures 
   unequal radii it keeps the mixed bed's area profile, which sorting the discs would change a
   little). chi_min is the same with b nearest the wall (complete reverse segregation).
 
+--profile MM prints the bed's radial profile in bins of MM from the wall: the disc area whose
+centres fall in a bin over the bin's area (a crystal's layers show as alternating full and empty
+bins, a value over 1 included, since a disc's area is booked at its centre) and b's share of it.
+
 Given the study's h_b, h_s (--study HB,HS in mm), its bed mean (h_b + h_s) / 2 for equal volumes
 is set beside this bed's, and its h_b beside the ceiling h_b of this bed.
 
-    python3 scripts/segregation_ceiling.py RUN/checkpoint.bin [--study 31.89,11.24]
+    python3 scripts/segregation_ceiling.py RUN/checkpoint.bin [--study 31.89,11.24] [--profile 2]
 """
 import argparse
 import math
@@ -44,7 +48,23 @@ def share_means(order, area, h, outer_area):
     return sums[0] / areas[0], sums[1] / areas[1]
 
 
-def report(path, study):
+def profile(h, area, species, radius, bin_m):
+    """Rows (from, to [m], area fraction, b's share) of the bins out to the deepest disc."""
+    n = int(max(h) / bin_m) + 1
+    disc, b = [0.0] * n, [0.0] * n
+    for z, a, s in zip(h, area, species):
+        k = int(max(z, 0.0) / bin_m)
+        disc[k] += a
+        b[k] += a if s == 0 else 0.0
+    rows = []
+    for k in range(n):
+        outer, inner = radius - k * bin_m, max(radius - (k + 1) * bin_m, 0.0)
+        rows.append((k * bin_m, (k + 1) * bin_m, disc[k] / (math.pi * (outer**2 - inner**2)),
+                     b[k] / disc[k] if disc[k] else float("nan")))
+    return rows
+
+
+def report(path, study, bin_m=None):
     f = read(path)
     drum = f["scene"]["drum"]
     radius = drum["diameter_m"] / 2
@@ -67,6 +87,10 @@ def report(path, study):
     print(f"  bed mean h (area-weighted) {bed_mean * mm:.2f} mm; the deepest disc {max(h) * mm:.2f} mm from the wall")
     print(f"  fully segregated:  h_b {seg_b * mm:6.2f} mm, h_s {seg_s * mm:6.2f} mm, chi_max {chi(seg_b, seg_s):+.3f}")
     print(f"  fully reversed:    h_b {rev_b * mm:6.2f} mm, h_s {rev_s * mm:6.2f} mm, chi_min {chi(rev_b, rev_s):+.3f}")
+    if bin_m:
+        print(f"  profile (distance from the wall [mm]: area fraction, b's share of the area):")
+        for lo, hi, fraction, share in profile(h, area, f["species"], radius, bin_m):
+            print(f"    {lo * mm:5.1f}-{hi * mm:5.1f}: {fraction:5.2f}  {share:4.2f}")
     if study:
         sb, ss = study
         equal_volumes = abs(area_b - area_s) < 0.05 * (area_b + area_s)
@@ -79,10 +103,11 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("checkpoints", nargs="+", help="checkpoint.bin files of drum runs")
     p.add_argument("--study", help="the study's h_b,h_s in mm, e.g. 31.89,11.24")
+    p.add_argument("--profile", type=float, metavar="MM", help="print the radial profile in bins of MM")
     a = p.parse_args()
     study = tuple(float(v) for v in a.study.split(",")) if a.study else None
     for path in a.checkpoints:
-        report(path, study)
+        report(path, study, a.profile * 1e-3 if a.profile else None)
 
 
 if __name__ == "__main__":
