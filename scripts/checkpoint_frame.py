@@ -8,6 +8,7 @@ import tomllib
 
 MAGIC = b"DRUMDEMCKPT"
 VERSIONS = range(2, 7)  # the format versions drumdem reads (src/drum/checkpoint.hpp)
+SECTIONS = ("SCEN", "RUN_", "SYST", "NBRS", "INTG")
 
 
 def fnv1a64(data):
@@ -60,44 +61,58 @@ def read(path):
         raise ValueError(f"{path}: checksum mismatch: the file is corrupt")
     body, sections = _Reader(data[len(MAGIC) + 16:-8], path), {}
     while body.pos < len(body.data):
-        tag = bytes(body.take("<4s")[0]).decode()
+        tag = bytes(body.take("<4s")[0]).decode(errors="replace")
         n = body.u64()
+        if tag not in SECTIONS or tag in sections:
+            raise ValueError(f"{path}: section {tag!r} unknown or repeated; allowed: {', '.join(SECTIONS)} once each")
+        if body.pos + n > len(body.data):
+            raise ValueError(f"{path}: section {tag} runs past the end ({n} bytes, {len(body.data) - body.pos} left)")
         sections[tag] = body.data[body.pos:body.pos + n]
         body.pos += n
+    missing = [t for t in SECTIONS if t not in sections]
+    if missing:
+        raise ValueError(f"{path}: section(s) {', '.join(missing)} missing")
     scene = tomllib.loads(_Reader(sections["SCEN"], f"{path} SCEN").string())
     s = _Reader(sections["SYST"], f"{path} SYST")
-    n, _pairs = s.u64(), s.u64()
+    n, pairs = s.u64(), s.u64()
     buf = s.array("d")
-    for code in "IIdd":  # pair i, pair j, k_t, impact speed
-        s.array(code)
-    s.array("B")  # touching
+    if len(buf) != 5 * n + pairs:
+        raise ValueError(f"{path}: SYST holds {len(buf)} state values; {n} discs and {pairs} pairs need {5 * n + pairs}")
+    for what, code in (("pair i", "I"), ("pair j", "I"), ("k_t", "d"), ("impact speed", "d"), ("touching", "B")):
+        if len(s.array(code)) != pairs:
+            raise ValueError(f"{path}: SYST's {what} array is not of the {pairs} pairs")
     s.take("<6dB")  # energy ledger, started
     # the last commit's contacts and max overlap, t, steps, evaluations, epoch
     _contacts, _overlap, t_s, _steps, _evals, _epoch = s.take("<QddQQQ")
     drums = s.u64()
     s.take(f"<{3 * drums}d")
     species = s.array("I")
-    if len(buf) < 5 * n or len(species) != n:
-        raise ValueError(f"{path}: SYST holds {len(buf)} state values and {len(species)} species for {n} discs")
     radius_of = [sp["radius_m"] for sp in scene["species"]]
+    if len(species) != n or any(k >= len(radius_of) for k in species):
+        raise ValueError(f"{path}: SYST's species of the {n} discs are not {n} indices below {len(radius_of)}")
     return {"scene": scene, "t_s": t_s, "x": buf[:n], "y": buf[n:2 * n], "vx": buf[2 * n:3 * n],
             "vy": buf[3 * n:4 * n], "species": species, "radius": [radius_of[k] for k in species]}
 
 
-def check_against_timeseries(run):
+def check_against_timeseries(checkpoint, timeseries):
     """The checkpoint's per-species count and mean h against the last row of the run's
     timeseries.csv (the same instant for a finished run whose end is a sample): a reader that
     went astray in the format gives other numbers. Returns the mismatches."""
     import csv
     import math
-    f = read(f"{run}/checkpoint.bin")
-    rows = list(csv.DictReader(open(f"{run}/timeseries.csv")))
+    f = read(checkpoint)
+    rows = list(csv.DictReader(open(timeseries)))
+    if not rows:
+        return [f"{timeseries} has no samples"]
     last, radius = rows[-1], f["scene"]["drum"]["diameter_m"] / 2
     if abs(float(last["t_s"]) - f["t_s"]) > 1e-6 * max(1.0, f["t_s"]):
         return [f"the last sample is at t = {last['t_s']} s, the checkpoint at {f['t_s']!r} s"]
     bad = []
     for k, sp in enumerate(f["scene"]["species"]):
         hs = [radius - math.hypot(x, y) for x, y, s in zip(f["x"], f["y"], f["species"]) if s == k]
+        if not hs:
+            bad.append(f"species {sp['name']}: no discs in the checkpoint")
+            continue
         count, h = int(last[f"count_{sp['name']}"]), float(last[f"h_{sp['name']}_m"])
         if len(hs) != count or not math.isclose(sum(hs) / len(hs), h, rel_tol=1e-9):
             bad.append(f"species {sp['name']}: {len(hs)} discs, mean h {sum(hs) / len(hs)!r} m; "
@@ -107,14 +122,17 @@ def check_against_timeseries(run):
 
 if __name__ == "__main__":
     import sys
-    if len(sys.argv) != 2:
-        sys.exit("usage: checkpoint_frame.py RUN   (checks RUN/checkpoint.bin against RUN/timeseries.csv)")
+    args = sys.argv[1:]
+    if len(args) == 1:
+        args = [f"{args[0]}/checkpoint.bin", f"{args[0]}/timeseries.csv"]
+    if len(args) != 2:
+        sys.exit("usage: checkpoint_frame.py RUN | CHECKPOINT TIMESERIES   (the checkpoint's discs against the last sample)")
     try:
-        problems = check_against_timeseries(sys.argv[1])
-    except (OSError, ValueError, KeyError) as e:
+        problems = check_against_timeseries(*args)
+    except (OSError, ValueError, KeyError, IndexError, lzma.LZMAError, tomllib.TOMLDecodeError) as e:
         problems = [f"unreadable: {e}"]
     for p in problems:
-        print(f"checkpoint_frame.py: {sys.argv[1]}: {p}", file=sys.stderr)
+        print(f"checkpoint_frame.py: {args[0]}: {p}", file=sys.stderr)
     if not problems:
-        print(f"checkpoint_frame.py: {sys.argv[1]}: the checkpoint's discs give the last sample's counts and h")
+        print(f"checkpoint_frame.py: {args[0]}: the checkpoint's discs give the last sample's counts and h")
     sys.exit(1 if problems else 0)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Copies the small files of a finished sweep (drumdem sweep PLAN --out RUN, then --report) into
 # results/NAME/ for committing: RUN/sweep.json and plan.toml, and per finished point its
-# summary.json, timeseries.csv, timeseries.png and scene.toml (not checkpoints, VTK or snapshots);
+# summary.json, timeseries.csv, timeseries.png and scene.toml (not VTK or snapshots; the checkpoint
+# only with --checkpoint);
 # with --final also its final.png (the last snapshot, ~0.6 MB: for the figures of the four systems);
 # with --checkpoint also its final checkpoint, xz-compressed (~0.3-0.5 MB: the end state, which
 # scripts/segregation_ceiling.py reads and from which the run can be extended, docs/checkpoint.md).
@@ -31,6 +32,13 @@ done
 finished=$(python3 -c 'import json, sys
 for p in json.load(open(sys.argv[1]))["points"]:
     if p.get("status") == "finished": print(p["folder"])' "$run/sweep.json")
+if $checkpoint; then # every checkpoint is there before anything is copied
+  for folder in $finished; do
+    [ -f "$run/$folder/checkpoint.bin" ] || { echo "collect_sweep_results.sh: $run/$folder has no checkpoint.bin" >&2; exit 2; }
+  done
+fi
+tmp=""
+trap '[ -z "$tmp" ] || rm -f "$tmp"' EXIT
 for folder in $finished; do
   point="$run/$folder"
   p="$dest/points/$(basename "$point")"
@@ -39,9 +47,10 @@ for folder in $finished; do
     [ -f "$point/$f" ] && cp "$point/$f" "$p/"
   done
   if $checkpoint; then # through a temporary, so that an interrupted copy leaves no truncated file
-    [ -f "$point/checkpoint.bin" ] || { echo "collect_sweep_results.sh: $point has no checkpoint.bin" >&2; exit 2; }
-    xz -9 -c "$point/checkpoint.bin" > "$p/checkpoint.bin.xz.tmp"
-    mv "$p/checkpoint.bin.xz.tmp" "$p/checkpoint.bin.xz"
+    tmp="$p/checkpoint.bin.xz.tmp"
+    xz -9 -c "$point/checkpoint.bin" > "$tmp"
+    mv "$tmp" "$p/checkpoint.bin.xz"
+    tmp=""
   fi
 done
 echo "copied $(echo "$finished" | grep -c .) finished point(s) of $run to $dest"

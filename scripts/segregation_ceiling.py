@@ -11,16 +11,17 @@ distance of a disc's centre from the wall, as src/drum/observables.cpp measures 
 * the perfectly segregated bed on the same sites: the discs' area sorted by h, the species s given
   the share of area nearest the wall (its own area share, a disc on the boundary split), b the
   rest; h_b and h_s are the area-weighted mean h over each share, and chi_max their chi (for equal
-  radii, the D-type system, this is exactly the relabelling of the discs in order of h; for
-  unequal radii it keeps the mixed bed's area profile, which sorting the discs would change a
-  little). chi_min is the same with b nearest the wall (complete reverse segregation).
+  radii, the D-type system, this is exactly the best relabelling of the discs on their sites; for
+  unequal radii it keeps the mixed bed's area profile, which sorting the discs would change, so it
+  is an estimate there, not a strict bound). chi_min is the same with b nearest the wall
+  (complete reverse segregation).
 
 --profile MM prints the bed's radial profile in bins of MM from the wall: the disc area whose
 centres fall in a bin over the bin's area (a crystal's layers show as alternating full and empty
 bins, a value over 1 included, since a disc's area is booked at its centre) and b's share of it.
 
-Given the study's h_b, h_s (--study HB,HS in mm), its bed mean (h_b + h_s) / 2 for equal volumes
-is set beside this bed's, and its h_b beside the ceiling h_b of this bed.
+Given the study's h_b, h_s (--study HB,HS in mm), its bed mean (h_b + h_s) / 2, which assumes the
+study's mixture is of equal volumes too (printed only when this bed's is), is set beside this bed's, and its h_b beside the ceiling h_b of this bed.
 
     python3 scripts/segregation_ceiling.py RUN/checkpoint.bin [--study 31.89,11.24] [--profile 2]
 """
@@ -93,7 +94,7 @@ def report(path, study, bin_m=None):
             print(f"    {lo * mm:5.1f}-{hi * mm:5.1f}: {fraction:5.2f}  {share:4.2f}")
     if study:
         sb, ss = study
-        equal_volumes = abs(area_b - area_s) < 0.05 * (area_b + area_s)
+        equal_volumes = abs(area_b - area_s) < 0.01 * (area_b + area_s)  # counts are whole numbers
         mean_note = f"bed mean (h_b + h_s)/2 {(sb + ss) / 2:.2f} mm" if equal_volumes else "(not equal volumes)"
         print(f"  the study:         h_b {sb:6.2f} mm, h_s {ss:6.2f} mm, chi {chi(sb, ss):+.3f}; {mean_note}; "
               f"its h_b is {sb - seg_b * mm:+.2f} mm from this bed's ceiling")

@@ -22,7 +22,7 @@ endif()
 
 # docs/verification.md's generated tables against the committed docs/verification.json: runs
 # nothing but the table writer (verification/report.py --check), so a stale page fails.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter)  # tomllib (scripts/checkpoint_frame.py)
 add_test(NAME VerificationReport.PageMatchesJson
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/verification/report.py --check)
 
@@ -52,3 +52,8 @@ add_test(NAME CheckpointScript.ReadsTheDiscsTheRunSampled
                  ${CMAKE_CURRENT_BINARY_DIR}/checkpoint-script-run $<TARGET_FILE:drumdem>
                  ${PROJECT_SOURCE_DIR}/scenes/small_test.toml ${Python3_EXECUTABLE}
                  ${PROJECT_SOURCE_DIR}/scripts/checkpoint_frame.py)
+# and a format-5 checkpoint of an older drumdem with the time series it wrote (tests/data)
+add_test(NAME CheckpointScript.ReadsAFormatFiveCheckpoint
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/checkpoint_frame.py
+                 ${PROJECT_SOURCE_DIR}/tests/data/checkpoint_v5_small_test.bin
+                 ${PROJECT_SOURCE_DIR}/tests/data/timeseries_v5_small_test.csv)
