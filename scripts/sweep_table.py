@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Markdown table of a sweep's report (DIR/sweep.json from `drumdem sweep PLAN --report`): one row per
-combination of the axes other than the seed axis, with chi, h_b, h_s and the orbital and spin angular
-velocities as the mean over that row's seeds.
+combination of the axes other than the seed axis, with chi, h_b, h_s, (h_b + h_s)/2 (for equal
+volumes, the bed's mean distance from the wall) and the orbital and spin angular velocities as the
+mean over that row's seeds.
 
 The error of a row is the standard error of the mean over its seeds, sd/sqrt(n) (the runs are
 independent fills), or, with one seed, the run's standard error of its time average
@@ -104,6 +105,10 @@ def row_stats(points, seed_key, spread=0.0, h_spread_mm=0.0):
         "h_b_mm": stat(lambda p: p["h_m"][big]["mean"], lambda p: p["h_m"][big]["standard_error"], 1e3, h_spread_mm),
         "h_s_mm": stat(lambda p: p["h_m"][small]["mean"], lambda p: p["h_m"][small]["standard_error"], 1e3,
                        h_spread_mm),
+        # (h_b + h_s)/2: for equal volumes of the two species, the bed's area-weighted mean
+        # distance from the wall, which relabelling the discs cannot change (docs/reproduction.md,
+        # "What the bed allows"); its error over seeds only (a run's h_b and h_s are correlated)
+        "bed_mm": mean_error([(p["h_m"][big]["mean"] + p["h_m"][small]["mean"]) * 5e2 for p in points], None),
         "orbital": tuple(statistics.fmean(p["orbital_rad_s"][s]["mean"] for p in points) for s in (big, small)),
         "spin": tuple(statistics.fmean(p["omega_rad_s"][s]["mean"] for p in points) for s in (big, small)),
         "chi_per_seed": [p["chi"]["mean"] for p in seeds],
@@ -114,8 +119,10 @@ def row_stats(points, seed_key, spread=0.0, h_spread_mm=0.0):
 def markdown_cells(s):
     """A row's cells from its row_stats, after the setting: seeds | rotations | chi | ... | chi per seed."""
     one = " (1 seed)" if s["seeds"] == 1 else ""
-    (c, ce), (hb, hbe), (hs, hse) = s["chi"], s["h_b_mm"], s["h_s_mm"]
+    (c, ce), (hb, hbe), (hs, hse), (bed, bede) = s["chi"], s["h_b_mm"], s["h_s_mm"], s["bed_mm"]
+    bed_cell = f"{bed:.2f}" + (f" ± {bede:.2f}" if s["seeds"] > 1 else "")
     return (f"{s['seeds']} | {s['rotations']:.0f} | {c:.3f} ± {ce:.3f}{one} | {hb:.2f} ± {hbe:.2f} | {hs:.2f} ± {hse:.2f} "
+            f"| {bed_cell} "
             f"| {s['orbital'][0]:.2f} / {s['orbital'][1]:.2f} | {s['spin'][0]:.2f} / {s['spin'][1]:.2f} "
             f"| {', '.join(f'{x:.3f}' for x in s['chi_per_seed'])}")
 
@@ -167,15 +174,16 @@ def main():
         return
 
     rows, unfinished = group_rows(points, args.seed_key)
-    print("| setting | seeds | rotations | χ | h_b [mm] | h_s [mm] | orbital ω_b / ω_s [rad/s] | spin ω_b / ω_s [rad/s] | χ per seed |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| setting | seeds | rotations | χ | h_b [mm] | h_s [mm] | (h_b + h_s)/2 [mm] | orbital ω_b / ω_s [rad/s] "
+          "| spin ω_b / ω_s [rad/s] | χ per seed |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for key, group in rows.items():
         s = row_stats(group, args.seed_key)
         name = ", ".join(f"{k} = {v}" for k, v in key if k != "rotations") or "(all)"
         print(f"| {name} | {markdown_cells(s)} |")
     if args.study:
         c, hb, hs = (float(x) for x in args.study.split(","))
-        print(f"| the study | — | 500 | ≈ {c:.2f} | {hb:.2f} | {hs:.2f} | — | — | — |")
+        print(f"| the study | — | 500 | ≈ {c:.2f} | {hb:.2f} | {hs:.2f} | {(hb + hs) / 2:.2f} | — | — | — |")
     if unfinished:
         print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
 
