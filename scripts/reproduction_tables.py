@@ -16,6 +16,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 PAGE = ROOT / "docs" / "reproduction.md"
+# Blocks whose output is plain text, set in the page as a ```text fence around it.
+FENCED = {"bed ceiling D-type", "bed ceiling S-type"}
 BLOCKS = {  # marker name: the command whose stdout the block is
     "phase-diagram table": ["scripts/phase_diagram.py", "results/phase_diagram", "--single-seed-sd", "0.024",
                             "--tables-only"],
@@ -23,6 +25,12 @@ BLOCKS = {  # marker name: the command whose stdout the block is
     "four systems table": ["scripts/four_systems.py", "results/four_systems_100_seeds/sweep.json",
                            "results/four_systems_500/sweep.json", "--single-seed-sd", "0.024",
                            "--single-seed-h-sd", "0.22"],
+    "bed ceiling D-type": ["scripts/segregation_ceiling.py",
+                           "results/four_systems_500/points/1-base=d_type_seed=1/checkpoint.bin.xz",
+                           "--study", "31.89,11.24"],
+    "bed ceiling S-type": ["scripts/segregation_ceiling.py",
+                           "results/four_systems_500/points/0-base=s_type_seed=1/checkpoint.bin.xz",
+                           "--study", "22.06,15.12"],
 }
 
 
@@ -46,6 +54,8 @@ def main():
         if run.returncode != 0:
             sys.exit(f"{' '.join(command)} failed (exit {run.returncode}):\n{run.stderr}")
         want = run.stdout.strip() + "\n"
+        if name in FENCED:
+            want = "```text\n" + want + "```\n"
         a, b = block_span(text, name)
         if text[a:b] != want:
             stale.append(name)
