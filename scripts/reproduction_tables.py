@@ -25,6 +25,8 @@ BLOCKS = {  # marker name: the command whose stdout the block is
     "four systems table": ["scripts/four_systems.py", "results/four_systems_100_seeds/sweep.json",
                            "results/four_systems_500/sweep.json", "--single-seed-sd", "0.024",
                            "--single-seed-h-sd", "0.22"],
+    "what moves chi table": ["scripts/sweep_table.py", "results/what_moves_chi/sweep.json", "--study",
+                             "0.37,22.06,15.12"],
     "bed ceiling D-type": ["scripts/segregation_ceiling.py",
                            "results/four_systems_500/points/1-base=d_type_seed=1/checkpoint.bin.xz",
                            "--study", "31.89,11.24"],
