@@ -3,6 +3,7 @@ scene and, for every disc, its centre, velocity, species and radius, at the chec
 Read-only and checked like drumdem's own reader where it matters here (magic, version, byte
 order, length, FNV-1a checksum); a damaged file is refused, never half-read."""
 import lzma
+import math
 import struct
 import tomllib
 
@@ -94,22 +95,28 @@ def read(path):
             "vy": buf[3 * n:4 * n], "species": species, "radius": [radius_of[k] for k in species]}
 
 
+def distances_from_wall(frame):
+    """Each disc centre's distance from the drum's wall, R - |r| (the drum's centre is the origin;
+    h_p of src/drum/observables.cpp is a species' mean of these)."""
+    radius = frame["scene"]["drum"]["diameter_m"] / 2
+    return [radius - math.hypot(x, y) for x, y in zip(frame["x"], frame["y"])]
+
+
 def check_against_timeseries(checkpoint, timeseries):
     """The checkpoint's per-species count and mean h against the last row of the run's
     timeseries.csv (the same instant for a finished run whose end is a sample): a reader that
     went astray in the format gives other numbers. Returns the mismatches."""
     import csv
-    import math
     f = read(checkpoint)
     rows = list(csv.DictReader(open(timeseries)))
     if not rows:
         return [f"{timeseries} has no samples"]
-    last, radius = rows[-1], f["scene"]["drum"]["diameter_m"] / 2
+    last, wall_h = rows[-1], distances_from_wall(f)
     if abs(float(last["t_s"]) - f["t_s"]) > 1e-6 * max(1.0, f["t_s"]):
         return [f"the last sample is at t = {last['t_s']} s, the checkpoint at {f['t_s']!r} s"]
     bad = []
     for k, sp in enumerate(f["scene"]["species"]):
-        hs = [radius - math.hypot(x, y) for x, y, s in zip(f["x"], f["y"], f["species"]) if s == k]
+        hs = [z for z, s in zip(wall_h, f["species"]) if s == k]
         if not hs:
             bad.append(f"species {sp['name']}: no discs in the checkpoint")
             continue

@@ -21,11 +21,8 @@ import random
 import statistics as st
 from pathlib import Path
 
+from sweep_table import chi
 from vtk_frame import arrays
-
-
-def chi(h_b, h_s):
-    return 2 * (h_b - h_s) / (h_b + h_s)
 
 
 def frame_report(path, shuffles, seed):

@@ -35,11 +35,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sweep_table import read_points, row_stats  # noqa: E402
-
-
-def chi(h_b, h_s):
-    return 2 * (h_b - h_s) / (h_b + h_s)
+from sweep_table import chi, read_points, row_stats  # noqa: E402
 
 
 # (name, scene file stem, the study's h_b, h_s [mm], |omega_b|, |omega_s| [1/s]) (docs/model.md)

@@ -29,11 +29,8 @@ import argparse
 import math
 import statistics as st
 
-from checkpoint_frame import read
-
-
-def chi(h_b, h_s):
-    return 2 * (h_b - h_s) / (h_b + h_s)
+from checkpoint_frame import distances_from_wall, read
+from sweep_table import chi
 
 
 def share_means(order, area, h, outer_area):
@@ -67,9 +64,8 @@ def profile(h, area, species, radius, bin_m):
 
 def report(path, study, bin_m=None):
     f = read(path)
-    drum = f["scene"]["drum"]
-    radius = drum["diameter_m"] / 2
-    h = [radius - math.hypot(x, y) for x, y in zip(f["x"], f["y"])]  # the drum's centre is the origin
+    radius = f["scene"]["drum"]["diameter_m"] / 2
+    h = distances_from_wall(f)
     area = [math.pi * r * r for r in f["radius"]]
     by_species = [[i for i, s in enumerate(f["species"]) if s == k] for k in (0, 1)]
     if not all(by_species):

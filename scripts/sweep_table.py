@@ -32,6 +32,11 @@ import sys
 import tomllib
 
 
+def chi(h_b, h_s):
+    """The segregation index chi = 2 (h_b - h_s) / (h_b + h_s) (docs/model.md, the study's definition)."""
+    return 2 * (h_b - h_s) / (h_b + h_s)
+
+
 def mean_error(values, single_error, spread=0.0):
     """The mean of `values` over seeds and its error (see the module's docstring). `spread` is a
     known sd of a run's result over fills: one seed's error is its own (`single_error`, None if
