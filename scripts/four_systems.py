@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The study's four systems (S, D, S+D, S-D; issue 11 item 2) beside the study's values, from the
 reports of plans/four_systems_100_seeds.toml and plans/four_systems_500.toml (DIR/sweep.json after
-`drumdem sweep PLAN --out DIR --report`, or their copies under results/).
+`drumdem sweep PLAN --out DIR --report`, or their copies under results/), and of
+plans/literal_500.toml for the study's literal contact model beside them.
 
     python3 scripts/four_systems.py REPORT.json [REPORT.json ...] [--json OUT.json] [--single-seed-sd SD]
                                     [--single-seed-h-sd MM] [--plot OUT.png]
@@ -22,6 +23,12 @@ reversed (RBNE). Its claims are tested at the longest run length that the system
 have: S-type chi > 0, D-type chi > 0, S+D chi > S-type chi, S-D chi < 0, each by more than two
 errors. A run found in two reports (copied from one plan into the other) counts once.
 
+Each run's contact-model reading comes from its scene.toml: drumdem's defaults (the truncated
+tangential spring, the concave wall), "literal" (the untruncated spring and the wall as a convex
+particle: docs/model.md, "The study's literal reading") or the two keys' values. Runs of another
+reading get rows of their own ("drumdem literal, 500 rotations"); the claims are tested on the
+defaults' runs.
+
 --plot draws chi against rotations for the longest run of each system (its lowest seed; the
 points' timeseries.csv), the study's chi after 500 rotations marked where it gives h_p (S-type,
 D-type), with its gnuplot script and data beside OUT.png.
@@ -33,6 +40,7 @@ import math
 import os
 import subprocess
 import sys
+import tomllib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from sweep_table import chi, read_points, row_stats  # noqa: E402
@@ -53,29 +61,38 @@ def system_of(point):
     return next((name for name, stem, _, _ in SYSTEMS if stem == base), None)
 
 
+def reading_of(point):
+    """The contact-model reading of a point's run (see the module's docstring): "" for the defaults."""
+    with open(os.path.join(point["report_dir"], point["folder"], "scene.toml"), "rb") as f:
+        scene = tomllib.load(f)
+    law = scene["contact"].get("tangential_law", "truncated")
+    wall = scene["drum"].get("wall_geometry", "concave")
+    return {("truncated", "concave"): "", ("untruncated", "convex_particle"): "literal"}.get(
+        (law, wall), f"{law}, {wall}")
+
+
 def verdict(d, e):
     return "holds" if d - 2 * e > 0 else "contradicted" if d + 2 * e < 0 else "undecided"
 
 
 def plot(runs, png):
-    """chi(rotations) of each system's longest run, lowest seed, and the study's chi at 500."""
+    """chi(rotations) of each system's and reading's longest run, lowest seed, and the study's chi at 500."""
     base = os.path.splitext(png)[0]
     curves, marks = [], []
     with open(base + ".dat", "w") as f:
         f.write("# rotations chi, one gnuplot index per system (its longest run, lowest seed)\n")
-        for name, _, h, _ in SYSTEMS:
-            lengths = [n for (system, n) in runs if system == name]
-            if not lengths:
-                continue
-            seeds = runs[(name, max(lengths))]
+        for (name, _, h, _), reading in ((system, r) for system in SYSTEMS
+                                         for r in sorted({r for (n, r, _) in runs if n == system[0]})):
+            lengths = [n for (system, r, n) in runs if (system, r) == (name, reading)]
+            seeds = runs[(name, reading, max(lengths))]
             p = seeds[min(seeds)]
             with open(os.path.join(p["report_dir"], p["folder"], "timeseries.csv")) as t:
                 for row in csv.DictReader(t):
                     f.write(f"{row['rotations']} {row['chi']}\n")
             f.write("\n\n")
             curves.append(f"'{os.path.basename(base)}.dat' index {len(curves)} using 1:2 with lines lw 1.5 "
-                          f"title '{name} (seed {min(seeds)})'")
-            if h:
+                          f"title '{name}{' ' + reading if reading else ''} (seed {min(seeds)})'")
+            if h and not reading:
                 marks.append(f"'+' using (500):({chi(*h):.4f}) every ::0::0 with points pt 7 ps 1.8 "
                              f"lc {len(curves)} title 'the study, {name}, 500 rotations'")
     with open(base + ".gp", "w") as f:
@@ -100,35 +117,37 @@ def main():
                     help="the same for h_b and h_s, in mm")
     args = ap.parse_args()
     points = read_points(args.report)
-    # one run per (system, seed, run length): the 100- and 500-rotation plans hold the same scenes,
-    # and a run copied from one into the other is the same run
+    # one run per (system, reading, seed, run length): the 100- and 500-rotation plans hold the same
+    # scenes, and a run copied from one into the other is the same run
     runs, unfinished = {}, 0
     for p in points:
         name = system_of(p)
         if p.get("status") != "finished":
             unfinished += 1
         elif name is not None:
-            runs.setdefault((name, round(p["rotations"])), {}).setdefault(p["values"].get(args.seed_key), p)
-    by_system = {}  # name -> {run length: stats}
-    for (name, length), seeds in runs.items():
+            runs.setdefault((name, reading_of(p), round(p["rotations"])), {}).setdefault(
+                p["values"].get(args.seed_key), p)
+    by_system = {}  # name -> {(reading, run length): stats}
+    for (name, reading, length), seeds in runs.items():
         stats = row_stats(list(seeds.values()), args.seed_key, args.single_seed_sd, args.single_seed_h_sd)
         # the chi of each settled fill before the drum turns, against which "mixed" is judged
         stats["chi_baseline_per_seed"] = [seeds[k]["chi_baseline_mixed_fill"] for k in sorted(seeds)]
-        by_system.setdefault(name, {})[length] = stats
+        by_system.setdefault(name, {})[(reading, length)] = stats
 
     print("| system | run | seeds | χ | h_b [mm] | h_s [mm] | orbital \\|ω_b\\| / \\|ω_s\\| [1/s] | spin \\|ω_b\\| / \\|ω_s\\| [1/s] "
           "| χ per seed | the settled fill's χ per seed |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     out = {"rows": [], "claims": []}
     for name, _, h, w in SYSTEMS:
-        for length, s in sorted(by_system.get(name, {}).items()):
+        for (reading, length), s in sorted(by_system.get(name, {}).items()):
             (c, ce), (hb, hbe), (hs, hse) = s["chi"], s["h_b_mm"], s["h_s_mm"]
             one = " (1 seed)" if s["seeds"] == 1 else ""
-            print(f"| {name} | drumdem, {length} rotations | {s['seeds']} | {c:.3f} ± {ce:.3f}{one} | {hb:.2f} ± {hbe:.2f} "
+            label = f"drumdem{' ' + reading if reading else ''}, {length} rotations"
+            print(f"| {name} | {label} | {s['seeds']} | {c:.3f} ± {ce:.3f}{one} | {hb:.2f} ± {hbe:.2f} "
                   f"| {hs:.2f} ± {hse:.2f} | {abs(s['orbital'][0]):.2f} / {abs(s['orbital'][1]):.2f} "
                   f"| {abs(s['spin'][0]):.2f} / {abs(s['spin'][1]):.2f} | {', '.join(f'{x:.3f}' for x in s['chi_per_seed'])} "
                   f"| {', '.join(f'{x:+.3f}' for x in s['chi_baseline_per_seed'])} |")
-            out["rows"].append({**s, "system": name, "rotations": length})
+            out["rows"].append({**s, "system": name, "reading": reading or "default", "rotations": length})
         if h:
             print(f"| {name} | the study, 500 rotations | — | {chi(*h):.3f} | {h[0]:.2f} | {h[1]:.2f} | {w[0]:.2f} / {w[1]:.2f} | — | — | — |")
         else:
@@ -141,12 +160,13 @@ def main():
     print()
     for text, needs, diff in tests:
         # at the longest run length every system of the claim has (chi grows with rotations)
-        common = set.intersection(*(set(by_system.get(n, {})) for n in needs))
+        # of the defaults' runs
+        common = set.intersection(*({n for r, n in by_system.get(s, {}) if not r} for s in needs))
         if not common:
             print(f"* {text}: not yet run")
             continue
         length = max(common)
-        at = {n: by_system[n][length] for n in needs}
+        at = {n: by_system[n][("", length)] for n in needs}
         d = diff({n: s["chi"][0] for n, s in at.items()})
         e = math.sqrt(sum(s["chi"][1] ** 2 for s in at.values()))
         seeds = ", ".join(f"{n} {s['seeds']} seed(s)" for n, s in at.items())
