@@ -2,7 +2,7 @@
 // 30 mm drum, ~80 discs, 0.02 s settling and spin-up, a tenth of a rotation: a point takes under a second):
 // every point runs, a rerun skips them, two MPI ranks give the pool's results bit for bit, an
 // interrupted or killed point resumes to the uninterrupted result, --list order, the SLURM
-// script, and bad plans (exit 2 naming the key, nothing run).
+// script, --status, and bad plans (exit 2 naming the key, nothing run).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -397,6 +397,52 @@ TEST(Sweep, TwoMpiRanksGiveThePoolsResultsBitForBit) {
 // SIGTERM to the sweep stops its point with a checkpoint (exit 143); a kill -9 of the resumed
 // point's child is a failure (exit 1); each rerun resumes from the last checkpoint, and the
 // end is the uninterrupted run's, bit for bit.
+// --status reads where every point stands and writes nothing: not run, finished (its total
+// reached), running (while its process lives, with the rotations reached so far) and stopped (a
+// record left "running" by processes killed with -9, as by a machine that stops); sweep.json
+// says the same.
+TEST(Sweep, StatusSaysWhereEveryPointStandsAndWritesNothing) {
+  const fs::path dir = test_dir(), out = dir / "out";
+  const fs::path plan = write_plan(dir, "\"fill.seed\" = [1, 2]\n", 0.6);
+  const std::vector<std::string> status_args{"sweep", plan.string(), "--out", out.string(), "--status"};
+  const Result before = run(status_args);
+  ASSERT_EQ(before.status, 0) << before.output;
+  EXPECT_NE(before.output.find("2 points: 2 not run"), std::string::npos) << before.output;
+  EXPECT_NE(before.output.find("0\tnot run\t0.0 of 0.6\tfill.seed=1"), std::string::npos) << before.output;
+  EXPECT_FALSE(fs::exists(out)) << "--status wrote the output folder";
+
+  ASSERT_EQ(run({"sweep", plan.string(), "--out", out.string(), "--point", "0"}).status, 0);
+  const fs::path point = out / "points" / "1-seed=2";
+  const pid_t sweep = start({"sweep", plan.string(), "--out", out.string(), "--point", "1"}, (dir / "p1.log").string());
+  ASSERT_TRUE(wait_for([&] { return fs::exists(point / "checkpoint.bin") && lines(point / "timeseries.csv") >= 3; }));
+  const Result running = run(status_args);
+  ASSERT_EQ(running.status, 0) << running.output;
+  EXPECT_NE(running.output.find("1 finished, 1 running"), std::string::npos) << running.output;
+  EXPECT_NE(running.output.find("0\tfinished\t0.6 of 0.6\t"), std::string::npos) << running.output;
+  const std::size_t at = running.output.find("1\trunning (pid ");
+  ASSERT_NE(at, std::string::npos) << running.output;
+  const double reached = std::stod(running.output.substr(running.output.find('\t', at + 2) + 1));
+  EXPECT_GT(reached, 0.0) << running.output;
+  EXPECT_LT(reached, 0.6) << running.output;
+
+  const long child = read_json(point / "sweep-point.json")["last"]["pid"].get<long>();
+  kill(sweep, SIGKILL);  // the sweep first, so that nobody records the child's end
+  wait_exit(sweep);
+  kill(static_cast<pid_t>(child), SIGKILL);
+  // gone, or a zombie not yet reaped by its new parent: either way no command line
+  ASSERT_TRUE(wait_for([&] { return read("/proc/" + std::to_string(child) + "/cmdline").empty(); }));
+  EXPECT_EQ(read_json(point / "sweep-point.json")["last"]["status"], "running");
+  const std::string listing_before = read(point / "sweep-point.json") + read(point / "timeseries.csv");
+  const Result stopped = run(status_args);
+  ASSERT_EQ(stopped.status, 0) << stopped.output;
+  EXPECT_NE(stopped.output.find("1 finished, 1 stopped"), std::string::npos) << stopped.output;
+  EXPECT_NE(stopped.output.find("1\tstopped\t"), std::string::npos) << stopped.output;
+  EXPECT_EQ(read(point / "sweep-point.json") + read(point / "timeseries.csv"), listing_before);
+  EXPECT_FALSE(fs::exists(out / "sweep.json")) << "--status wrote a report";
+  ASSERT_EQ(run({"sweep", plan.string(), "--out", out.string(), "--report"}).status, 0);
+  EXPECT_EQ(read_json(out / "sweep.json")["points"][1]["status"], "stopped");
+}
+
 TEST(Sweep, InterruptedAndKilledPointsResumeToTheUninterruptedResult) {
   const fs::path dir = test_dir();
   const fs::path plan = write_plan(dir, "\"fill.seed\" = [1]\n", 0.6);

@@ -21,6 +21,8 @@ void add_sweep(CLI::App& app) {
   sub->add_option("--sbatch", o->sbatch_path, "write a SLURM job-array script to FILE (one task per point) and stop");
   sub->add_flag("--list", o->list, "print the points (index, folder, values) and stop");
   sub->add_flag("--report", o->report, "write OUT/sweep.json and OUT/chi.png from the points' results and stop");
+  sub->add_flag("--status", o->status,
+                "print each point's status and the rotations its run has reached, and stop (writes nothing)");
   sub->callback([o, point, point_option] {
     if (point_option->count() > 0) {
       if (*point < 0) reject("--point", *point, "allowed: a point index >= 0 (see --list)");

@@ -6,6 +6,7 @@ add_library(drumdem_sweep
   pool.cpp
   mpi_dispatch.cpp
   report.cpp
+  status.cpp
   sbatch.cpp
   sweep.cpp
 )

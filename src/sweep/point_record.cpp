@@ -1,11 +1,13 @@
 // Point folders: their state and their sweep-point.json (docs/sweep.md "Point folders").
 #include "src/sweep/point_record.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
 #include "src/output/atomic_output.hpp"
+#include "src/output/csv_columns.hpp"
 
 namespace drumdem::sweep {
 
@@ -80,6 +82,28 @@ long running_child(const std::string& folder) {
   const std::string cmdline{std::istreambuf_iterator<char>(in), {}};
   const std::string tail = "points/" + fs::path(folder).filename().string();  // however --out was spelt
   return pid > 0 && cmdline.find(tail) != std::string::npos ? pid : 0;
+}
+
+std::string point_status(const std::string& folder, const std::string& scene_toml) {
+  std::ifstream in(fs::path(folder) / "summary.json");
+  const nlohmann::json summary = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json(nullptr);
+  if (summary.is_object() && summary.contains("chi"))
+    return folder_state(folder, scene_toml) == FolderState::finished ? "finished" : "to extend";
+  const nlohmann::json record = read_point_record(folder);
+  if (!record.is_object() || !record.contains("last")) return "not run";
+  const std::string status = record["last"].value("status", "unknown");
+  return status == "running" && running_child(folder) == 0 ? "stopped" : status;
+}
+
+double rotations_reached(const std::string& folder) {
+  std::ifstream in(fs::path(folder) / "timeseries.csv");
+  std::string header, line, last;
+  if (!std::getline(in, header)) return 0;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  const std::size_t column = output::find_column(output::split_csv_line(header), "rotations");
+  const std::vector<std::string> row = output::split_csv_line(last);
+  return column < row.size() ? std::strtod(row[column].c_str(), nullptr) : 0;
 }
 
 void write_point_record(const Plan& plan, std::size_t k, const std::string& folder, const Attempt& attempt) {

@@ -50,4 +50,15 @@ long running_child(const std::string& folder);
 // The record's JSON, or null if the folder has none (or it cannot be read).
 nlohmann::json read_point_record(const std::string& folder);
 
+// The point's status word (sweep.json's and --status's): "finished"; "to extend" (a finished run of
+// the scene with a smaller output.rotations, folder_state); else the last attempt's status from its
+// record, where "running" is said only while that process lives and a record left "running" by a
+// process that is gone (the machine stopped; a sweep and its child killed with -9) is "stopped"
+// (resumable from its checkpoint); "not run" without a record.
+std::string point_status(const std::string& folder, const std::string& scene_toml);
+
+// How far the point's run has got, in drum rotations: the last row of its timeseries.csv (a row
+// every output.sample_every_rotations, and one at the end), or 0 if it has none yet.
+double rotations_reached(const std::string& folder);
+
 }  // namespace drumdem::sweep

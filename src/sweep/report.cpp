@@ -36,17 +36,10 @@ nlohmann::json point_entry(const Plan& plan, const std::string& out_dir, std::si
   e["base"] = base.empty() ? nlohmann::json(nullptr) : nlohmann::json(base);
   const nlohmann::json record = read_point_record(folder);
   const nlohmann::json summary = read_json(fs::path(folder) / "summary.json");
-  const bool summarised = summary.is_object() && summary.contains("chi");
-  const bool finished = summarised && folder_state(folder, scene) == FolderState::finished;
-  if (finished) {
-    e["status"] = "finished";
-  } else if (summarised) {  // a shorter run of this scene, to be extended to the plan's total
-    e["status"] = "to extend";
-    if (summary.contains("rotations")) e["rotations"] = summary["rotations"];
-  } else if (record.is_object() && record.contains("last"))
-    e["status"] = record["last"].value("status", "unknown");
-  else
-    e["status"] = "not run";
+  e["status"] = point_status(folder, scene);
+  const bool finished = e["status"] == "finished";
+  if (e["status"] == "to extend" && summary.contains("rotations"))  // a shorter run, to be extended
+    e["rotations"] = summary["rotations"];
   if (record.is_object() && record.contains("last")) {
     e["exit_code"] = record["last"]["exit_code"];
     e["wall_seconds"] = record["last"]["wall_seconds"];

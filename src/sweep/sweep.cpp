@@ -1,4 +1,4 @@
-// The modes of `drumdem sweep`: --list, --sbatch, --report, --point, --mpi and the local pool.
+// The modes of `drumdem sweep`: --list, --status, --sbatch, --report, --point, --mpi and the local pool.
 #include "src/sweep/sweep.hpp"
 
 #include <algorithm>
@@ -21,6 +21,7 @@
 #include "src/sweep/pool.hpp"
 #include "src/sweep/report.hpp"
 #include "src/sweep/sbatch.hpp"
+#include "src/sweep/status.hpp"
 
 namespace drumdem::sweep {
 
@@ -71,13 +72,14 @@ std::vector<std::string> check_points(const Plan& plan, const std::string& out_d
 
 void reject_combination(const char* a, const char* b) {
   throw InputError(std::string(a) + " with " + b +
-                   ": allowed: one of --list, --report, --sbatch, --point K, --mpi "
+                   ": allowed: one of --list, --report, --status, --sbatch, --point K, --mpi "
                    "(or none: the local pool)");
 }
 
 void check_flags(const SweepOptions& o) {
   const std::pair<const char*, bool> modes[] = {{"--list", o.list},
                                                 {"--report", o.report},
+                                                {"--status", o.status},
                                                 {"--sbatch", !o.sbatch_path.empty()},
                                                 {"--point", o.point.has_value()},
                                                 {"--mpi", o.mpi}};
@@ -152,6 +154,7 @@ void run_sweep(const SweepOptions& o) {
   std::vector<std::string> scenes = check_points(plan, out_dir);
 
   if (o.list) return list_points(plan, out_dir);
+  if (o.status) return print_status(plan, out_dir, scenes, std::cout);
   if (o.report) {
     const ReportResult r = write_report(plan, out_dir, scenes);
     std::cout << r.json_path << ": " << r.finished << " of " << r.points << " points finished\n"

@@ -18,6 +18,7 @@ struct SweepOptions {
   std::string sbatch_path;           // write a SLURM job-array script here and stop
   bool list = false;                 // print the points and stop
   bool report = false;               // write OUT/sweep.json and the figure and stop
+  bool status = false;               // print where every point stands and stop (changes nothing)
 };
 
 // Runs the mode the options select. Throws InputError (bad plan or flags, exit 2),
