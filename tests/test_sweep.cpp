@@ -424,6 +424,9 @@ TEST(Sweep, StatusSaysWhereEveryPointStandsAndWritesNothing) {
   const double reached = std::stod(running.output.substr(running.output.find('\t', at + 2) + 1));
   EXPECT_GT(reached, 0.0) << running.output;
   EXPECT_LT(reached, 0.6) << running.output;
+  // its pace since the attempt began (the record's start time and rotations) and the time to go
+  EXPECT_NE(running.output.find(" rotations/min, ", at), std::string::npos) << running.output;
+  EXPECT_NE(running.output.find(" min to go)\t", at), std::string::npos) << running.output;
 
   const long child = read_json(point / "sweep-point.json")["last"]["pid"].get<long>();
   kill(sweep, SIGKILL);  // the sweep first, so that nobody records the child's end
@@ -465,6 +468,10 @@ TEST(Sweep, InterruptedAndKilledPointsResumeToTheUninterruptedResult) {
     if (r.is_object() && r["last"]["action"] == "resume") child = r["last"]["pid"].get<long>();
     return child != 0 && lines(point / "timeseries.csv") >= rows_at_stop + 2;
   }));
+  // the resumed attempt's record says where it began (the rotations of the run's last row then)
+  const nlohmann::json resumed = read_json(point / "sweep-point.json");
+  EXPECT_GT(resumed["last"]["start_rotations"].get<double>(), 0.0) << resumed.dump(2);
+  EXPECT_GT(resumed["last"]["started_unix_s"].get<double>(), 1.7e9) << resumed.dump(2);
   kill(static_cast<pid_t>(child), SIGKILL);
   ASSERT_EQ(wait_exit(second), 1) << read(dir / "sweep2.log");
   const nlohmann::json killed = read_json(point / "sweep-point.json");

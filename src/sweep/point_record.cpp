@@ -17,8 +17,14 @@ namespace {
 constexpr const char* kRecordName = "sweep-point.json";
 
 nlohmann::json attempt_json(const Attempt& a) {
-  return {{"action", a.action},       {"pid", a.pid},       {"status", a.status},
-          {"exit_code", a.exit_code}, {"signal", a.signal}, {"wall_seconds", a.wall_seconds}};
+  return {{"action", a.action},
+          {"pid", a.pid},
+          {"status", a.status},
+          {"exit_code", a.exit_code},
+          {"signal", a.signal},
+          {"wall_seconds", a.wall_seconds},
+          {"started_unix_s", a.started_unix_s},
+          {"start_rotations", a.start_rotations}};
 }
 }  // namespace
 

@@ -33,6 +33,8 @@ struct Attempt {
   int exit_code = -1;  // the child's exit status, -1 if a signal ended it or it still runs
   int signal = 0;      // the signal that ended the child, 0 if none
   double wall_seconds = 0;
+  double started_unix_s = 0;   // when the attempt began (seconds since 1970, UTC)
+  double start_rotations = 0;  // rotations_reached when it began: with the two, --status's rate
 };
 
 // The status word of a child's end (the exit codes of drumdem run: 0, 2, 3, 130, 143).

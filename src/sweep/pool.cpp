@@ -86,6 +86,9 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
       Running r{*k, folder, {}, std::chrono::steady_clock::now()};
       r.attempt.action = state == FolderState::resumable ? "resume" : "start";
       r.attempt.status = "running";
+      r.attempt.started_unix_s =
+          std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+      r.attempt.start_rotations = rotations_reached(folder);
       r.attempt.pid = spawn_child(ctx.executable, run_arguments(ctx, *k, folder, state == FolderState::resumable),
                                   (fs::path(folder) / "run.log").string());
       write_point_record(plan, *k, folder, r.attempt);

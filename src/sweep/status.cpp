@@ -2,10 +2,13 @@
 #include "src/sweep/status.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <map>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "src/drum/scene_io.hpp"
 #include "src/sweep/point_record.hpp"
@@ -19,6 +22,22 @@ std::string of(double reached, double wanted) {
   os << std::fixed << std::setprecision(1) << reached << " of " << std::defaultfloat << std::setprecision(6) << wanted;
   return os.str();
 }
+// ", 4.1 rotations/min, 12 min to go" for a running point whose record says when its attempt began
+// and from how many rotations (older records do not): the rate over the attempt so far, a fresh
+// start's settling included, so it is low at first.
+std::string pace(const nlohmann::json& record, double reached, double wanted) {
+  if (!record.is_object() || !record.contains("last")) return "";
+  const double started = record["last"].value("started_unix_s", 0.0);
+  const double minutes =
+      (std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() - started) / 60;
+  const double rate = (reached - record["last"].value("start_rotations", 0.0)) / minutes;
+  if (started <= 0 || minutes <= 0 || rate <= 0) return "";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1) << ", " << rate << " rotations/min, " << std::setprecision(0)
+     << (wanted - reached) / rate << " min to go";
+  return os.str();
+}
+
 }  // namespace
 
 void print_status(const Plan& plan, const std::string& out_dir, const std::vector<std::string>& scenes,
@@ -39,8 +58,9 @@ void print_status(const Plan& plan, const std::string& out_dir, const std::vecto
     reached_total += reached;
     wanted_total += wanted;
     const long pid = status == "running" ? running_child(folder) : 0;
-    rows << k << "\t" << status << (pid ? " (pid " + std::to_string(pid) + ")" : "") << "\t" << of(reached, wanted)
-         << "\t" << point_description(plan, k) << "\n";
+    const std::string running =
+        pid ? " (pid " + std::to_string(pid) + pace(read_point_record(folder), reached, wanted) + ")" : "";
+    rows << k << "\t" << status << running << "\t" << of(reached, wanted) << "\t" << point_description(plan, k) << "\n";
   }
   out << "plan " << plan.path << ", --out " << out_dir << ": " << n << " point" << (n == 1 ? "" : "s");
   for (std::size_t i = 0; i < order.size(); ++i) out << (i ? ", " : ": ") << count[order[i]] << " " << order[i];
