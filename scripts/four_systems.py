@@ -65,8 +65,8 @@ def reading_of(point):
     """The contact-model reading of a point's run (see the module's docstring): "" for the defaults."""
     with open(os.path.join(point["report_dir"], point["folder"], "scene.toml"), "rb") as f:
         scene = tomllib.load(f)
-    law = scene["contact"].get("tangential_law", "truncated")
-    wall = scene["drum"].get("wall_geometry", "concave")
+    law = scene.get("contact", {}).get("tangential_law", "truncated")
+    wall = scene.get("drum", {}).get("wall_geometry", "concave")
     return {("truncated", "concave"): "", ("untruncated", "convex_particle"): "literal"}.get(
         (law, wall), f"{law}, {wall}")
 

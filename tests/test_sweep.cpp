@@ -117,6 +117,24 @@ std::vector<fs::path> point_folders(const fs::path& out) {
   return v;
 }
 
+// The rotations column (the second) of a timeseries.csv's last row.
+double last_rotations(const fs::path& csv) {
+  const std::string s = read(csv);
+  const std::size_t start = s.rfind('\n', s.size() - 2) + 1;
+  return std::stod(s.substr(s.find(',', start) + 1));
+}
+
+// Every file under `dir` with its contents, in name order: a folder's whole state.
+std::string listing(const fs::path& dir) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::string all;
+  for (const fs::path& f : files) all += f.string() + "\n" + read(f) + "\n";
+  return all;
+}
+
 // Waits (at most 60 s) until done() holds; false if it never did.
 template <class F>
 bool wait_for(F done) {
@@ -394,13 +412,10 @@ TEST(Sweep, TwoMpiRanksGiveThePoolsResultsBitForBit) {
 #endif
 }
 
-// SIGTERM to the sweep stops its point with a checkpoint (exit 143); a kill -9 of the resumed
-// point's child is a failure (exit 1); each rerun resumes from the last checkpoint, and the
-// end is the uninterrupted run's, bit for bit.
 // --status reads where every point stands and writes nothing: not run, finished (its total
-// reached), running (while its process lives, with the rotations reached so far) and stopped (a
-// record left "running" by processes killed with -9, as by a machine that stops); sweep.json
-// says the same.
+// reached), running (while its process lives, with the rotations reached so far and its pace),
+// stopped (a record left "running" by processes killed with -9, as by a machine that stops;
+// sweep.json says the same) and running on another host (not checked from here).
 TEST(Sweep, StatusSaysWhereEveryPointStandsAndWritesNothing) {
   const fs::path dir = test_dir(), out = dir / "out";
   const fs::path plan = write_plan(dir, "\"fill.seed\" = [1, 2]\n", 0.6);
@@ -415,6 +430,9 @@ TEST(Sweep, StatusSaysWhereEveryPointStandsAndWritesNothing) {
   const fs::path point = out / "points" / "1-seed=2";
   const pid_t sweep = start({"sweep", plan.string(), "--out", out.string(), "--point", "1"}, (dir / "p1.log").string());
   ASSERT_TRUE(wait_for([&] { return fs::exists(point / "checkpoint.bin") && lines(point / "timeseries.csv") >= 3; }));
+  // held where it is (alive, so running) for as long as the test looks at it
+  const long child = read_json(point / "sweep-point.json")["last"]["pid"].get<long>();
+  ASSERT_EQ(kill(static_cast<pid_t>(child), SIGSTOP), 0);
   const Result running = run(status_args);
   ASSERT_EQ(running.status, 0) << running.output;
   EXPECT_NE(running.output.find("1 finished, 1 running"), std::string::npos) << running.output;
@@ -428,24 +446,35 @@ TEST(Sweep, StatusSaysWhereEveryPointStandsAndWritesNothing) {
   EXPECT_NE(running.output.find(" rotations/min, ", at), std::string::npos) << running.output;
   EXPECT_NE(running.output.find(" min to go)\t", at), std::string::npos) << running.output;
 
-  const long child = read_json(point / "sweep-point.json")["last"]["pid"].get<long>();
   kill(sweep, SIGKILL);  // the sweep first, so that nobody records the child's end
   wait_exit(sweep);
   kill(static_cast<pid_t>(child), SIGKILL);
   // gone, or a zombie not yet reaped by its new parent: either way no command line
   ASSERT_TRUE(wait_for([&] { return read("/proc/" + std::to_string(child) + "/cmdline").empty(); }));
   EXPECT_EQ(read_json(point / "sweep-point.json")["last"]["status"], "running");
-  const std::string listing_before = read(point / "sweep-point.json") + read(point / "timeseries.csv");
+  const std::string listing_before = listing(out);
   const Result stopped = run(status_args);
   ASSERT_EQ(stopped.status, 0) << stopped.output;
   EXPECT_NE(stopped.output.find("1 finished, 1 stopped"), std::string::npos) << stopped.output;
   EXPECT_NE(stopped.output.find("1\tstopped\t"), std::string::npos) << stopped.output;
-  EXPECT_EQ(read(point / "sweep-point.json") + read(point / "timeseries.csv"), listing_before);
-  EXPECT_FALSE(fs::exists(out / "sweep.json")) << "--status wrote a report";
+  EXPECT_EQ(listing(out), listing_before) << "--status changed the output folder";
+
+  // An attempt recorded on another machine: its pid means nothing here, so it is not judged.
+  nlohmann::json record = read_json(point / "sweep-point.json");
+  record["last"]["host"] = "another-host";
+  std::ofstream(point / "sweep-point.json") << record.dump(2);
+  const Result remote = run(status_args);
+  EXPECT_NE(remote.output.find("1\trunning (on another-host, not checked from here)\t"), std::string::npos)
+      << remote.output;
+  record["last"]["host"] = "";  // a record of before the host was written: checked here
+  std::ofstream(point / "sweep-point.json") << record.dump(2);
   ASSERT_EQ(run({"sweep", plan.string(), "--out", out.string(), "--report"}).status, 0);
   EXPECT_EQ(read_json(out / "sweep.json")["points"][1]["status"], "stopped");
 }
 
+// SIGTERM to the sweep stops its point with a checkpoint (exit 143); a kill -9 of the resumed
+// point's child is a failure (exit 1); each rerun resumes from the last checkpoint, and the
+// end is the uninterrupted run's, bit for bit.
 TEST(Sweep, InterruptedAndKilledPointsResumeToTheUninterruptedResult) {
   const fs::path dir = test_dir();
   const fs::path plan = write_plan(dir, "\"fill.seed\" = [1]\n", 0.6);
@@ -460,6 +489,7 @@ TEST(Sweep, InterruptedAndKilledPointsResumeToTheUninterruptedResult) {
   EXPECT_FALSE(fs::exists(point / "summary.json"));
   EXPECT_EQ(read_json(point / "sweep-point.json")["last"]["status"], "interrupted");
   const std::size_t rows_at_stop = lines(point / "timeseries.csv");
+  const double rotations_at_stop = last_rotations(point / "timeseries.csv");
 
   const pid_t second = start({"sweep", plan.string(), "--out", out.string()}, (dir / "sweep2.log").string());
   long child = 0;
@@ -468,9 +498,12 @@ TEST(Sweep, InterruptedAndKilledPointsResumeToTheUninterruptedResult) {
     if (r.is_object() && r["last"]["action"] == "resume") child = r["last"]["pid"].get<long>();
     return child != 0 && lines(point / "timeseries.csv") >= rows_at_stop + 2;
   }));
-  // the resumed attempt's record says where it began (the rotations of the run's last row then)
+  // the resumed attempt's record says where it began: the checkpoint SIGTERM wrote, at or after the
+  // last sample row then and before the next (rows every 0.05 rotations)
   const nlohmann::json resumed = read_json(point / "sweep-point.json");
-  EXPECT_GT(resumed["last"]["start_rotations"].get<double>(), 0.0) << resumed.dump(2);
+  const double begun = resumed["last"]["start_rotations"].get<double>();
+  EXPECT_GE(begun, rotations_at_stop - 1e-9) << resumed.dump(2);
+  EXPECT_LT(begun, rotations_at_stop + 0.05) << resumed.dump(2);
   EXPECT_GT(resumed["last"]["started_unix_s"].get<double>(), 1.7e9) << resumed.dump(2);
   kill(static_cast<pid_t>(child), SIGKILL);
   ASSERT_EQ(wait_exit(second), 1) << read(dir / "sweep2.log");

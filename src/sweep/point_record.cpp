@@ -1,6 +1,10 @@
 // Point folders: their state and their sweep-point.json (docs/sweep.md "Point folders").
 #include "src/sweep/point_record.hpp"
 
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -24,7 +28,22 @@ nlohmann::json attempt_json(const Attempt& a) {
           {"signal", a.signal},
           {"wall_seconds", a.wall_seconds},
           {"started_unix_s", a.started_unix_s},
-          {"start_rotations", a.start_rotations}};
+          {"start_rotations", a.start_rotations},
+          {"host", a.host}};
+}
+// The pid of the record's last attempt if it is "running" and that process lives on this machine
+// with the folder on its command line (a pid reused by another program does not count), else 0.
+long live_pid(const nlohmann::json& r, const std::string& folder) {
+  if (!r.is_object() || !r.contains("last") || !r["last"].is_object()) return 0;
+  const nlohmann::json& last = r["last"];
+  if (!last.contains("status") || last["status"] != "running" || !last.contains("pid") ||
+      !last["pid"].is_number_integer())
+    return 0;
+  const long pid = last["pid"].get<long>();
+  std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline", std::ios::binary);
+  const std::string cmdline{std::istreambuf_iterator<char>(in), {}};
+  const std::string tail = "points/" + fs::path(folder).filename().string();  // however --out was spelt
+  return pid > 0 && cmdline.find(tail) != std::string::npos ? pid : 0;
 }
 }  // namespace
 
@@ -66,6 +85,7 @@ std::string status_of(int exit_code, int signal, bool summary_written) {
       return "bad-input";
     case 3:
       return "unstable";
+    case 129:  // SIGHUP: the run checkpointed and stopped, as for SIGINT and SIGTERM (docs/reliability.md)
     case 130:
     case 143:
       return "interrupted";
@@ -80,25 +100,41 @@ nlohmann::json read_point_record(const std::string& folder) {
   return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);  // discarded (null) if damaged
 }
 
-long running_child(const std::string& folder) {
-  const nlohmann::json r = read_point_record(folder);
-  if (!r.is_object() || !r.contains("last") || r["last"].value("status", "") != "running") return 0;
-  const long pid = r["last"].value("pid", 0L);
-  std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline", std::ios::binary);
-  const std::string cmdline{std::istreambuf_iterator<char>(in), {}};
-  const std::string tail = "points/" + fs::path(folder).filename().string();  // however --out was spelt
-  return pid > 0 && cmdline.find(tail) != std::string::npos ? pid : 0;
+long running_child(const std::string& folder) { return live_pid(read_point_record(folder), folder); }
+
+double unix_time_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-std::string point_status(const std::string& folder, const std::string& scene_toml) {
+std::string this_host() {
+  char name[256] = {};
+  return gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string();
+}
+
+PointStatus point_status(const std::string& folder, const std::string& scene_toml) {
+  PointStatus s;
   std::ifstream in(fs::path(folder) / "summary.json");
   const nlohmann::json summary = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json(nullptr);
-  if (summary.is_object() && summary.contains("chi"))
-    return folder_state(folder, scene_toml) == FolderState::finished ? "finished" : "to extend";
-  const nlohmann::json record = read_point_record(folder);
-  if (!record.is_object() || !record.contains("last")) return "not run";
-  const std::string status = record["last"].value("status", "unknown");
-  return status == "running" && running_child(folder) == 0 ? "stopped" : status;
+  s.record = read_point_record(folder);
+  if (summary.is_object() && summary.contains("chi")) {
+    s.word = folder_state(folder, scene_toml) == FolderState::finished ? "finished" : "to extend";
+    return s;
+  }
+  if (!s.record.is_object() || !s.record.contains("last") || !s.record["last"].is_object()) {
+    s.word = "not run";
+    return s;
+  }
+  const nlohmann::json& last = s.record["last"];
+  s.word = last.contains("status") && last["status"].is_string() ? last["status"].get<std::string>() : "unknown";
+  if (s.word != "running") return s;
+  const std::string host = last.contains("host") && last["host"].is_string() ? last["host"].get<std::string>() : "";
+  if (!host.empty() && host != this_host()) {
+    s.remote_host = host;
+    return s;
+  }
+  s.pid = live_pid(s.record, folder);
+  if (s.pid == 0) s.word = "stopped";
+  return s;
 }
 
 double rotations_reached(const std::string& folder) {
@@ -109,7 +145,8 @@ double rotations_reached(const std::string& folder) {
     if (!line.empty()) last = line;
   const std::size_t column = output::find_column(output::split_csv_line(header), "rotations");
   const std::vector<std::string> row = output::split_csv_line(last);
-  return column < row.size() ? std::strtod(row[column].c_str(), nullptr) : 0;
+  const double rotations = column < row.size() ? std::strtod(row[column].c_str(), nullptr) : 0;
+  return std::isfinite(rotations) ? rotations : 0;
 }
 
 void write_point_record(const Plan& plan, std::size_t k, const std::string& folder, const Attempt& attempt) {

@@ -33,9 +33,15 @@ struct Attempt {
   int exit_code = -1;  // the child's exit status, -1 if a signal ended it or it still runs
   int signal = 0;      // the signal that ended the child, 0 if none
   double wall_seconds = 0;
-  double started_unix_s = 0;   // when the attempt began (seconds since 1970, UTC)
-  double start_rotations = 0;  // rotations_reached when it began: with the two, --status's rate
+  double started_unix_s = 0;   // when the attempt began (unix_time_s)
+  double start_rotations = 0;  // where its run began: 0, or its checkpoint's rotations on a resume
+  std::string host;            // the machine it runs on (this_host): a pid means something there only
 };
+
+// Seconds since 1970 (UTC), now.
+double unix_time_s();
+// This machine's host name ("" if it cannot be read).
+std::string this_host();
 
 // The status word of a child's end (the exit codes of drumdem run: 0, 2, 3, 130, 143).
 std::string status_of(int exit_code, int signal, bool summary_written);
@@ -52,15 +58,23 @@ long running_child(const std::string& folder);
 // The record's JSON, or null if the folder has none (or it cannot be read).
 nlohmann::json read_point_record(const std::string& folder);
 
-// The point's status word (sweep.json's and --status's): "finished"; "to extend" (a finished run of
-// the scene with a smaller output.rotations, folder_state); else the last attempt's status from its
-// record, where "running" is said only while that process lives and a record left "running" by a
-// process that is gone (the machine stopped; a sweep and its child killed with -9) is "stopped"
-// (resumable from its checkpoint); "not run" without a record.
-std::string point_status(const std::string& folder, const std::string& scene_toml);
+// A point's status (sweep.json's and --status's), from one read of its folder.
+struct PointStatus {
+  // "finished"; "to extend" (a finished run of the scene with a smaller output.rotations,
+  // folder_state); else the last attempt's status from its record, where a record's "running" is
+  // checked on this machine: said while that process lives, "stopped" if it is gone (the machine
+  // stopped; a sweep and its child killed with -9), and taken as it stands for an attempt on
+  // another host; "not run" without a record.
+  std::string word;
+  long pid = 0;             // the live process of a "running" point on this machine
+  std::string remote_host;  // the host of a "running" point's attempt elsewhere, unchecked
+  nlohmann::json record;    // its sweep-point.json, or null
+};
+PointStatus point_status(const std::string& folder, const std::string& scene_toml);
 
 // How far the point's run has got, in drum rotations: the last row of its timeseries.csv (a row
-// every output.sample_every_rotations, and one at the end), or 0 if it has none yet.
+// every output.sample_every_rotations, and one at the end), or 0 if it has none yet (or the
+// value is not a finite number).
 double rotations_reached(const std::string& folder);
 
 }  // namespace drumdem::sweep

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "src/drum/checkpoint.hpp"
 #include "src/sweep/child_process.hpp"
 #include "src/sweep/point_record.hpp"
 
@@ -39,6 +40,15 @@ std::vector<std::string> run_arguments(const SweepContext& ctx, std::size_t k, c
   args.insert(args.end(), {"--quiet", "--threads", std::to_string(ctx.threads_per_point)});
   if (!ctx.plan->verify) args.push_back("--no-verify");  // each run says so in its summary.json
   return args;
+}
+
+// Where a resumed run begins: its checkpoint's rotations (0 if it cannot be read; the run then says why).
+double checkpoint_rotations(const std::string& folder) {
+  try {
+    return drum::read_checkpoint((fs::path(folder) / "checkpoint.bin").string()).run.rotations;
+  } catch (const std::exception&) {
+    return 0;
+  }
 }
 
 }  // namespace
@@ -86,9 +96,9 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
       Running r{*k, folder, {}, std::chrono::steady_clock::now()};
       r.attempt.action = state == FolderState::resumable ? "resume" : "start";
       r.attempt.status = "running";
-      r.attempt.started_unix_s =
-          std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-      r.attempt.start_rotations = rotations_reached(folder);
+      r.attempt.started_unix_s = unix_time_s();
+      r.attempt.start_rotations = state == FolderState::resumable ? checkpoint_rotations(folder) : 0;
+      r.attempt.host = this_host();
       r.attempt.pid = spawn_child(ctx.executable, run_arguments(ctx, *k, folder, state == FolderState::resumable),
                                   (fs::path(folder) / "run.log").string());
       write_point_record(plan, *k, folder, r.attempt);

@@ -36,7 +36,7 @@ nlohmann::json point_entry(const Plan& plan, const std::string& out_dir, std::si
   e["base"] = base.empty() ? nlohmann::json(nullptr) : nlohmann::json(base);
   const nlohmann::json record = read_point_record(folder);
   const nlohmann::json summary = read_json(fs::path(folder) / "summary.json");
-  e["status"] = point_status(folder, scene);
+  e["status"] = point_status(folder, scene).word;
   const bool finished = e["status"] == "finished";
   if (e["status"] == "to extend" && summary.contains("rotations"))  // a shorter run, to be extended
     e["rotations"] = summary["rotations"];

@@ -22,16 +22,20 @@ std::string of(double reached, double wanted) {
   os << std::fixed << std::setprecision(1) << reached << " of " << std::defaultfloat << std::setprecision(6) << wanted;
   return os.str();
 }
+// A number of the record's last attempt, or 0 if it has none (an older record) or another type.
+double last_number(const nlohmann::json& record, const char* key) {
+  const nlohmann::json& last = record["last"];
+  return last.contains(key) && last[key].is_number() ? last[key].get<double>() : 0.0;
+}
+
 // ", 4.1 rotations/min, 12 min to go" for a running point whose record says when its attempt began
-// and from how many rotations (older records do not): the rate over the attempt so far, a fresh
-// start's settling included, so it is low at first.
+// and from how many rotations (records before 7e95451 do not): the rate over the attempt so far, a
+// fresh start's settling included, so it is low at first.
 std::string pace(const nlohmann::json& record, double reached, double wanted) {
-  if (!record.is_object() || !record.contains("last")) return "";
-  const double started = record["last"].value("started_unix_s", 0.0);
-  const double minutes =
-      (std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() - started) / 60;
-  const double rate = (reached - record["last"].value("start_rotations", 0.0)) / minutes;
-  if (started <= 0 || minutes <= 0 || rate <= 0) return "";
+  const double started = last_number(record, "started_unix_s");
+  const double minutes = (unix_time_s() - started) / 60;
+  const double rate = (reached - last_number(record, "start_rotations")) / minutes;
+  if (started <= 0 || minutes <= 0 || !(rate > 0)) return "";
   std::ostringstream os;
   os << std::fixed << std::setprecision(1) << ", " << rate << " rotations/min, " << std::setprecision(0)
      << (wanted - reached) / rate << " min to go";
@@ -50,16 +54,17 @@ void print_status(const Plan& plan, const std::string& out_dir, const std::vecto
   rows << "index\tstatus\trotations\tvalues\n";
   for (std::size_t k = 0; k < n; ++k) {
     const std::string folder = point_folder(plan, out_dir, k);
-    const std::string status = point_status(folder, scenes.at(k));
+    const PointStatus st = point_status(folder, scenes.at(k));
+    const std::string& status = st.word;
     const double wanted = drum::parse_scene(scenes[k], "point " + std::to_string(k)).output.rotations;
     // a finished run has reached its total; its last row is the end's sample, within a step of it
     const double reached = status == "finished" ? wanted : std::min(rotations_reached(folder), wanted);
     if (count[status]++ == 0) order.push_back(status);
     reached_total += reached;
     wanted_total += wanted;
-    const long pid = status == "running" ? running_child(folder) : 0;
-    const std::string running =
-        pid ? " (pid " + std::to_string(pid) + pace(read_point_record(folder), reached, wanted) + ")" : "";
+    const std::string running = st.pid ? " (pid " + std::to_string(st.pid) + pace(st.record, reached, wanted) + ")"
+                                : !st.remote_host.empty() ? " (on " + st.remote_host + ", not checked from here)"
+                                                          : "";
     rows << k << "\t" << status << running << "\t" << of(reached, wanted) << "\t" << point_description(plan, k) << "\n";
   }
   out << "plan " << plan.path << ", --out " << out_dir << ": " << n << " point" << (n == 1 ? "" : "s");
