@@ -13,6 +13,11 @@ foreach(src IN LISTS DRUMDEM_TEST_SOURCES)
     DRUMDEM_EXE="$<TARGET_FILE:drumdem>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+# test_build_info runs drumdem --version and cmake/build_info.cmake.
+target_link_libraries(test_build_info PRIVATE drumdem_build_info)
+add_dependencies(test_build_info drumdem)
+target_compile_definitions(test_build_info PRIVATE CMAKE_COMMAND="${CMAKE_COMMAND}"
+                           DRUMDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # test_sweep reads plans in-process too, runs the drumdem it tests, and mpirun where MPI was found.
 target_link_libraries(test_sweep PRIVATE drumdem_sweep)
 add_dependencies(test_sweep drumdem)

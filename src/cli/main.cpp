@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "src/build_info.hpp"
 #include "src/cli/commands.hpp"
 #include "src/drum/drum_run.hpp"
 #include "src/error.hpp"
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
   // least 4,096 candidate pairs are shared among them (docs/performance.md "Two threads").
   drumdem::output::remove_temporaries_on_fatal_signals();
   CLI::App app{"drumdem: DEM of binary disc mixtures in a rotating drum, and its verification"};
+  app.set_version_flag("--version", drumdem::build_description(),
+                       "print the build (version, commit, compiler, flags) and exit");
   app.require_subcommand(1);
   drumdem::cli::add_collide(app);
   drumdem::cli::add_integrators(app);

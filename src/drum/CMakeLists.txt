@@ -26,5 +26,5 @@ add_library(drumdem_drum
 target_include_directories(drumdem_drum PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumdem_drum
   PUBLIC drumdem_integrators drumdem_core tomlplusplus::tomlplusplus
-  PRIVATE drumdem_output nlohmann_json::nlohmann_json
+  PRIVATE drumdem_output drumdem_build_info nlohmann_json::nlohmann_json
   PRIVATE drumdem_warnings)

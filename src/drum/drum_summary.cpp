@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "src/build_info.hpp"
 #include "src/drum/block_average.hpp"
 #include "src/drum/drum_phases.hpp"
 #include "src/drum/summary_window.hpp"
@@ -71,6 +72,7 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
 
   nlohmann::json summary;
   summary["scene"] = scene.name;
+  summary["drumdem"] = build_json();  // the build that wrote this summary (a resumed run: the last one)
   summary["discs"] = discs;
   summary["counts"] = run.counts;
   summary["species"] = names;

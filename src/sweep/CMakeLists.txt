@@ -13,7 +13,7 @@ add_library(drumdem_sweep
 target_include_directories(drumdem_sweep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumdem_sweep
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE drumdem_drum drumdem_output tomlplusplus::tomlplusplus drumdem_warnings)
+  PRIVATE drumdem_drum drumdem_output drumdem_build_info tomlplusplus::tomlplusplus drumdem_warnings)
 if(MPI_CXX_FOUND)
   target_link_libraries(drumdem_sweep PRIVATE MPI::MPI_CXX)
   target_compile_definitions(drumdem_sweep PRIVATE DRUMDEM_HAVE_MPI=1)

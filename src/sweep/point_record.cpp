@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "src/build_info.hpp"
 #include "src/output/atomic_output.hpp"
 #include "src/output/csv_columns.hpp"
 
@@ -29,7 +30,8 @@ nlohmann::json attempt_json(const Attempt& a) {
           {"wall_seconds", a.wall_seconds},
           {"started_unix_s", a.started_unix_s},
           {"start_rotations", a.start_rotations},
-          {"host", a.host}};
+          {"host", a.host},
+          {"drumdem", build_json()}};  // the child is this process's own executable (pool.cpp)
 }
 // The pid of the record's last attempt if it is "running" and that process lives on this machine
 // with the folder on its command line (a pid reused by another program does not count), else 0.
