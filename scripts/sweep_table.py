@@ -15,12 +15,20 @@ finished (a shorter run waiting to be extended to a raised output.rotations is "
 report of drumdem 753bbe4 or later, and left out); the same run given twice (one folder in two
 reports) counts once.
 
+With --energy, a table of where the drum's power goes instead, one row per combination as above:
+the work the turning wall does on the discs, and what the normal dashpot and the tangential
+friction dissipate, per rotation over the summary window (summary.json "energy", the ledger of
+docs/model.md "Energy and momentum budgets"), in mJ, the mean over the row's seeds with their
+range (min-max) where there are several, beside chi; numeric settings in their order. In established flow the wall's work is what
+the bed dissipates: a measure of how hard the drum drives it.
+
 With --flow, a table of the flow regime instead, one row per finished point: the rotation rate, the
 Froude number Fr = Omega^2 R / g (R and g from the point's scene.toml beside sweep.json), the
 fractions of discs moving with the drum and in free flight and chi, each with its
 standard error (summary.json), and the orbital angular velocities against the wall's -Omega or +Omega.
 
     python3 scripts/sweep_table.py DIR/sweep.json [--seed-key fill.seed] [--study CHI,HB_MM,HS_MM]
+    python3 scripts/sweep_table.py DIR/sweep.json --energy
     python3 scripts/sweep_table.py DIR/sweep.json [MORE/sweep.json ...] --flow
 """
 import argparse
@@ -77,6 +85,7 @@ def read_points(report_paths):
                     summary = json.load(f)
                 p["species"] = summary["species"]
                 p["chi_baseline_mixed_fill"] = summary.get("chi_baseline_mixed_fill")
+                p["energy"] = summary.get("energy")
             points.append(p)
     return points
 
@@ -166,12 +175,36 @@ def flow_table(points):
         print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
 
 
+def energy_table(rows, seed_key):
+    """The --energy table (see the module's docstring)."""
+    print("| setting | seeds | rotations | χ | wall's work [mJ/rotation] | dashpot [mJ/rotation] "
+          "| friction [mJ/rotation] |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+
+    def cell(group, key):
+        per = [p["energy"][key] / (p["energy"]["to_rotations"] - p["energy"]["from_rotations"]) * 1e3
+               for p in group]
+        return f"{statistics.fmean(per):.3f}" + (f" ({min(per):.3f}–{max(per):.3f})" if len(per) > 1 else "")
+
+    items = list(rows.items())
+    if all(isinstance(v, (int, float)) for key, _ in items for _, v in key):
+        items.sort()  # numeric settings (rates, densities) in their order, whichever reports they came from
+    for key, group in items:
+        if any(not p.get("energy") for p in group):
+            continue  # a summary older than the ledger's window (none in results/)
+        name = ", ".join(f"{k} = {v}" for k, v in key if k != "rotations") or "(all)"
+        c = statistics.fmean(p["chi"]["mean"] for p in group)
+        print(f"| {name} | {len(group)} | {min(p['rotations'] for p in group):.0f} | {c:.3f} "
+              f"| {cell(group, 'wall_work_J')} | {cell(group, 'damping_J')} | {cell(group, 'friction_J')} |")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("report", nargs="+", help="DIR/sweep.json; several: their points together")
     ap.add_argument("--seed-key", default="fill.seed")
     ap.add_argument("--study", help="the study's chi,h_b[mm],h_s[mm] for a last row")
     ap.add_argument("--flow", action="store_true", help="the flow-regime table (see above)")
+    ap.add_argument("--energy", action="store_true", help="the table of the drum's power (see above)")
     args = ap.parse_args()
     points = read_points(args.report)
     if args.flow:
@@ -179,6 +212,9 @@ def main():
         return
 
     rows, unfinished = group_rows(points, args.seed_key)
+    if args.energy:
+        energy_table(rows, args.seed_key)
+        return
     print("| setting | seeds | rotations | χ | h_b [mm] | h_s [mm] | (h_b + h_s)/2 [mm] | orbital ω_b / ω_s [rad/s] "
           "| spin ω_b / ω_s [rad/s] | χ per seed |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
