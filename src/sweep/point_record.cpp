@@ -33,6 +33,7 @@ nlohmann::json attempt_json(const Attempt& a) {
           {"host", a.host},
           {"drumdem", build_json()}};  // the child is this process's own executable (pool.cpp)
 }
+
 // The pid of the record's last attempt if it is "running" and that process lives on this machine
 // with the folder on its command line (a pid reused by another program does not count), else 0.
 long live_pid(const nlohmann::json& r, const std::string& folder) {

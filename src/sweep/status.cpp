@@ -2,7 +2,6 @@
 #include "src/sweep/status.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <map>
@@ -22,6 +21,7 @@ std::string of(double reached, double wanted) {
   os << std::fixed << std::setprecision(1) << reached << " of " << std::defaultfloat << std::setprecision(6) << wanted;
   return os.str();
 }
+
 // A number of the record's last attempt, or 0 if it has none (an older record) or another type.
 double last_number(const nlohmann::json& record, const char* key) {
   const nlohmann::json& last = record["last"];
