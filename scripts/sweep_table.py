@@ -67,8 +67,9 @@ def with_error(entry, digits=3):
 def read_points(report_paths):
     """The points of one or more reports, each with the folder of its report as "report_dir" and,
     for a finished point, from its summary.json, the species in the scene's order as "species" and
-    the settled fill's chi as "chi_baseline_mixed_fill"; a folder already read from another report
-    is skipped."""
+    the settled fill's chi as "chi_baseline_mixed_fill", and its plan's name and fixed overrides
+    ("plan", "plan_set": what tells apart the points of two plans with the same axes); a folder
+    already read from another report is skipped."""
     points, seen = [], set()
     for path in report_paths:
         with open(path) as f:
@@ -79,7 +80,7 @@ def read_points(report_paths):
             if folder in seen:
                 continue
             seen.add(folder)
-            p = dict(p, report_dir=report_dir)
+            p = dict(p, report_dir=report_dir, plan=report.get("name"), plan_set=tuple(report.get("set", [])))
             if p.get("status") == "finished":
                 with open(os.path.join(folder, "summary.json")) as f:
                     summary = json.load(f)
@@ -90,16 +91,33 @@ def read_points(report_paths):
     return points
 
 
+HIDDEN = ("rotations", "plan set")  # parts of a row's key that its name does not show
+
+
 def group_rows(points, seed_key):
-    """The finished points by the values of every axis but the seed's, and the number unfinished."""
+    """The finished points by the values of every axis but the seed's, their run length and their
+    plan's fixed overrides (two plans of the same axes, e.g. two contact models of the four systems,
+    are not one row), and the number unfinished."""
     rows, unfinished = {}, 0
     for p in points:
         if p.get("status") != "finished":
             unfinished += 1
             continue
         key = tuple((k, v) for k, v in sorted(p["values"].items()) if k != seed_key)
-        rows.setdefault(key + (("rotations", round(p["rotations"])),), []).append(p)
+        key += (("rotations", round(p["rotations"])), ("plan set", p["plan_set"]))
+        rows.setdefault(key, []).append(p)
     return rows, unfinished
+
+
+def row_names(rows):
+    """Each row's setting as shown: its axes' values, and its plan's name where two rows of
+    different plans would read alike."""
+    shown = {key: ", ".join(f"{k} = {v}" for k, v in key if k not in HIDDEN) or "(all)" for key in rows}
+    alike = {}
+    for key, name in shown.items():
+        alike.setdefault((name, dict(key)["rotations"]), set()).add(dict(key)["plan set"])
+    return {key: name + (f" (plan {rows[key][0]['plan']})" if len(alike[(name, dict(key)["rotations"])]) > 1 else "")
+            for key, name in shown.items()}
 
 
 def row_stats(points, seed_key, spread=0.0, h_spread_mm=0.0):
@@ -186,13 +204,14 @@ def energy_table(rows, seed_key):
                for p in group]
         return f"{statistics.fmean(per):.3f}" + (f" ({min(per):.3f}–{max(per):.3f})" if len(per) > 1 else "")
 
+    names = row_names(rows)
     items = list(rows.items())
-    if all(isinstance(v, (int, float)) for key, _ in items for _, v in key):
+    if all(isinstance(v, (int, float)) for key, _ in items for k, v in key if k not in HIDDEN):
         items.sort()  # numeric settings (rates, densities) in their order, whichever reports they came from
     for key, group in items:
         if any(not p.get("energy") for p in group):
             continue  # a summary older than the ledger's window (none in results/)
-        name = ", ".join(f"{k} = {v}" for k, v in key if k != "rotations") or "(all)"
+        name = names[key]
         c = statistics.fmean(p["chi"]["mean"] for p in group)
         print(f"| {name} | {len(group)} | {min(p['rotations'] for p in group):.0f} | {c:.3f} "
               f"| {cell(group, 'wall_work_J')} | {cell(group, 'damping_J')} | {cell(group, 'friction_J')} |")
@@ -218,10 +237,10 @@ def main():
     print("| setting | seeds | rotations | χ | h_b [mm] | h_s [mm] | (h_b + h_s)/2 [mm] | orbital ω_b / ω_s [rad/s] "
           "| spin ω_b / ω_s [rad/s] | χ per seed |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    names = row_names(rows)
     for key, group in rows.items():
         s = row_stats(group, args.seed_key)
-        name = ", ".join(f"{k} = {v}" for k, v in key if k != "rotations") or "(all)"
-        print(f"| {name} | {markdown_cells(s)} |")
+        print(f"| {names[key]} | {markdown_cells(s)} |")
     if args.study:
         c, hb, hs = (float(x) for x in args.study.split(","))
         print(f"| the study | — | 500 | ≈ {c:.2f} | {hb:.2f} | {hs:.2f} | {(hb + hs) / 2:.2f} | — | — | — |")
