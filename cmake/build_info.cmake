@@ -5,9 +5,16 @@ set(commit "unknown")
 set(dirty "false")
 find_package(Git QUIET)
 if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${SRC} rev-parse --short=12 HEAD
-                  OUTPUT_VARIABLE head OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE failed ERROR_QUIET)
+  # the source tree's own repository only, not one that merely encloses an unpacked tarball
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${SRC} rev-parse --show-toplevel
+                  OUTPUT_VARIABLE top OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE failed ERROR_QUIET)
+  file(REAL_PATH "${SRC}" src_real)
   if(NOT failed)
+    file(REAL_PATH "${top}" top_real)
+  endif()
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${SRC} rev-parse --short=12 HEAD
+                  OUTPUT_VARIABLE head OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE failed_head ERROR_QUIET)
+  if(NOT failed AND NOT failed_head AND top_real STREQUAL src_real)
     set(commit "${head}")
     # tracked files changed since that commit (untracked ones are not part of the build's sources)
     execute_process(COMMAND ${GIT_EXECUTABLE} -C ${SRC} status --porcelain --untracked-files=no

@@ -61,7 +61,8 @@ TEST(BuildInfo, EverySummaryNamesTheBuildThatWroteIt) {
 }
 
 // The script on a throw-away repository: a clean checkout names HEAD, a changed tracked file marks
-// it, an untracked file does not (not part of the build's sources), and no repository is "unknown".
+// it, an untracked file does not (not part of the build's sources), and a tree inside another
+// repository, or in none, is "unknown".
 TEST(BuildInfo, TheScriptNamesTheCommitAndLocalChanges) {
   if (shell("git --version >/dev/null 2>&1").second != 0) GTEST_SKIP() << "git is not installed";
   const fs::path dir = fs::path(::testing::TempDir()) / "build_info_repo", header = dir.parent_path() / "commit.hpp";
@@ -84,6 +85,13 @@ TEST(BuildInfo, TheScriptNamesTheCommitAndLocalChanges) {
   std::ofstream(dir / "a.txt") << "two\n";
   h = made();
   EXPECT_NE(h.find("#define DRUMDEM_GIT_DIRTY true"), std::string::npos) << h;
+  // a tree inside another repository (a tarball unpacked in a checkout) is not that repository's commit
+  fs::create_directories(dir / "unpacked");
+  const std::string inner = std::string(CMAKE_COMMAND) + " -DSRC=" + (dir / "unpacked").string() +
+                            " -DOUT=" + header.string() + " -P " + DRUMDEM_SOURCE_DIR + "/cmake/build_info.cmake";
+  EXPECT_EQ(shell(inner).second, 0);
+  h = read(header);
+  EXPECT_NE(h.find("#define DRUMDEM_GIT_COMMIT \"unknown\""), std::string::npos) << h;
   fs::remove_all(dir / ".git");
   h = made();
   EXPECT_NE(h.find("#define DRUMDEM_GIT_COMMIT \"unknown\""), std::string::npos) << h;
