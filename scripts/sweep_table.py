@@ -20,7 +20,8 @@ the work the turning wall does on the discs, and what the normal dashpot and the
 friction dissipate, per rotation over the summary window (summary.json "energy", the ledger of
 docs/model.md "Energy and momentum budgets"), in mJ, the mean over the row's seeds with their
 range (min-max) where there are several, beside chi; numeric settings in their order. In established flow the wall's work is what
-the bed dissipates: a measure of how hard the drum drives it.
+the bed dissipates: a measure of how hard the drum drives it. With --fit, the least-squares line of
+the rows' chi on the wall's work per rotation follows, with its correlation coefficient.
 
 With --flow, a table of the flow regime instead, one row per finished point: the rotation rate, the
 Froude number Fr = Omega^2 R / g (R and g from the point's scene.toml beside sweep.json), the
@@ -28,7 +29,7 @@ fractions of discs moving with the drum and in free flight and chi, each with it
 standard error (summary.json), and the orbital angular velocities against the wall's -Omega or +Omega.
 
     python3 scripts/sweep_table.py DIR/sweep.json [--seed-key fill.seed] [--study CHI,HB_MM,HS_MM]
-    python3 scripts/sweep_table.py DIR/sweep.json --energy
+    python3 scripts/sweep_table.py DIR/sweep.json --energy [--fit]
     python3 scripts/sweep_table.py DIR/sweep.json [MORE/sweep.json ...] --flow
 """
 import argparse
@@ -193,7 +194,7 @@ def flow_table(points):
         print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
 
 
-def energy_table(rows, seed_key):
+def energy_table(rows, seed_key, fit=False):
     """The --energy table (see the module's docstring)."""
     print("| setting | seeds | rotations | χ | wall's work [mJ/rotation] | dashpot [mJ/rotation] "
           "| friction [mJ/rotation] |")
@@ -208,13 +209,22 @@ def energy_table(rows, seed_key):
     items = list(rows.items())
     if all(isinstance(v, (int, float)) for key, _ in items for k, v in key if k not in HIDDEN):
         items.sort()  # numeric settings (rates, densities) in their order, whichever reports they came from
+    work, chis = [], []
     for key, group in items:
         if any(not p.get("energy") for p in group):
             continue  # a summary older than the ledger's window (none in results/)
         name = names[key]
         c = statistics.fmean(p["chi"]["mean"] for p in group)
+        work.append(statistics.fmean(p["energy"]["wall_work_J"] / (p["energy"]["to_rotations"] -
+                                                                     p["energy"]["from_rotations"]) * 1e3
+                                     for p in group))
+        chis.append(c)
         print(f"| {name} | {len(group)} | {min(p['rotations'] for p in group):.0f} | {c:.3f} "
               f"| {cell(group, 'wall_work_J')} | {cell(group, 'damping_J')} | {cell(group, 'friction_J')} |")
+    if fit and len(work) > 2:
+        slope, intercept = statistics.linear_regression(work, chis)
+        print(f"\nLeast squares over the {len(work)} rows: χ = {intercept:.3f} + {slope:.4f} W, W the wall's work "
+              f"in mJ a rotation; correlation r = {statistics.correlation(work, chis):.2f}.")
 
 
 def main():
@@ -224,6 +234,7 @@ def main():
     ap.add_argument("--study", help="the study's chi,h_b[mm],h_s[mm] for a last row")
     ap.add_argument("--flow", action="store_true", help="the flow-regime table (see above)")
     ap.add_argument("--energy", action="store_true", help="the table of the drum's power (see above)")
+    ap.add_argument("--fit", action="store_true", help="with --energy: chi's least-squares line on the wall's work")
     args = ap.parse_args()
     points = read_points(args.report)
     if args.flow:
@@ -232,7 +243,7 @@ def main():
 
     rows, unfinished = group_rows(points, args.seed_key)
     if args.energy:
-        energy_table(rows, args.seed_key)
+        energy_table(rows, args.seed_key, args.fit)
         return
     print("| setting | seeds | rotations | χ | h_b [mm] | h_s [mm] | (h_b + h_s)/2 [mm] | orbital ω_b / ω_s [rad/s] "
           "| spin ω_b / ω_s [rad/s] | χ per seed |")
