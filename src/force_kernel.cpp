@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -52,6 +53,9 @@ ForceKernel::ForceKernel(KernelSetup setup, const std::vector<std::uint32_t>& sp
   for (std::size_t s = 0; s < setup_.species.size(); ++s)
     validate(setup_.species[s], setup_.materials.size(), "species[" + std::to_string(s) + "].");
   validate(setup_.contact, "contact.");
+  for (std::size_t d = 0; d < setup_.drums.size(); ++d)
+    if (const auto mu = setup_.drums[d].friction_mu; mu && !(*mu >= 0 && std::isfinite(*mu)))
+      reject("drums[" + std::to_string(d) + "].friction_mu", *mu, "must be a finite number >= 0");
   if (!(setup_.thickness_m > 0)) reject("thickness_m", setup_.thickness_m, "must be > 0 [m]");
   table_ =
       PairTable(setup_.materials, setup_.species, setup_.thickness_m, setup_.contact, setup_.flat_walls, setup_.drums);
@@ -70,6 +74,8 @@ ForceKernel::ForceKernel(KernelSetup setup, const std::vector<std::uint32_t>& sp
     discs_.inv_inertia[i] = 1.0 / discs_.inertia_kg_m2[i];
   }
   capabilities_.friction = setup_.contact.friction_mu > 0;
+  for (const DrumWall& d : setup_.drums)
+    capabilities_.friction = capabilities_.friction || d.friction_mu.value_or(0) > 0;
   for (const Material& m : setup_.materials) capabilities_.damping = capabilities_.damping || m.dissipation_a_s > 0;
   capabilities_.clamp = setup_.contact.end == EndCriterion::force;
   capabilities_.untruncated = setup_.contact.tangential_law == TangentialLaw::untruncated;

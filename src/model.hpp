@@ -2,6 +2,7 @@
 // What a scene is made of, in SI units: materials, disc species, walls and contact settings.
 // Validation lives in model.cpp; every message names the key, the value and what is allowed.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,9 @@ struct DrumWall {
   double spin_up_start_s = 0, spin_up_duration_s = 0;
   std::size_t material = 0;
   WallGeometry geometry = WallGeometry::concave;  // enters k_n only (its R_eff)
+  // Coulomb μ of a disc on this wall; none: ContactSettings::friction_mu, as between discs
+  // (the study leaves the wall's friction unstated; docs/model.md §9).
+  std::optional<double> friction_mu = std::nullopt;
   double omega_at(double t_s) const;
 };
 

@@ -53,9 +53,12 @@ PairTable::PairTable(const std::vector<Material>& materials, const std::vector<S
     for (const FlatWall& flat : flat_walls)  // flat wall: R_j = inf, m_j = inf
       laws_[a * columns_ + col++] =
           make_law(materials[si.material], materials[flat.material], si.radius_m, inf, m_i, inf, contact);
-    for (const DrumWall& drum : drums)  // concave wall: R_j = -R_drum; as a particle: R_j = +R_drum; m_j = inf
-      laws_[a * columns_ + col++] = make_law(materials[si.material], materials[drum.material], si.radius_m,
-                                             drum_partner_radius(drum), m_i, inf, contact);
+    for (const DrumWall& drum : drums) {  // concave wall: R_j = -R_drum; as a particle: R_j = +R_drum; m_j = inf
+      PairLaw& law = laws_[a * columns_ + col++];
+      law = make_law(materials[si.material], materials[drum.material], si.radius_m, drum_partner_radius(drum), m_i, inf,
+                     contact);
+      law.mu = drum.friction_mu.value_or(contact.friction_mu);
+    }
   }
 }
 

@@ -45,7 +45,7 @@ CollisionCase make_case(const drum::Scene& s, const KernelSetup& k, std::size_t 
   c.thickness_m = s.drum.thickness_m;
   c.impact_speed_m_s = v;
   c.impact_angle_deg = angle_deg;
-  c.mu = s.contact.friction_mu;
+  c.mu = b ? s.contact.friction_mu : s.drum.wall_friction_mu.value_or(s.contact.friction_mu);  // a wall: its own
   c.c_tn = s.contact.c_tn;
   c.end = s.contact.end;
   c.tangential_law = s.contact.tangential_law;  // the scene's model, which the reference solves too

@@ -70,6 +70,7 @@ KernelSetup kernel_setup(const Scene& s) {
   wall.radius_m = drum_radius_m(s);
   wall.material = material_index(s, s.drum.wall_material, "drum.wall_material");
   wall.geometry = s.drum.wall_geometry;
+  wall.friction_mu = s.drum.wall_friction_mu;
   wall.omega_rad_s = 0;  // at rest while the fill settles; the run starts the spin-up
   k.drums.push_back(wall);
   k.gravity_y_m_s2 = -s.gravity_m_s2;

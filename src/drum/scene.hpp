@@ -41,6 +41,8 @@ struct DrumSpec {
   std::string wall_material = "disc";
   // concave (R_eff = r R/(R - r)) or convex_particle, the study's wall "of diameter D" (docs/model.md "Bodies")
   WallGeometry wall_geometry = WallGeometry::concave;
+  // Coulomb μ of a disc on the wall; none: contact.friction_mu (docs/scenes.md)
+  std::optional<double> wall_friction_mu;
 };
 
 struct FillSpec {

@@ -144,6 +144,7 @@ DrumSpec read_drum(const toml::table& t) {
   r.read("spin_up_s", d.spin_up_s);
   r.read("wall_material", d.wall_material);
   read_choice(r, t, "wall_geometry", d.wall_geometry, parse_wall_geometry);
+  r.read("wall_friction_mu", d.wall_friction_mu);
   r.finish();
   return d;
 }

@@ -63,6 +63,9 @@ void validate_drum(const Scene& s) {
   finite_non_negative("drum.rotation_rpm", d.rotation_rpm, "rpm");
   finite_non_negative("drum.spin_up_s", d.spin_up_s, "s");
   known_material(s, "drum.wall_material", d.wall_material);
+  if (d.wall_friction_mu && !(*d.wall_friction_mu >= 0 && std::isfinite(*d.wall_friction_mu)))
+    reject("drum.wall_friction_mu", *d.wall_friction_mu,
+           "must be a finite number >= 0 (or left out: the wall has contact.friction_mu)");
   finite_non_negative("gravity_m_s2", s.gravity_m_s2, "m/s^2");
 }
 

@@ -58,6 +58,7 @@ std::string to_toml(const Scene& s) {
   w.key("spin_up_s", s.drum.spin_up_s);
   w.key("wall_material", s.drum.wall_material);
   w.key("wall_geometry", std::string(to_string(s.drum.wall_geometry)));
+  w.key("wall_friction_mu", s.drum.wall_friction_mu);  // written only when given: older scenes read the same
   for (const MaterialSpec& m : s.materials) {
     w.header("[[materials]]");
     w.key("name", m.name);
