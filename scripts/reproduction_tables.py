@@ -28,7 +28,7 @@ BLOCKS = {  # marker name: the command whose stdout the block is
     "what moves chi table": ["scripts/sweep_table.py", "results/what_moves_chi/sweep.json", "--study",
                              "0.37,22.06,15.12"],
     "what moves chi energy table": ["scripts/sweep_table.py", "results/what_moves_chi/sweep.json", "--energy",
-                                    "--fit"],
+                                    "--fit", "--where", "fill.seed=1"],
     "literal energy table": ["scripts/sweep_table.py", "results/literal_sensitivity/sweep.json", "--energy"],
     "flow energy table": ["scripts/sweep_table.py", "results/flow_regimes/sweep.json",
                           "results/flow_regimes_fine/sweep.json", "--energy"],

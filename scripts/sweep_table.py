@@ -30,6 +30,7 @@ standard error (summary.json), and the orbital angular velocities against the wa
 
     python3 scripts/sweep_table.py DIR/sweep.json [--seed-key fill.seed] [--study CHI,HB_MM,HS_MM]
     python3 scripts/sweep_table.py DIR/sweep.json --energy [--fit]
+    ... [--where KEY=VALUE ...]   (only the points whose axis KEY has VALUE, e.g. fill.seed=1)
     python3 scripts/sweep_table.py DIR/sweep.json [MORE/sweep.json ...] --flow
 """
 import argparse
@@ -235,8 +236,13 @@ def main():
     ap.add_argument("--flow", action="store_true", help="the flow-regime table (see above)")
     ap.add_argument("--energy", action="store_true", help="the table of the drum's power (see above)")
     ap.add_argument("--fit", action="store_true", help="with --energy: chi's least-squares line on the wall's work")
+    ap.add_argument("--where", action="append", default=[], metavar="KEY=VALUE",
+                    help="only the points whose axis KEY has VALUE (as sweep.json gives it, e.g. fill.seed=1)")
     args = ap.parse_args()
     points = read_points(args.report)
+    for condition in args.where:
+        key, _, value = condition.partition("=")
+        points = [p for p in points if str(p["values"].get(key)) == value]
     if args.flow:
         flow_table(points)
         return
