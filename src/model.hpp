@@ -64,7 +64,7 @@ struct ContactSettings {
 };
 
 // A fixed flat wall: the plane through (x, y) with unit normal (nx, ny) pointing into the domain.
-struct FlatWall {
+struct FlatWall {  // its friction is ContactSettings::friction_mu (no scene has flat walls)
   double x_m = 0, y_m = 0, nx = 0, ny = 1;
   std::size_t material = 0;
 };
@@ -78,7 +78,7 @@ struct DrumWall {
   std::size_t material = 0;
   WallGeometry geometry = WallGeometry::concave;  // enters k_n only (its R_eff)
   // Coulomb μ of a disc on this wall; none: ContactSettings::friction_mu, as between discs
-  // (the study leaves the wall's friction unstated; docs/model.md §9).
+  // (the study gives μ = 0.5 and leaves the wall's friction unstated; docs/model.md §9).
   std::optional<double> friction_mu = std::nullopt;
   double omega_at(double t_s) const;
 };

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -94,30 +96,50 @@ TEST(WallFriction, TheGatesWallCollisionsUseTheWallsMu) {
   EXPECT_GT(discs, 0u);
 }
 
-// The mean orbital rate of the bed over the last half rotation of a short run of the small scene
-// in a 30 mm drum at 300 rpm, with frictional discs and the given wall.
-double orbital_rate(const std::string& dir, const std::string& wall_mu) {
-  const drum::Scene scene = drum::load_scene(
-      std::string(DRUMDEM_SCENES) + "/small_test.toml",
-      {"drum.diameter_m=0.03", "drum.wall_friction_mu=" + wall_mu, "output.rotations=1.5", "fill.settle_max_s=0.05",
-       "drum.spin_up_s=0.05", "output.sample_every_rotations=0.1", "output.summary_last_rotations=0.5"});
+// The summary of a short run of the small scene in a 30 mm drum at 300 rpm (the fill settled for
+// 0.15 s: a disc falls across the drum in ~0.08 s), averaged over its last rotation, with the given
+// discs' and wall's mu.
+nlohmann::json drum_summary(const std::string& dir, const std::string& disc_mu, const std::string& wall_mu) {
+  const drum::Scene scene =
+      drum::load_scene(std::string(DRUMDEM_SCENES) + "/small_test.toml",
+                       {"drum.diameter_m=0.03", "contact.friction_mu=" + disc_mu, "drum.wall_friction_mu=" + wall_mu,
+                        "output.rotations=2", "fill.settle_max_s=0.15", "drum.spin_up_s=0.05",
+                        "output.sample_every_rotations=0.1", "output.summary_last_rotations=1"});
   drum::RunOptions opt;
   opt.out_dir = ::testing::TempDir() + dir;
   opt.progress = false;
   fs::remove_all(opt.out_dir);
   drum::run_drum(scene, opt);
   std::ifstream in(opt.out_dir + "/summary.json");
-  const nlohmann::json s = nlohmann::json::parse(in);
-  return 0.5 * (s["orbital_rad_s"]["big"]["mean"].get<double>() + s["orbital_rad_s"]["small"]["mean"].get<double>());
+  return nlohmann::json::parse(in);
 }
 
+// The mean over both species of a per-species summary entry ("orbital_rad_s", "omega_rad_s").
+double both(const nlohmann::json& s, const char* key) {
+  return 0.5 * (s[key]["big"]["mean"].get<double>() + s[key]["small"]["mean"].get<double>());
+}
+
+// Frictional discs in a frictionless wall cannot be turned (the wall's normal forces point through
+// its centre); with a frictional wall the bed is dragged along. Frictionless discs on a frictional
+// wall (the kernel's friction pass kept on by the wall alone) are set spinning by it, where with
+// no friction anywhere no disc ever spins; a disc free to spin rolls on the wall rather than
+// being carried, so the frictionless bed is hardly dragged.
 TEST(WallFriction, AFrictionlessWallCannotTurnTheBedAFrictionalOneDragsIt) {
-  const double wall = 300 * 2 * M_PI / 60;  // clockwise: orbital rates < 0
-  const double frictionless = orbital_rate("wall_mu_0", "0.0"), frictional = orbital_rate("wall_mu_05", "0.5");
-  std::printf("orbital rate over the wall's: wall mu 0 %.3f, wall mu 0.5 %.3f\n", -frictionless / wall,
-              -frictional / wall);
-  EXPECT_LT(std::abs(frictionless), 0.1 * wall);
-  EXPECT_LT(frictional, -0.5 * wall);
+  const double wall = 300 * 2 * std::numbers::pi / 60;  // clockwise: rates < 0
+  const nlohmann::json frictionless_wall = drum_summary("wall_mu_0", "0.5", "0.0");
+  const nlohmann::json frictional = drum_summary("both_mu_05", "0.5", "0.5");
+  const nlohmann::json frictionless_discs = drum_summary("disc_mu_0", "0.0", "0.5");
+  const nlohmann::json none = drum_summary("no_mu", "0.0", "0.0");
+  std::printf(
+      "over the wall's rate (clockwise positive): orbital: wall mu 0 %.3f, both 0.5 %.3f, disc mu 0 %.3f; "
+      "spin: disc mu 0 %.3f, none %.3g\n",
+      -both(frictionless_wall, "orbital_rad_s") / wall, -both(frictional, "orbital_rad_s") / wall,
+      -both(frictionless_discs, "orbital_rad_s") / wall, -both(frictionless_discs, "omega_rad_s") / wall,
+      -both(none, "omega_rad_s") / wall);
+  EXPECT_LT(std::abs(both(frictionless_wall, "orbital_rad_s")), 0.1 * wall);
+  EXPECT_LT(both(frictional, "orbital_rad_s"), -0.5 * wall);
+  EXPECT_LT(both(frictionless_discs, "omega_rad_s"), -0.5 * wall);
+  for (const char* species : {"big", "small"}) EXPECT_EQ(none["omega_rad_s"][species]["mean"].get<double>(), 0.0);
 }
 
 }  // namespace
