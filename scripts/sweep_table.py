@@ -201,9 +201,11 @@ def energy_table(rows, seed_key, fit=False):
           "| friction [mJ/rotation] |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
 
+    def per_rotation_mj(p, key):  # an energy of the summary's window, per rotation of it, in mJ
+        return p["energy"][key] / (p["energy"]["to_rotations"] - p["energy"]["from_rotations"]) * 1e3
+
     def cell(group, key):
-        per = [p["energy"][key] / (p["energy"]["to_rotations"] - p["energy"]["from_rotations"]) * 1e3
-               for p in group]
+        per = [per_rotation_mj(p, key) for p in group]
         return f"{statistics.fmean(per):.3f}" + (f" ({min(per):.3f}–{max(per):.3f})" if len(per) > 1 else "")
 
     names = row_names(rows)
@@ -216,9 +218,7 @@ def energy_table(rows, seed_key, fit=False):
             continue  # a summary older than the ledger's window (none in results/)
         name = names[key]
         c = statistics.fmean(p["chi"]["mean"] for p in group)
-        work.append(statistics.fmean(p["energy"]["wall_work_J"] / (p["energy"]["to_rotations"] -
-                                                                     p["energy"]["from_rotations"]) * 1e3
-                                     for p in group))
+        work.append(statistics.fmean(per_rotation_mj(p, "wall_work_J") for p in group))
         chis.append(c)
         print(f"| {name} | {len(group)} | {min(p['rotations'] for p in group):.0f} | {c:.3f} "
               f"| {cell(group, 'wall_work_J')} | {cell(group, 'damping_J')} | {cell(group, 'friction_J')} |")
