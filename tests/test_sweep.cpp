@@ -273,6 +273,21 @@ TEST(Sweep, BadPlansExitTwoNamingTheKeyAndRunNothing) {
       {base + "variant = 3\n", "variant", "must be [[variant]] tables"},
       {base + "[axes]\nbase = [\"" + std::string(DRUMDEM_SCENES) + "/small_test.toml\"]\n", "axes.\"base\"",
        "a top-level base or a base axis, not both"},
+      // one key in two spellings: the last would win silently
+      {base + "[axes]\n\"fill.seed\" = [1, 2]\nfill.seed = [3, 4]\n", "axes.\"fill.seed\"", "given twice"},
+      {base + "[set]\n\"fill.seed\" = 1\nfill = { seed = 2 }\n", "set.\"fill.seed\"", "given twice"},
+      {base + "[[variant]]\nname = \"a\"\nset = { \"fill.seed\" = 2, fill = { seed = 3 } }\n",
+       "variant[0].set.\"fill.seed\"", "given twice"},
+      // one number twice (two points of one scene), and values of two kinds
+      {base + "[axes]\n\"species[0].density_kg_m3\" = [500.0, 500]\n", "axes.\"species[0].density_kg_m3\"[1]",
+       "repeated value"},
+      {base + "[axes]\n\"drum.rotation_rpm\" = [0.0, -0.0]\n", "axes.\"drum.rotation_rpm\"[1]", "repeated value"},
+      {base + "[axes]\n\"fill.seed\" = [1, \"two\"]\n", "axes.\"fill.seed\"[1]", "on an axis of number values"},
+      {base + "[axes]\n\"drum.clockwise\" = [true, false]\n[report]\nx = \"drum.clockwise\"\n", "report.x",
+       "not all numbers"},
+      {base + "[axes]\n\"fill.seed\" = [1, 2]\n[report]\nx = \"fill.seed\"\ncurves = \"fill.seed\"\n", "report.curves",
+       "the same axis as report.x"},
+      {base + "variant = []\n", "variant", "at least one [[variant]]"},
   };
   int i = 0;
   for (const Case& c : cases) {
@@ -288,6 +303,34 @@ TEST(Sweep, BadPlansExitTwoNamingTheKeyAndRunNothing) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--point = 2"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out" / "points"));
+}
+
+// Flags given but empty (an unset shell variable), a pool size where nothing runs, and a script
+// about to overwrite the plan: exit 2 naming the flag, nothing run or written, the plan intact.
+TEST(Sweep, BadFlagsExitTwoNamingTheFlagAndWriteNothing) {
+  const fs::path dir = test_dir(), out = dir / "out";
+  const fs::path plan = write_plan(dir, "\"fill.seed\" = [1, 2]\n");
+  const std::string text = read(plan);
+  const std::vector<std::string> p{"sweep", plan.string()};
+  const std::string o = out.string();
+  const std::pair<std::vector<std::string>, std::string> cases[] = {
+      {{"--out", o, "--sbatch", ""}, "--sbatch = ''"},
+      {{"--out", ""}, "--out = ''"},
+      {{"--out", o, "--workers", "0"}, "--workers = 0"},
+      {{"--out", o, "--workers", "2", "--list"}, "--workers = 2"},
+      {{"--out", o, "--sbatch", plan.string()}, "is the plan"},
+      {{"--out", o, "--sbatch", DRUMDEM_SCENES "/small_test.toml"}, "a scene the plan reads"},
+      {{"--out", plan.string(), "--status"}, "is not a folder"},
+  };
+  for (const auto& [flags, what] : cases) {
+    std::vector<std::string> args = p;
+    args.insert(args.end(), flags.begin(), flags.end());
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 2) << what << "\n" << r.output;
+    EXPECT_NE(r.output.find(what), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(read(plan), text);
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(Sweep, PoolRunsEveryPointARerunSkipsThemAndTheReportReadsThem) {
@@ -424,6 +467,9 @@ TEST(Sweep, StatusSaysWhereEveryPointStandsAndWritesNothing) {
   ASSERT_EQ(before.status, 0) << before.output;
   EXPECT_NE(before.output.find("2 points: 2 not run"), std::string::npos) << before.output;
   EXPECT_NE(before.output.find("0\tnot run\t0.0 of 0.6\tfill.seed=1"), std::string::npos) << before.output;
+  EXPECT_NE(before.output.find("(no folder " + out.string() + ": no point of this plan has run there)"),
+            std::string::npos)
+      << before.output;
   EXPECT_FALSE(fs::exists(out)) << "--status wrote the output folder";
 
   ASSERT_EQ(run({"sweep", plan.string(), "--out", out.string(), "--point", "0"}).status, 0);
@@ -466,10 +512,29 @@ TEST(Sweep, StatusSaysWhereEveryPointStandsAndWritesNothing) {
   const Result remote = run(status_args);
   EXPECT_NE(remote.output.find("1\trunning (on another-host, not checked from here)\t"), std::string::npos)
       << remote.output;
+  // ... and not run again from here, where that run's being alive cannot be seen
+  const std::string listing_remote = listing(out);
+  const Result refused = run({"sweep", plan.string(), "--out", out.string(), "--point", "1"});
+  EXPECT_EQ(refused.status, 1) << refused.output;
+  EXPECT_NE(refused.output.find("recorded as running on another-host"), std::string::npos) << refused.output;
+  EXPECT_EQ(listing(out), listing_remote) << "a point recorded running elsewhere was touched";
   record["last"]["host"] = "";  // a record of before the host was written: checked here
   std::ofstream(point / "sweep-point.json") << record.dump(2);
   ASSERT_EQ(run({"sweep", plan.string(), "--out", out.string(), "--report"}).status, 0);
   EXPECT_EQ(read_json(out / "sweep.json")["points"][1]["status"], "stopped");
+
+  // A damaged record (parts of the wrong shape) is read as far as it goes: the report and the
+  // resumed point run, and the new record holds the attempts that are objects.
+  std::ofstream(point / "sweep-point.json") << R"({"last": 3, "attempts": [7, "x", {"action": "start"}]})";
+  const Result damaged = run({"sweep", plan.string(), "--out", out.string(), "--report"});
+  ASSERT_EQ(damaged.status, 0) << damaged.output;
+  const Result resumed = run({"sweep", plan.string(), "--out", out.string(), "--point", "1"});
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  const nlohmann::json mended = read_json(point / "sweep-point.json");
+  EXPECT_EQ(mended["last"]["status"], "finished") << mended.dump(2);
+  ASSERT_EQ(mended["attempts"].size(), 2u) << mended.dump(2);
+  EXPECT_EQ(mended["attempts"][0]["action"], "start");
+  EXPECT_EQ(mended["attempts"][1]["action"], "resume");
 }
 
 // SIGTERM to the sweep stops its point with a checkpoint (exit 143); a kill -9 of the resumed

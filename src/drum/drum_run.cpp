@@ -57,14 +57,19 @@ Checkpoint checkpoint_to_resume(const RunOptions& opt, const Scene& scene, const
 // to the new total. The finished run's summary.json would describe the old total beside the new
 // scene.toml, so it goes (the samples it came from are all in the checkpoint and timeseries.csv,
 // and the new summary replaces it at the end).
-void extend(DrumRun& run, double old_rotations) {
+// The shorter run's summary.json goes before the longer run's scene.toml is written (announce):
+// a folder with the new scene and the old summary would read as the longer run finished.
+bool remove_shorter_runs_summary(const RunOptions& opt) {
+  std::error_code ec;
+  return fs::remove(fs::path(opt.out_dir) / "summary.json", ec);
+}
+
+void extend(DrumRun& run, double old_rotations, bool summary_removed) {
   run.rc.rotations_target = run.scene.output.rotations;
   if (run.rc.phase == RunPhase::finished) run.rc.phase = RunPhase::rotating;
-  std::error_code ec;
-  const fs::path summary = fs::path(run.options.out_dir) / "summary.json";
-  const bool removed = fs::remove(summary, ec);
   std::cerr << "drumdem run: extending the run from output.rotations = " << old_rotations << " to "
-            << run.scene.output.rotations << (removed ? "; its summary.json is replaced at the end" : "") << "\n";
+            << run.scene.output.rotations << (summary_removed ? "; its summary.json is replaced at the end" : "")
+            << "\n";
 }
 
 // Removes the temporaries that dead drumdem processes left in the run's folders, saying so even
@@ -140,11 +145,12 @@ RunResult run_drum(const Scene& scene, const RunOptions& opt) {
   if (new_folder && opt.overwrite)  // only now: a scene the run refuses leaves the old results alone
     for (const std::string& f : refuse_or_clear_output_folder(opt.out_dir, true))
       std::cerr << "drumdem run: --overwrite: removed " << f << "\n";
+  const bool summary_removed = extends && remove_shorter_runs_summary(opt);
   announce(run);
   if (resumed) {
     const double old_rotations = resumed->run.rotations_target;
     run.resume(*resumed, resume_path);
-    if (extends) extend(run, old_rotations);
+    if (extends) extend(run, old_rotations, summary_removed);
     report_resume(run, resume_path);
   } else {
     run.start();

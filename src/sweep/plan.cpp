@@ -91,6 +91,28 @@ void flatten(const toml::table& t, const std::string& prefix,
 
 std::string quoted_key(const std::string& table, const std::string& key) { return table + ".\"" + key + "\""; }
 
+// The leaves of `t` (named `table` in messages), each key once: TOML itself refuses a key given
+// twice in one spelling, but "fill.seed" = 1 beside fill.seed = 2 (or fill = { seed = 2 }) is two
+// TOML keys for one override, of which the last would silently win.
+std::vector<std::pair<std::string, const toml::node*>> unique_leaves(const toml::table& t, const std::string& table,
+                                                                     const std::string& path) {
+  std::vector<std::pair<std::string, const toml::node*>> leaves;
+  flatten(t, "", leaves);
+  std::set<std::string> seen;
+  for (const auto& [key, node] : leaves)
+    if (!seen.insert(key).second)
+      reject(quoted_key(table, key), toml_text(*node),
+             "given twice (a quoted \"a.b\" key and a dotted or nested a.b are the same key); allowed: each key "
+             "once" +
+                 location(*node, path));
+  return leaves;
+}
+
+// What kind of scalar a value is, for an axis's values being of one kind.
+const char* scalar_kind(const toml::node& n) {
+  return n.is_string() ? "string" : n.is_boolean() ? "true/false" : "number";
+}
+
 std::string read_file(const std::string& path) {
   if (std::error_code ec; fs::is_directory(path, ec))  // an ifstream would read it as empty
     throw InputError("plan " + path +
@@ -131,28 +153,31 @@ std::vector<std::string> read_order(const toml::node& n, const std::string& path
 }
 
 void read_axes(const toml::table& t, const std::string& path, Plan& plan) {
-  std::vector<std::pair<std::string, const toml::node*>> leaves;
-  flatten(t, "", leaves);
-  for (const auto& [key, node] : leaves) {
+  for (const auto& [key, node] : unique_leaves(t, "axes", path)) {
     const std::string name = quoted_key("axes", key);
     const auto* a = node->as_array();
     if (!a) reject(name, toml_text(*node), "must be an array of values, e.g. [1, 2, 3]" + location(*node, path));
     if (a->empty()) reject(name, "[]", "empty axis; allowed: at least one value" + location(*node, path));
     Axis axis{key, {}};
-    std::set<std::string> seen;
     for (std::size_t i = 0; i < a->size(); ++i) {
       const toml::node& e = *a->get(i);
+      const std::string at = name + "[" + std::to_string(i) + "]";
       if (!is_scalar(e))
-        reject(name + "[" + std::to_string(i) + "]", toml_text(e),
-               "not a scalar; allowed: a number, true/false or a string" + location(*node, path));
+        reject(at, toml_text(e), "not a scalar; allowed: a number, true/false or a string" + location(*node, path));
+      if (std::string(scalar_kind(e)) != scalar_kind(*a->get(0)))
+        reject(at, toml_text(e),
+               std::string("a ") + scalar_kind(e) + " on an axis of " + scalar_kind(*a->get(0)) +
+                   " values; allowed: values of one kind (numbers, true/false or strings)" + location(*node, path));
       AxisValue v = axis_value(e);
       if (key == "base") {  // scene files: the point starts from one of them
-        v.set_text = base_file(e, name + "[" + std::to_string(i) + "]", path);
+        v.set_text = base_file(e, at, path);
         v.label = fs::path(v.set_text).stem().string();
       }
-      if (!seen.insert(v.set_text).second)
-        reject(name + "[" + std::to_string(i) + "]", v.set_text,
-               "repeated value; allowed: each value once" + location(*node, path));
+      // equal numbers however written (500 and 500.0, 0.0 and -0.0) are one value: two points of one scene
+      const bool repeated = std::any_of(axis.values.begin(), axis.values.end(), [&](const AxisValue& w) {
+        return v.number && w.number ? *v.number == *w.number : v.set_text == w.set_text;
+      });
+      if (repeated) reject(at, v.set_text, "repeated value; allowed: each value once" + location(*node, path));
       axis.values.push_back(std::move(v));
     }
     plan.axes.push_back(std::move(axis));
@@ -174,10 +199,10 @@ std::string override_text(const std::string& table, const std::string& key, cons
 // of overrides; together they make the axis "variant". A variant without `set` is the base.
 void read_variants(const toml::node& n, const std::string& path, Plan& plan) {
   const auto* a = n.as_array();
+  if (a && a->empty()) reject("variant", "[]", "allowed: at least one [[variant]]" + location(n, path));
   if (!a || !a->is_array_of_tables())
     reject("variant", toml_text(n),
            "must be [[variant]] tables, each with a name and a set table of overrides" + location(n, path));
-  if (a->empty()) reject("variant", "[]", "allowed: at least one [[variant]]" + location(n, path));
   Axis axis{"variant", {}};
   std::set<std::string> names;
   for (std::size_t i = 0; i < a->size(); ++i) {
@@ -192,9 +217,8 @@ void read_variants(const toml::node& n, const std::string& path, Plan& plan) {
       } else if (k == "set") {
         if (!node.is_table())
           reject(at + ".set", toml_text(node), "must be a table of overrides" + location(node, path));
-        std::vector<std::pair<std::string, const toml::node*>> leaves;
-        flatten(*node.as_table(), "", leaves);
-        for (const auto& [key, leaf] : leaves) v.overrides.push_back(override_text(at + ".set", key, *leaf, path));
+        for (const auto& [key, leaf] : unique_leaves(*node.as_table(), at + ".set", path))
+          v.overrides.push_back(override_text(at + ".set", key, *leaf, path));
       } else {
         reject(at + "." + std::string(k.str()), toml_text(node),
                "unknown key; allowed in a [[variant]]: name, set" + location(node, path));
@@ -260,9 +284,19 @@ void read_report(const toml::table& t, const std::string& path, Plan& plan) {
     if (!target) reject(key, toml_text(node), "unknown key; allowed in report: x, curves" + location(node, path));
     if (!node.is_string()) reject(key, toml_text(node), "must be an [axes] key in quotes" + location(node, path));
     *target = node.as_string()->get();
-    const bool known = std::any_of(plan.axes.begin(), plan.axes.end(), [&](const Axis& a) { return a.key == *target; });
-    if (!known) reject(key, "\"" + *target + "\"", "not an [axes] key" + location(node, path));
+    const auto axis = std::find_if(plan.axes.begin(), plan.axes.end(), [&](const Axis& a) { return a.key == *target; });
+    if (axis == plan.axes.end()) reject(key, "\"" + *target + "\"", "not an [axes] key" + location(node, path));
+    const bool numeric =
+        std::all_of(axis->values.begin(), axis->values.end(), [](const AxisValue& v) { return v.number.has_value(); });
+    if (k == "x" && !numeric)
+      reject(key, "\"" + *target + "\"",
+             "its values are not all numbers; allowed: an axis of numbers, the plot's "
+             "abscissa" +
+                 location(node, path));
   }
+  if (!plan.report_x.empty() && plan.report_x == plan.report_curves)
+    reject("report.curves", "\"" + plan.report_curves + "\"",
+           "the same axis as report.x; allowed: another [axes] key (" + path + ")");
 }
 
 }  // namespace
@@ -306,9 +340,8 @@ Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
     }
   }
   if (const toml::table* set = t["set"].as_table()) {
-    std::vector<std::pair<std::string, const toml::node*>> leaves;
-    flatten(*set, "", leaves);
-    for (const auto& [key, node] : leaves) plan.fixed.push_back(override_text("set", key, *node, path));
+    for (const auto& [key, node] : unique_leaves(*set, "set", path))
+      plan.fixed.push_back(override_text("set", key, *node, path));
   }
   if (const toml::table* axes = t["axes"].as_table()) read_axes(*axes, path, plan);
   for (const Axis& a : plan.axes) {

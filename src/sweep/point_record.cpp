@@ -48,6 +48,15 @@ long live_pid(const nlohmann::json& r, const std::string& folder) {
   const std::string tail = "points/" + fs::path(folder).filename().string();  // however --out was spelt
   return pid > 0 && cmdline.find(tail) != std::string::npos ? pid : 0;
 }
+// The host of a record whose last attempt says "running" on a machine other than this one, else "".
+std::string remote_host(const nlohmann::json& r) {
+  if (!r.contains("last")) return "";
+  const nlohmann::json& last = r["last"];  // an object (read_point_record)
+  if (!last.contains("status") || last["status"] != "running" || !last.contains("host") || !last["host"].is_string())
+    return "";
+  const std::string host = last["host"].get<std::string>();
+  return host.empty() || host == this_host() ? "" : host;
+}
 }  // namespace
 
 FolderState folder_state(const std::string& folder, const std::string& scene_toml) {
@@ -100,10 +109,24 @@ std::string status_of(int exit_code, int signal, bool summary_written) {
 nlohmann::json read_point_record(const std::string& folder) {
   std::ifstream in(fs::path(folder) / kRecordName);
   if (!in) return nullptr;
-  return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);  // discarded (null) if damaged
+  nlohmann::json r = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!r.is_object()) return nullptr;  // damaged or not JSON: as if there were none
+  // Parts of the wrong shape are dropped, so that a reader may take `last` for an object and
+  // `attempts` for an array of objects wherever they are there.
+  if (r.contains("last") && !r["last"].is_object()) r.erase("last");
+  if (r.contains("attempts")) {
+    nlohmann::json kept = nlohmann::json::array();
+    if (r["attempts"].is_array())
+      for (const nlohmann::json& a : r["attempts"])
+        if (a.is_object()) kept.push_back(a);
+    r["attempts"] = kept;
+  }
+  return r;
 }
 
 long running_child(const std::string& folder) { return live_pid(read_point_record(folder), folder); }
+
+std::string running_elsewhere(const std::string& folder) { return remote_host(read_point_record(folder)); }
 
 double unix_time_s() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -130,11 +153,8 @@ PointStatus point_status(const std::string& folder, const std::string& scene_tom
   const nlohmann::json& last = s.record["last"];
   s.word = last.contains("status") && last["status"].is_string() ? last["status"].get<std::string>() : "unknown";
   if (s.word != "running") return s;
-  const std::string host = last.contains("host") && last["host"].is_string() ? last["host"].get<std::string>() : "";
-  if (!host.empty() && host != this_host()) {
-    s.remote_host = host;
-    return s;
-  }
+  s.remote_host = remote_host(s.record);
+  if (!s.remote_host.empty()) return s;
   s.pid = live_pid(s.record, folder);
   if (s.pid == 0) s.word = "stopped";
   return s;
@@ -155,10 +175,10 @@ double rotations_reached(const std::string& folder) {
 void write_point_record(const Plan& plan, std::size_t k, const std::string& folder, const Attempt& attempt) {
   nlohmann::json earlier = nlohmann::json::array();
   const nlohmann::json old = read_point_record(folder);
-  if (old.is_object() && old.contains("attempts") && old["attempts"].is_array()) earlier = old["attempts"];
+  if (old.contains("attempts")) earlier = old["attempts"];  // objects only (read_point_record)
   // The attempt being rewritten (its "running" entry) is replaced, not repeated.
-  if (!earlier.empty() && earlier.back().value("pid", 0L) == attempt.pid &&
-      earlier.back().value("status", "") == "running")
+  if (!earlier.empty() && earlier.back().contains("pid") && earlier.back()["pid"] == attempt.pid &&
+      earlier.back().contains("status") && earlier.back()["status"] == "running")
     earlier.erase(earlier.size() - 1);
   earlier.push_back(attempt_json(attempt));
   nlohmann::json j;

@@ -55,6 +55,10 @@ void write_point_record(const Plan& plan, std::size_t k, const std::string& fold
 // is alive with the folder on its command line.
 long running_child(const std::string& folder);
 
+// The host of the record's last attempt if it says "running" there and that host is not this one
+// (a SLURM task on another node, whose process cannot be checked from here), else "".
+std::string running_elsewhere(const std::string& folder);
+
 // The record's JSON, or null if the folder has none (or it cannot be read).
 nlohmann::json read_point_record(const std::string& folder);
 

@@ -40,10 +40,11 @@ nlohmann::json point_entry(const Plan& plan, const std::string& out_dir, std::si
   const bool finished = e["status"] == "finished";
   if (e["status"] == "to extend" && summary.contains("rotations"))  // a shorter run, to be extended
     e["rotations"] = summary["rotations"];
-  if (record.is_object() && record.contains("last")) {
-    e["exit_code"] = record["last"]["exit_code"];
-    e["wall_seconds"] = record["last"]["wall_seconds"];
-    e["attempts"] = record["attempts"].size();
+  if (record.is_object() && record.contains("last")) {  // `last` an object (read_point_record)
+    const nlohmann::json& last = record["last"];
+    e["exit_code"] = last.value("exit_code", nlohmann::json());
+    e["wall_seconds"] = last.value("wall_seconds", nlohmann::json());
+    e["attempts"] = record.contains("attempts") ? record["attempts"].size() : 0;
   }
   if (!finished) return e;
   for (const char* key : {"rotations", "window_rotations", "discs", "dt_s", "chi", "h_m", "omega_rad_s",

@@ -34,7 +34,7 @@ std::string sbatch_script(const Plan& plan, const SbatchSettings& s) {
      << "#SBATCH --array=0-" << n - 1 << "\n"
      << "#SBATCH --ntasks=1\n"
      << "#SBATCH --cpus-per-task=" << s.threads_per_point << "\n"
-     << "#SBATCH --output=" << s.out_dir << "/slurm-%A_%a.log\n"
+     << "#SBATCH --output=\"" << s.out_dir << "/slurm-%A_%a.log\"\n"  // sbatch reads a quoted path whole
      << "# Add your site's limits, e.g. #SBATCH --time=02:00:00 and #SBATCH --partition=...: at the time\n"
      << "# limit SLURM sends SIGTERM, the point writes its checkpoint and the next submission resumes it.\n"
      << "set -euo pipefail\n"

@@ -93,6 +93,34 @@ void check_flags(const SweepOptions& o) {
   if (o.workers < 0)
     reject("--workers", o.workers, "allowed: an integer >= 1 (or leave it out: cores / threads per point)");
   if (o.workers > 0 && o.point) reject("--workers", o.workers, "not with --point K, which runs one point");
+  if (o.workers > 0 && (o.list || o.status || o.report || !o.sbatch_path.empty()))
+    reject("--workers", o.workers,
+           "runs nothing with --list, --status, --report or --sbatch; allowed: with the local pool or --mpi");
+}
+
+// --sbatch FILE may not be a folder or a file the plan reads (the plan, a base scene).
+void check_sbatch_target(const Plan& plan, const std::string& file) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) reject("--sbatch", file, "is a folder; allowed: the file to write the script to");
+  std::vector<std::string> inputs{plan.path};
+  if (!plan.base_scene.empty()) inputs.push_back(plan.base_scene);
+  for (const Axis& a : plan.axes)
+    if (a.key == "base")
+      for (const AxisValue& v : a.values) inputs.push_back(v.set_text);
+  for (const std::string& in : inputs)
+    if (fs::exists(file, ec) && fs::equivalent(file, in, ec))
+      reject("--sbatch", file,
+             (in == plan.path ? std::string("is the plan") : "is " + in + ", a scene the plan reads") +
+                 "; allowed: another file for the script");
+}
+
+// --status reads a sweep's folder: a file there is a typing error; no folder at all is a sweep not
+// started (or a mistyped --out), which the status says in so many words.
+void check_status_folder(const std::string& out_dir) {
+  std::error_code ec;
+  if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
+    reject("--out", out_dir, "is not a folder; allowed: the --out folder of a sweep of this plan");
+  if (!fs::exists(out_dir, ec)) std::cout << "(no folder " << out_dir << ": no point of this plan has run there)\n";
 }
 
 void list_points(const Plan& plan, const std::string& out_dir) {
@@ -154,7 +182,10 @@ void run_sweep(const SweepOptions& o) {
   std::vector<std::string> scenes = check_points(plan, out_dir);
 
   if (o.list) return list_points(plan, out_dir);
-  if (o.status) return print_status(plan, out_dir, scenes, std::cout);
+  if (o.status) {
+    check_status_folder(out_dir);
+    return print_status(plan, out_dir, scenes, std::cout);
+  }
   if (o.report) {
     const ReportResult r = write_report(plan, out_dir, scenes);
     std::cout << r.json_path << ": " << r.finished << " of " << r.points << " points finished\n"
@@ -163,6 +194,7 @@ void run_sweep(const SweepOptions& o) {
   }
   const int threads = o.threads_per_point;
   if (!o.sbatch_path.empty()) {
+    check_sbatch_target(plan, o.sbatch_path);
     fs::create_directories(out_dir);  // SLURM writes the tasks' logs there
     const SbatchSettings s{own_executable(), fs::absolute(o.plan_path).string(), fs::absolute(out_dir).string(),
                            threads};
