@@ -29,6 +29,8 @@ BLOCKS = {  # marker name: the command whose stdout the block is
                                   "results/literal_500/sweep.json", "--energy"],
     "what moves chi table": ["scripts/sweep_table.py", "results/what_moves_chi/sweep.json", "--study",
                              "0.37,22.06,15.12"],
+    "what moves chi paired table": ["scripts/sweep_table.py", "results/what_moves_chi/sweep.json", "--paired",
+                                    "variant=default"],
     "what moves chi energy table": ["scripts/sweep_table.py", "results/what_moves_chi/sweep.json", "--energy",
                                     "--fit", "--where", "fill.seed=1"],
     "literal energy table": ["scripts/sweep_table.py", "results/literal_sensitivity/sweep.json", "--energy"],

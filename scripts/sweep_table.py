@@ -23,6 +23,14 @@ range (min-max) where there are several, beside chi; numeric settings in their o
 the bed dissipates: a measure of how hard the drum drives it. With --fit, the least-squares line of
 the rows' chi on the wall's work per rotation follows, with its correlation coefficient.
 
+With --paired KEY=VALUE (e.g. variant=default), a table of each row's change from that baseline
+row instead, fill by fill: per seed that both have, the row's chi, h_b and h_s minus the
+baseline's (one fill's settings differ by the change alone, so the fill's own part of chi largely
+cancels), their mean over the seeds, and that mean's standard error s/sqrt(n), where s is the
+sd of one fill's difference about its row's mean, pooled over all rows (sum of squared deviations
+over sum of (n - 1): the fill-to-fill noise of a paired difference taken as common to the
+settings, which two seeds a row cannot show by themselves); the mean over that error follows.
+
 With --flow, a table of the flow regime instead, one row per finished point: the rotation rate, the
 Froude number Fr = Omega^2 R / g (R and g from the point's scene.toml beside sweep.json), the
 fractions of discs moving with the drum and in free flight and chi, each with its
@@ -30,6 +38,7 @@ standard error (summary.json), and the orbital angular velocities against the wa
 
     python3 scripts/sweep_table.py DIR/sweep.json [--seed-key fill.seed] [--study CHI,HB_MM,HS_MM]
     python3 scripts/sweep_table.py DIR/sweep.json --energy [--fit]
+    python3 scripts/sweep_table.py DIR/sweep.json --paired variant=default
     ... [--where KEY=VALUE ...]   (only the points whose axis KEY has VALUE, e.g. fill.seed=1)
     python3 scripts/sweep_table.py DIR/sweep.json [MORE/sweep.json ...] --flow
 """
@@ -228,6 +237,52 @@ def energy_table(rows, seed_key, fit=False):
               f"in mJ a rotation; correlation r = {statistics.correlation(work, chis):.2f}.")
 
 
+def signed(x, digits):
+    """x with its sign, to `digits` decimals, a difference that rounds to zero as +0 (not -0)."""
+    return f"{round(x, digits) + 0.0:+.{digits}f}"
+
+
+def paired_table(rows, seed_key, baseline):
+    """The --paired table (see the module's docstring); `baseline` is "KEY=VALUE"."""
+    key_name, _, value = baseline.partition("=")
+    names = row_names(rows)
+    base = [k for k in rows if str(dict(k).get(key_name)) == value]
+    if len(base) != 1:
+        sys.exit(f"sweep_table.py: --paired {baseline}: {len(base)} rows have it; allowed: a KEY=VALUE of one row")
+    big, small = rows[base[0]][0]["species"][:2]
+
+    def quantities(p):
+        return p["chi"]["mean"], p["h_m"][big]["mean"] * 1e3, p["h_m"][small]["mean"] * 1e3
+
+    by_seed = {p["values"].get(seed_key): quantities(p) for p in rows[base[0]]}
+    diffs = {}  # row key -> [(seed, (dchi, dhb, dhs))]
+    for k, group in rows.items():
+        if k == base[0]:
+            continue
+        d = [(p["values"].get(seed_key), tuple(a - b for a, b in zip(quantities(p), by_seed[p["values"].get(seed_key)])))
+             for p in group if p["values"].get(seed_key) in by_seed]
+        if d:
+            diffs[k] = sorted(d, key=lambda x: x[0])
+    # the pooled sd of one fill's difference about its row's mean, per quantity
+    dof = sum(len(d) - 1 for d in diffs.values())
+    pooled = []
+    for q in range(3):
+        ss = sum(sum((x[q] - statistics.fmean(y[q] for _, y in d)) ** 2 for _, x in d) for d in diffs.values())
+        pooled.append(math.sqrt(ss / dof) if dof > 0 else math.inf)
+    print(f"| setting | seeds | Δχ per seed | Δχ | Δχ / its error | Δh_b [mm] | Δh_s [mm] |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for k, d in diffs.items():
+        n = len(d)
+        mean = [statistics.fmean(x[q] for _, x in d) for q in range(3)]
+        err = [s / math.sqrt(n) for s in pooled]
+        print(f"| {names[k]} | {n} | {', '.join(signed(x[0], 3) for _, x in d)} | {signed(mean[0], 3)} ± {err[0]:.3f} "
+              f"| {signed(mean[0] / err[0], 1)} | {signed(mean[1], 2)} ± {err[1]:.2f} "
+              f"| {signed(mean[2], 2)} ± {err[2]:.2f} |")
+    print(f"\nAgainst {names[base[0]]}, fill by fill. The error of a mean over n fills is s/√n, s the sd of one "
+          f"fill's difference about its row's mean pooled over the {len(diffs)} rows ({dof} degrees of freedom): "
+          f"s = {pooled[0]:.4f} in χ, {pooled[1]:.3f} mm in h_b, {pooled[2]:.3f} mm in h_s.")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("report", nargs="+", help="DIR/sweep.json; several: their points together")
@@ -236,6 +291,7 @@ def main():
     ap.add_argument("--flow", action="store_true", help="the flow-regime table (see above)")
     ap.add_argument("--energy", action="store_true", help="the table of the drum's power (see above)")
     ap.add_argument("--fit", action="store_true", help="with --energy: chi's least-squares line on the wall's work")
+    ap.add_argument("--paired", metavar="KEY=VALUE", help="each row's change from this row, fill by fill (see above)")
     ap.add_argument("--where", action="append", default=[], metavar="KEY=VALUE",
                     help="only the points whose axis KEY has VALUE (as sweep.json gives it, e.g. fill.seed=1)")
     args = ap.parse_args()
@@ -250,6 +306,9 @@ def main():
     rows, unfinished = group_rows(points, args.seed_key)
     if args.energy:
         energy_table(rows, args.seed_key, args.fit)
+        return
+    if args.paired:
+        paired_table(rows, args.seed_key, args.paired)
         return
     print("| setting | seeds | rotations | χ | h_b [mm] | h_s [mm] | (h_b + h_s)/2 [mm] | orbital ω_b / ω_s [rad/s] "
           "| spin ω_b / ω_s [rad/s] | χ per seed |")

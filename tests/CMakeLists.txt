@@ -48,6 +48,11 @@ endforeach()
 add_test(NAME ReproductionPage.TablesMatchResults
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/reproduction_tables.py --check)
 
+# scripts/sweep_table.py --paired (the sensitivity table's fill-by-fill differences and their
+# pooled error) on a made-up report worked out by hand.
+add_test(NAME SweepTableScript.PairedDifferences
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_table_paired_test.py)
+
 # scripts/checkpoint_frame.py reads a checkpoint's discs for the analysis scripts
 # (scripts/segregation_ceiling.py): on a fresh run of the small scene, the discs it reads must give
 # the counts and mean h of the run's last timeseries.csv row (the run's end is a sample), so a
