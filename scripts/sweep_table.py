@@ -243,44 +243,72 @@ def signed(x, digits):
 
 
 def paired_table(rows, seed_key, baseline):
-    """The --paired table (see the module's docstring); `baseline` is "KEY=VALUE"."""
+    """The --paired table (see the module's docstring); `baseline` is "KEY=VALUE". A row is paired
+    with the baseline only if it has the same run length and the same fixed overrides (else the
+    baseline is not its baseline), over the seeds both have; what is left out is said."""
     key_name, _, value = baseline.partition("=")
     names = row_names(rows)
     base = [k for k in rows if str(dict(k).get(key_name)) == value]
     if len(base) != 1:
         sys.exit(f"sweep_table.py: --paired {baseline}: {len(base)} rows have it; allowed: a KEY=VALUE of one row")
-    big, small = rows[base[0]][0]["species"][:2]
+    base_key = base[0]
+    big, small = rows[base_key][0]["species"][:2]
+
+    def seeds_of(key):  # seed -> point, one run a fill
+        out = {}
+        for p in rows[key]:
+            seed = p["values"].get(seed_key)
+            if seed in out:
+                sys.exit(f"sweep_table.py: --paired: {names[key]} has two runs of {seed_key} = {seed}")
+            out[seed] = p
+        return out
 
     def quantities(p):
         return p["chi"]["mean"], p["h_m"][big]["mean"] * 1e3, p["h_m"][small]["mean"] * 1e3
 
-    by_seed = {p["values"].get(seed_key): quantities(p) for p in rows[base[0]]}
-    diffs = {}  # row key -> [(seed, (dchi, dhb, dhs))]
-    for k, group in rows.items():
-        if k == base[0]:
+    by_seed = {s: quantities(p) for s, p in seeds_of(base_key).items()}
+    same = lambda k, part: dict(k)[part] == dict(base_key)[part]  # noqa: E731
+    diffs, notes = {}, []
+    for k in rows:
+        if k == base_key:
             continue
-        d = [(p["values"].get(seed_key), tuple(a - b for a, b in zip(quantities(p), by_seed[p["values"].get(seed_key)])))
-             for p in group if p["values"].get(seed_key) in by_seed]
+        if not (same(k, "rotations") and same(k, "plan set")):
+            notes.append(f"{names[k]}: another run length or other fixed overrides than the baseline's, left out")
+            continue
+        runs = seeds_of(k)
+        missing = sorted(s for s in runs if s not in by_seed)
+        if missing:
+            notes.append(f"{names[k]}: {seed_key} = {', '.join(map(str, missing))} without a baseline run, left out")
+        d = [(s, tuple(a - b for a, b in zip(quantities(p), by_seed[s]))) for s, p in sorted(runs.items())
+             if s in by_seed]
         if d:
-            diffs[k] = sorted(d, key=lambda x: x[0])
+            diffs[k] = d
     # the pooled sd of one fill's difference about its row's mean, per quantity
     dof = sum(len(d) - 1 for d in diffs.values())
     pooled = []
     for q in range(3):
         ss = sum(sum((x[q] - statistics.fmean(y[q] for _, y in d)) ** 2 for _, x in d) for d in diffs.values())
-        pooled.append(math.sqrt(ss / dof) if dof > 0 else math.inf)
-    print(f"| setting | seeds | Δχ per seed | Δχ | Δχ / its error | Δh_b [mm] | Δh_s [mm] |")
+        pooled.append(math.sqrt(ss / dof) if dof > 0 else None)
+    print("| setting | seeds | Δχ per seed | Δχ | Δχ / its error | Δh_b [mm] | Δh_s [mm] |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
+
+    def cell(mean, s, n, digits):
+        return signed(mean, digits) + (f" ± {s / math.sqrt(n):.{digits}f}" if s is not None else "")
+
     for k, d in diffs.items():
         n = len(d)
         mean = [statistics.fmean(x[q] for _, x in d) for q in range(3)]
-        err = [s / math.sqrt(n) for s in pooled]
-        print(f"| {names[k]} | {n} | {', '.join(signed(x[0], 3) for _, x in d)} | {signed(mean[0], 3)} ± {err[0]:.3f} "
-              f"| {signed(mean[0] / err[0], 1)} | {signed(mean[1], 2)} ± {err[1]:.2f} "
-              f"| {signed(mean[2], 2)} ± {err[2]:.2f} |")
-    print(f"\nAgainst {names[base[0]]}, fill by fill. The error of a mean over n fills is s/√n, s the sd of one "
-          f"fill's difference about its row's mean pooled over the {len(diffs)} rows ({dof} degrees of freedom): "
-          f"s = {pooled[0]:.4f} in χ, {pooled[1]:.3f} mm in h_b, {pooled[2]:.3f} mm in h_s.")
+        ratio = signed(mean[0] / (pooled[0] / math.sqrt(n)), 1) if pooled[0] else "—"
+        print(f"| {names[k]} | {n} | {', '.join(signed(x[0], 3) for _, x in d)} | {cell(mean[0], pooled[0], n, 3)} "
+              f"| {ratio} | {cell(mean[1], pooled[1], n, 2)} | {cell(mean[2], pooled[2], n, 2)} |")
+    if pooled[0] is None:
+        print(f"\nAgainst {names[base_key]}, fill by fill. Every row has one fill: no error can be pooled.")
+    else:
+        print(f"\nAgainst {names[base_key]}, fill by fill. The error of a mean over n fills is s/√n, s the sd of one "
+              f"fill's difference about its row's mean pooled over the {len(diffs)} rows ({dof} degrees of freedom): "
+              f"s = {pooled[0]:.4f} in χ, {pooled[1]:.3f} mm in h_b, {pooled[2]:.3f} mm in h_s.")
+    for n in notes:
+        print(f"\n{n}.")
 
 
 def main():

@@ -170,6 +170,10 @@ TEST(SweepPlan, PointOrderFirstAxisSlowestKeysSortedUnlessOrderGiven) {
   EXPECT_EQ(nested.axes[0].key, "drum.rotation_rpm");
   EXPECT_EQ(nested.axes[0].values[0].set_text, "100");
   EXPECT_EQ(nested.fixed, std::vector<std::string>{"fill.seed=3"});
+  // Two integers a double cannot tell apart (beyond 2^53) are two values: seeds are 64-bit.
+  const auto big_seeds =
+      drumdem::sweep::parse_plan("[axes]\n\"fill.seed\" = [9007199254740992, 9007199254740993]\n", "p.toml");
+  EXPECT_EQ(drumdem::sweep::point_count(big_seeds), 2u);
   // A base axis: scene files relative to the plan; the point starts from one, with no --set for it.
   const std::string scenes = DRUMDEM_SCENES;
   const auto systems = drumdem::sweep::parse_plan(
@@ -512,12 +516,7 @@ TEST(Sweep, StatusSaysWhereEveryPointStandsAndWritesNothing) {
   const Result remote = run(status_args);
   EXPECT_NE(remote.output.find("1\trunning (on another-host, not checked from here)\t"), std::string::npos)
       << remote.output;
-  // ... and not run again from here, where that run's being alive cannot be seen
-  const std::string listing_remote = listing(out);
-  const Result refused = run({"sweep", plan.string(), "--out", out.string(), "--point", "1"});
-  EXPECT_EQ(refused.status, 1) << refused.output;
-  EXPECT_NE(refused.output.find("recorded as running on another-host"), std::string::npos) << refused.output;
-  EXPECT_EQ(listing(out), listing_remote) << "a point recorded running elsewhere was touched";
+
   record["last"]["host"] = "";  // a record of before the host was written: checked here
   std::ofstream(point / "sweep-point.json") << record.dump(2);
   ASSERT_EQ(run({"sweep", plan.string(), "--out", out.string(), "--report"}).status, 0);
@@ -528,8 +527,13 @@ TEST(Sweep, StatusSaysWhereEveryPointStandsAndWritesNothing) {
   std::ofstream(point / "sweep-point.json") << R"({"last": 3, "attempts": [7, "x", {"action": "start"}]})";
   const Result damaged = run({"sweep", plan.string(), "--out", out.string(), "--report"});
   ASSERT_EQ(damaged.status, 0) << damaged.output;
+  // A record left "running" by a task on another node (lost with it: SIGKILL, preemption) cannot
+  // be checked from here; a resubmission must resume the point, and says what it did.
+  std::ofstream(point / "sweep-point.json")
+      << R"({"last": {"status": "running", "host": "another-host", "pid": 1}, "attempts": [7, "x", {"action": "start"}]})";
   const Result resumed = run({"sweep", plan.string(), "--out", out.string(), "--point", "1"});
   ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("its record says running on another-host"), std::string::npos) << resumed.output;
   const nlohmann::json mended = read_json(point / "sweep-point.json");
   EXPECT_EQ(mended["last"]["status"], "finished") << mended.dump(2);
   ASSERT_EQ(mended["attempts"].size(), 2u) << mended.dump(2);

@@ -58,7 +58,8 @@ Checkpoint checkpoint_to_resume(const RunOptions& opt, const Scene& scene, const
 // scene.toml, so it goes (the samples it came from are all in the checkpoint and timeseries.csv,
 // and the new summary replaces it at the end).
 // The shorter run's summary.json goes before the longer run's scene.toml is written (announce):
-// a folder with the new scene and the old summary would read as the longer run finished.
+// a folder with the new scene and the old summary would read as the longer run finished. If the
+// resume then fails, the folder is left resumable (its checkpoint and the new scene), not finished.
 bool remove_shorter_runs_summary(const RunOptions& opt) {
   std::error_code ec;
   return fs::remove(fs::path(opt.out_dir) / "summary.json", ec);

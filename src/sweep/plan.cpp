@@ -173,8 +173,10 @@ void read_axes(const toml::table& t, const std::string& path, Plan& plan) {
         v.set_text = base_file(e, at, path);
         v.label = fs::path(v.set_text).stem().string();
       }
-      // equal numbers however written (500 and 500.0, 0.0 and -0.0) are one value: two points of one scene
+      // equal numbers however written (500 and 500.0, 0.0 and -0.0) are one value: two points of one
+      // scene; two integers by their text, exact beyond a double's 2^53 (seeds are 64-bit)
       const bool repeated = std::any_of(axis.values.begin(), axis.values.end(), [&](const AxisValue& w) {
+        if (v.is_integer && w.is_integer) return v.set_text == w.set_text;
         return v.number && w.number ? *v.number == *w.number : v.set_text == w.set_text;
       });
       if (repeated) reject(at, v.set_text, "repeated value; allowed: each value once" + location(*node, path));

@@ -92,16 +92,11 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
                                   std::to_string(busy));
         continue;
       }
-      if (const std::string host = running_elsewhere(folder); !host.empty()) {
-        std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << ": recorded as running on " << host
-                  << ": not started\n";
-        result.failures.push_back("point " + std::to_string(*k) + " (" + folder + "): recorded as running on " + host +
-                                  ", which cannot be checked from here; run it from " + host +
-                                  " (where a dead run is recognised), or, if that run is known to be gone, remove " +
-                                  (fs::path(folder) / "sweep-point.json").string() +
-                                  " (the checkpoint stays) and run it again");
-        continue;
-      }
+      // Another host's record cannot be checked from here, and is most often a task lost with its
+      // node (SIGKILL, preemption): resubmitting must resume it, so it is run, and the log says so.
+      if (const std::string host = running_elsewhere(folder); !host.empty())
+        std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << ": its record says running on " << host
+                  << " (not checked from here; taken as ended): run here\n";
       fs::create_directories(folder);
       Running r{*k, folder, {}, std::chrono::steady_clock::now()};
       r.attempt.action = state == FolderState::resumable ? "resume" : "start";
