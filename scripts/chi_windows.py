@@ -4,7 +4,7 @@ windows of rotations, the crossing chi = 0 of each rb/rs curve in each window, a
 over the run's second half: how far the conclusions drawn at rotation 100 still move with time (the
 study's values are after 500 rotations; docs/reproduction.md).
 
-    python3 scripts/chi_windows.py RESULTS_DIR [--windows 20-40,40-60,60-80,80-100] [--slope-from 50]
+    python3 scripts/chi_windows.py RESULTS_DIR [--windows 20-40,40-60,60-80,80-100] [--slope-from 50] [--seeds 1]
 
 RESULTS_DIR as for scripts/phase_diagram.py (sweep.json, points/*/summary.json and timeseries.csv,
 one sample per rotation). Prints Markdown tables on stdout and writes nothing. A cell with several
@@ -39,7 +39,7 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from phase_diagram import crossing, load_points  # noqa: E402
+from phase_diagram import crossing, load_points, seed_list  # noqa: E402
 
 
 def samples(folder):
@@ -93,9 +93,10 @@ def main():
     ap.add_argument("run")
     ap.add_argument("--windows", default="20-40,40-60,60-80,80-100")
     ap.add_argument("--slope-from", type=float, default=50.0)
+    ap.add_argument("--seeds", type=seed_list, help="only these fills (fill.seed values), e.g. 1")
     args = ap.parse_args()
     windows = [tuple(float(v) for v in w.split("-")) for w in args.windows.split(",")]
-    _, cells, _ = load_points(args.run)
+    _, cells, _ = load_points(args.run, args.seeds)
     table = {}
     for key, runs in cells.items():
         per_run = []

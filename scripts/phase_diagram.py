@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """The study's Figs. 5 and 6 from the phase-diagram sweep (plans/phase_diagram.toml, issue 11 item 3).
 
-    python3 scripts/phase_diagram.py RESULTS_DIR [--out DIR] [--single-seed-sd SD] [--tables-only]
+    python3 scripts/phase_diagram.py RESULTS_DIR [--out DIR] [--single-seed-sd SD] [--seeds 1,2] [--tables-only]
 
 RESULTS_DIR is a sweep folder after `drumdem sweep ... --report` (or its copy under results/ made by
 scripts/collect_sweep_results.sh): sweep.json and points/*/summary.json. Unfinished points are left
-out and counted. Writes into --out (default RESULTS_DIR):
+out and counted; with --seeds only the points of those fills (fill.seed) are read (the others are
+neither used nor counted). Writes into --out (default RESULTS_DIR):
 
 * phase_diagram.json: per (rb/rs, rhob/rhos) the seeds' chi, their mean and its error, the mixed-fill
   baseline chi, the verdict (BNE, RBNE or undecided); per rb/rs the crossing chi = 0 with its error;
@@ -44,11 +45,15 @@ from sweep_table import mean_error  # noqa: E402  (the same seed statistics as t
 
 
 
-def load_points(run):
+def load_points(run, seeds=None):
+    """The finished points of the report in RUN by cell (rb/rs, rhob/rhos), and the number not
+    finished; only the fills in `seeds` (fill.seed values) if given."""
     with open(os.path.join(run, "sweep.json")) as f:
         report = json.load(f)
     cells, unfinished = {}, 0
     for p in report["points"]:
+        if seeds is not None and p["values"].get("fill.seed") not in seeds:
+            continue
         folder = os.path.join(run, p["folder"])
         if p.get("status") != "finished" or not os.path.exists(os.path.join(folder, "summary.json")):
             unfinished += 1
@@ -62,6 +67,14 @@ def load_points(run):
         key = (round(rb / rs, 6), round(rhob / rhos, 6))
         cells.setdefault(key, []).append({"seed": p["values"].get("fill.seed"), "summary": summary, "folder": folder})
     return report, cells, unfinished
+
+
+def seed_list(text):
+    """--seeds "1,2": the fill.seed values, as integers."""
+    try:
+        return {int(s) for s in text.split(",")}
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--seeds {text!r}: allowed: fill.seed integers separated by commas, e.g. 1,2")
 
 
 def cell_stats(runs, single_seed_sd=0.0):
@@ -197,11 +210,12 @@ def main():
     ap.add_argument("run")
     ap.add_argument("--out")
     ap.add_argument("--single-seed-sd", type=float, default=0.0)
+    ap.add_argument("--seeds", type=seed_list, help="only these fills (fill.seed values), e.g. 1 or 1,2")
     ap.add_argument("--tables-only", action="store_true",
                     help="print the tables and write nothing (scripts/reproduction_tables.py)")
     args = ap.parse_args()
     out = args.out or args.run
-    report, cells, unfinished = load_points(args.run)
+    report, cells, unfinished = load_points(args.run, args.seeds)
     table = {k: cell_stats(v, args.single_seed_sd) for k, v in cells.items()}
     crossings = {}
     for r in sorted({k[0] for k in table}):
@@ -212,6 +226,7 @@ def main():
         "finished_cells": len(table),
         "unfinished_points": unfinished,
         "single_seed_sd": args.single_seed_sd,
+        "seeds": sorted(args.seeds) if args.seeds else "all",
         "cells": [{"rb_over_rs": k[0], "rhob_over_rhos": k[1], **table[k]} for k in sorted(table)],
         "crossings": [{"rb_over_rs": r, **(c or {})} for r, c in crossings.items()],
         "claims": claims(table, crossings),

@@ -20,8 +20,8 @@ PAGE = ROOT / "docs" / "reproduction.md"
 FENCED = {"bed ceiling D-type", "bed ceiling S-type"}
 BLOCKS = {  # marker name: the command whose stdout the block is
     "phase-diagram table": ["scripts/phase_diagram.py", "results/phase_diagram", "--single-seed-sd", "0.024",
-                            "--tables-only"],
-    "chi windows table": ["scripts/chi_windows.py", "results/phase_diagram"],
+                            "--seeds", "1", "--tables-only"],
+    "chi windows table": ["scripts/chi_windows.py", "results/phase_diagram", "--seeds", "1"],
     "four systems table": ["scripts/four_systems.py", "results/four_systems_100_seeds/sweep.json",
                            "results/four_systems_500/sweep.json", "results/literal_500/sweep.json",
                            "--single-seed-sd", "0.024", "--single-seed-h-sd", "0.22"],
