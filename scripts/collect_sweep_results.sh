@@ -39,6 +39,14 @@ if $checkpoint; then # every checkpoint is there before anything is copied
 fi
 tmp=""
 trap '[ -z "$tmp" ] || rm -f "$tmp"' EXIT
+for folder in $finished; do # every finished point has its summary, and no stale checkpoint is left
+  point="$run/$folder"
+  [ -f "$point/summary.json" ] || { echo "collect_sweep_results.sh: $point is finished by $run/sweep.json but has no summary.json" >&2; exit 2; }
+  if ! $checkpoint && [ -f "$dest/points/$(basename "$point")/checkpoint.bin.xz" ]; then
+    echo "collect_sweep_results.sh: $dest/points/$(basename "$point") holds a checkpoint of an earlier collect, which this one would leave stale; allowed: --checkpoint (to renew it)" >&2
+    exit 2
+  fi
+done
 for folder in $finished; do
   point="$run/$folder"
   p="$dest/points/$(basename "$point")"

@@ -8,8 +8,11 @@
 # nobody has taken; a line that ends (any status) goes to QUEUE.done as "STATUS<TAB>LINE"; lines
 # with status 0 there are skipped when the queue is started again, so after an interruption the
 # same command resumes the unfinished lines (a sweep point resumes from its checkpoint,
-# docs/sweep.md). Lines may be appended or reordered while it runs, but a worker that finds no
-# free line ends, so lines added after every worker has ended need a new start. One runner per
+# docs/sweep.md). Lines may be appended or reordered while it runs (write a copy, then mv it over
+# QUEUE: an editor that rewrites the file in place may show a worker an empty queue, and a line is
+# taken only once its newline is written), but a worker that finds no free line ends, so lines
+# added after every worker has ended need a new start. The runner's exit status is 1 if a line it
+# ran ended with a non-zero status (they are tried again at the next start), else 0. One runner per
 # QUEUE (a second start is refused while the first or any of its commands lives). Usage:
 #   setsid bash COPY_OF_run_queue.sh QUEUE [WORKERS] > QUEUE.out 2>&1 &
 #   kill -TERM -- -PGID      # stop: the sweeps checkpoint their points (PGID: the runner's pid under setsid)
@@ -31,7 +34,7 @@ touch "$queue.done"
 take() { # prints the first line neither done (status 0) nor taken, and marks it taken
   (
     flock 9
-    while IFS= read -r line || [[ -n "$line" ]]; do
+    while IFS= read -r line; do # a last line without its newline may be half-written: not yet taken
       [[ -z "${line//[[:space:]]/}" || "$line" =~ ^[[:space:]]*# ]] && continue
       grep -qxF -e "0	$line" "$queue.done" && continue
       grep -qxF -e "$line" "$queue.taken" && continue
@@ -43,16 +46,24 @@ take() { # prints the first line neither done (status 0) nor taken, and marks it
   ) 9> "$queue.lock" 8>&-
 }
 
-worker() {
-  local line status
+worker() { # exits 1 if a line it ran failed
+  local line status failed=0
   while line=$(take); do
     echo "$(date -u +%FT%TZ) worker $1 starts: $line"
     status=0
     (cd "$here" && nice -n 19 bash -c "$line") || status=$?
     (flock 9; printf '%s\t%s\n' "$status" "$line" >> "$queue.done") 9> "$queue.lock"
     echo "$(date -u +%FT%TZ) worker $1 ends ($status): $line"
+    [ "$status" -eq 0 ] || failed=1
   done
+  return "$failed"
 }
 
-for w in $(seq 1 "$workers"); do worker "$w" & done
-wait
+pids=()
+for w in $(seq 1 "$workers"); do
+  worker "$w" &
+  pids+=($!)
+done
+result=0
+for pid in "${pids[@]}"; do wait "$pid" || result=1; done
+exit "$result"

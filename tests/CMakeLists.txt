@@ -53,6 +53,10 @@ add_test(NAME ReproductionPage.TablesMatchResults
 add_test(NAME SweepTableScript.PairedDifferences
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_table_paired_test.py)
 
+# scripts/park_runs.sh, which keeps sweep points across machines: a round trip byte for byte, and
+# refusals and failed copies leave what was there (made-up folders, PARK_DIR in a temporary folder).
+add_test(NAME ParkScript.RoundTripAndRefusals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/park_runs_test.sh)
+
 # scripts/checkpoint_frame.py reads a checkpoint's discs for the analysis scripts
 # (scripts/segregation_ceiling.py): on a fresh run of the small scene, the discs it reads must give
 # the counts and mean h of the run's last timeseries.csv row (the run's end is a sample), so a
