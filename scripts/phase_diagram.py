@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The study's Figs. 5 and 6 from the phase-diagram sweep (plans/phase_diagram.toml, issue 11 item 3).
 
-    python3 scripts/phase_diagram.py RESULTS_DIR [--out DIR] [--single-seed-sd SD] [--seeds 1,2] [--tables-only]
+    python3 scripts/phase_diagram.py RESULTS_DIR [--out DIR] [--single-seed-sd SD] [--seeds 1,2] [--tables-only] [--brief]
 
 RESULTS_DIR is a sweep folder after `drumdem sweep ... --report` (or its copy under results/ made by
 scripts/collect_sweep_results.sh): sweep.json and points/*/summary.json. Unfinished points are left
@@ -17,7 +17,9 @@ neither used nor counted). Writes into --out (default RESULTS_DIR):
   "the curve shifts up as rb/rs grows" (per rhob/rhos, chi of each larger rb/rs minus chi of the
   next smaller one, with its error, and the crossings' order) and "BNE upper left, RBNE lower right"
   (every pair of cells that contradicts it: a BNE cell at a larger or equal rhob/rhos and a smaller
-  or equal rb/rs than an RBNE cell).
+  or equal rb/rs than an RBNE cell), and, where cells have several fills, the spread of chi over
+  them (each cell's sd and the sd pooled over the cells, to check --single-seed-sd against);
+  --brief leaves out the per-cell tables.
 
 Errors: the mean over seeds has the standard error sd/sqrt(n) (independent fills), with sd at least
 --single-seed-sd (two or three fills that agree by luck do not show the spread); one seed has the
@@ -35,6 +37,7 @@ the curvature between the grid points, is not included).
 import argparse
 import json
 import math
+import statistics
 import os
 import subprocess
 import sys
@@ -145,13 +148,14 @@ def claims(table, crossings):
             "layout_contradictions": contradictions, "bne_cells": len(bne), "rbne_cells": len(rbne)}
 
 
-def print_claims(c):
-    if c["shift_with_rb_over_rs"]:
+def print_claims(c, brief=False):
+    if c["shift_with_rb_over_rs"] and not brief:
         print("\n| r_b/r_s from → to | ρ_b/ρ_s | χ difference | verdict |")
         print("| --- | --- | --- | --- |")
         for s in c["shift_with_rb_over_rs"]:
             print(f"| {s['rb_over_rs'][0]:g} → {s['rb_over_rs'][1]:g} | {s['rhob_over_rhos']:g} | "
                   f"{s['chi_difference']:+.3f} ± {s['error']:.3f} | {s['verdict']} |")
+    if c["shift_with_rb_over_rs"]:
         v = [s["verdict"] for s in c["shift_with_rb_over_rs"]]
         print(f"\nThe curve shifts up with r_b/r_s: {v.count('up')} of {len(v)} pairs up by more than two errors, "
               f"{v.count('down')} down, {v.count('undecided')} undecided.")
@@ -161,6 +165,31 @@ def print_claims(c):
     print(f"BNE upper left, RBNE lower right: {c['bne_cells']} BNE and {c['rbne_cells']} RBNE cells, "
           f"{len(c['layout_contradictions'])} pair(s) contradicting it"
           + "".join(f"; BNE at {x['BNE']} against RBNE at {x['RBNE']}" for x in c["layout_contradictions"]) + ".")
+
+
+def fill_spread(table):
+    """The spread of chi over the fills of every cell that has several: each cell's sd, and the
+    pooled sd over them (sum of (n - 1) s^2 over sum of (n - 1)), against which --single-seed-sd
+    (an estimate made before the cells had more than one fill) can be checked. None without such a
+    cell."""
+    cells = [(k, c["chi_per_seed"]) for k, c in sorted(table.items()) if len(c["chi_per_seed"]) > 1]
+    if not cells:
+        return None
+    dof = sum(len(v) - 1 for _, v in cells)
+    pooled = math.sqrt(sum((len(v) - 1) * statistics.variance(v) for _, v in cells) / dof)
+    return {"cells": [{"rb_over_rs": k[0], "rhob_over_rhos": k[1], "chi_per_seed": v, "sd": statistics.stdev(v)}
+                      for k, v in cells], "pooled_sd": pooled, "degrees_of_freedom": dof}
+
+
+def print_fill_spread(s, single_seed_sd):
+    print("\n| r_b/r_s | ρ_b/ρ_s | fills | χ per fill | sd over fills |")
+    print("| --- | --- | --- | --- | --- |")
+    for c in s["cells"]:
+        print(f"| {c['rb_over_rs']:g} | {c['rhob_over_rhos']:g} | {len(c['chi_per_seed'])} | "
+              f"{', '.join(f'{x:.3f}' for x in c['chi_per_seed'])} | {c['sd']:.3f} |")
+    n, dof = len(s["cells"]), s["degrees_of_freedom"]
+    print(f"\nThe sd of one fill's χ, pooled over {n} cell{'s' * (n != 1)} ({dof} degree{'s' * (dof != 1)} of "
+          f"freedom): {s['pooled_sd']:.3f}, against the {single_seed_sd:g} assumed for a single fill.")
 
 
 def gnuplot(script, cwd):
@@ -211,6 +240,8 @@ def main():
     ap.add_argument("--out")
     ap.add_argument("--single-seed-sd", type=float, default=0.0)
     ap.add_argument("--seeds", type=seed_list, help="only these fills (fill.seed values), e.g. 1 or 1,2")
+    ap.add_argument("--brief", action="store_true",
+                    help="print the crossings, the claims' verdicts and the fill spread, not the per-cell tables")
     ap.add_argument("--tables-only", action="store_true",
                     help="print the tables and write nothing (scripts/reproduction_tables.py)")
     args = ap.parse_args()
@@ -230,6 +261,7 @@ def main():
         "cells": [{"rb_over_rs": k[0], "rhob_over_rhos": k[1], **table[k]} for k in sorted(table)],
         "crossings": [{"rb_over_rs": r, **(c or {})} for r, c in crossings.items()],
         "claims": claims(table, crossings),
+        "fill_spread": fill_spread(table),
         "method": __doc__.split("Errors:", 1)[1].strip(),
     }
     if not args.tables_only:
@@ -239,16 +271,19 @@ def main():
         if table:
             write_figures(out, table, crossings)
 
-    print("| r_b/r_s | ρ_b/ρ_s | seeds | rotations | χ | baseline χ (settled fill) | against 0 | against the baseline | χ per seed |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-    for k in sorted(table):
-        c = table[k]
-        base = "—" if c["chi_baseline_mixed_fill"] is None else f"{c['chi_baseline_mixed_fill']:.3f}"
-        per = ", ".join(f"{x:.3f}" for x in c["chi_per_seed"])
-        one = " (1 seed)" if len(c["seeds"]) == 1 else ""
-        print(f"| {k[0]:g} | {k[1]:g} | {len(c['seeds'])} | {c['rotations']:.3g} | {c['chi_mean']:.3f} ± "
-              f"{c['chi_error']:.3f}{one} | {base} | {c['verdict']} | {c['verdict_against_baseline'] or '—'} | {per} |")
-    print("\n| r_b/r_s | crossing χ = 0 at ρ_b/ρ_s | between |")
+    if not args.brief:
+        print("| r_b/r_s | ρ_b/ρ_s | seeds | rotations | χ | baseline χ (settled fill) | against 0 | against the baseline "
+              "| χ per seed |")
+        print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+        for k in sorted(table):
+            c = table[k]
+            base = "—" if c["chi_baseline_mixed_fill"] is None else f"{c['chi_baseline_mixed_fill']:.3f}"
+            per = ", ".join(f"{x:.3f}" for x in c["chi_per_seed"])
+            one = " (1 seed)" if len(c["seeds"]) == 1 else ""
+            print(f"| {k[0]:g} | {k[1]:g} | {len(c['seeds'])} | {c['rotations']:.3g} | {c['chi_mean']:.3f} ± "
+                  f"{c['chi_error']:.3f}{one} | {base} | {c['verdict']} | {c['verdict_against_baseline'] or '—'} | {per} |")
+        print()
+    print("| r_b/r_s | crossing χ = 0 at ρ_b/ρ_s | between |")
     print("| --- | --- | --- |")
     for r, c in crossings.items():
         if c is None:
@@ -258,7 +293,9 @@ def main():
         else:
             more = f" (the first of {c['sign_changes']} sign changes)" if c.get("sign_changes", 1) > 1 else ""
             print(f"| {r:g} | {c['rho_ratio']:.3f} ± {c['error']:.2g}{more} | {c['between'][0]:g} and {c['between'][1]:g} |")
-    print_claims(doc["claims"])
+    print_claims(doc["claims"], args.brief)
+    if doc["fill_spread"]:
+        print_fill_spread(doc["fill_spread"], args.single_seed_sd)
     if unfinished:
         print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
 

@@ -21,6 +21,8 @@ FENCED = {"bed ceiling D-type", "bed ceiling S-type"}
 BLOCKS = {  # marker name: the command whose stdout the block is
     "phase-diagram table": ["scripts/phase_diagram.py", "results/phase_diagram", "--single-seed-sd", "0.024",
                             "--seeds", "1", "--tables-only"],
+    "phase-diagram all fills": ["scripts/phase_diagram.py", "results/phase_diagram", "--single-seed-sd", "0.024",
+                                "--tables-only", "--brief"],
     "chi windows table": ["scripts/chi_windows.py", "results/phase_diagram", "--seeds", "1"],
     "four systems table": ["scripts/four_systems.py", "results/four_systems_100_seeds/sweep.json",
                            "results/four_systems_500/sweep.json", "results/literal_500/sweep.json",
