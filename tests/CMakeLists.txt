@@ -53,6 +53,11 @@ add_test(NAME ReproductionPage.TablesMatchResults
 add_test(NAME SweepTableScript.PairedDifferences
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_table_paired_test.py)
 
+# scripts/phase_diagram.py (Figs. 5 and 6): the crossing, its error and the spread over fills on a
+# made-up sweep worked out by hand.
+add_test(NAME PhaseDiagramScript.CrossingAndFillSpread
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/phase_diagram_test.py)
+
 # scripts/park_runs.sh, which keeps sweep points across machines: a round trip byte for byte, and
 # refusals and failed copies leave what was there (made-up folders, PARK_DIR in a temporary folder).
 add_test(NAME ParkScript.RoundTripAndRefusals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/park_runs_test.sh)
