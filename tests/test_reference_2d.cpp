@@ -163,7 +163,8 @@ TEST(Reference2d, TheTwoTangentialLawsDifferOnlyWhereTheSpringUnwinds) {
 }
 
 // The budget (kinetic + normal + tangential elastic + dissipated - wall work) closes to 1e-10 over
-// a sweep of angles, both end criteria, both tangential laws and all three partners.
+// a sweep of angles, both end criteria, both tangential laws and three base cases (disc-disc, the
+// turning drum wall, the drum wall at rest).
 TEST(Reference2d, EnergyBudgetCloses) {
   double worst = 0;
   int runs = 0;
