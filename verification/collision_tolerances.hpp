@@ -2,8 +2,8 @@
 // Issue #10's tolerances on a simulated 2-D collision against a reference (the 2-D solution or a
 // case file's published outputs), one copy shared by the test suite (tests/collision_tolerances.hpp)
 // and the gate (verification/gate.hpp). They were set for velocity Verlet at t_c/200
-// (docs/verification.md "Where the tolerances of these tests come from"): t_c and xi_max 5e-4 relative, e_n 3e-4 and e_t 2e-3
-// absolute, final velocities 1e-3 of the impact speed, spins 1e-3 of v / r_i.
+// (docs/verification.md "Where the tolerances of these tests come from"): t_c and xi_max 5e-4 relative, e_n 3e-4 and
+// e_t 2e-3 absolute, final velocities 1e-3 of the impact speed, spins 1e-3 of v / r_i.
 #include <map>
 #include <string>
 #include <vector>

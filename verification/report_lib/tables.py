@@ -36,7 +36,8 @@ def reference_self_checks(j):
          "≤ %.1e" % f["IsThe1dSolutionWhereTheNormalStaysFixed"]["largest_difference"], "1e-9"],
         ["every case, both tangential laws, with the turning switched off (`fixed_normal`): 2-D = 1-D",
          "≤ %.1e" % f["WithTheTurningSwitchedOffIsThe1dSolution"]["largest_difference"], "1e-9"],
-        ["energy budget, %d runs (3 partners, 2 criteria, 2 laws, 0–85°)" % en["runs"],
+        ["energy budget, %d runs (3 base cases: disc–disc, the turning drum wall, the drum wall at rest; "
+         "2 criteria, 2 laws, 0–85°)" % en["runs"],
          "≤ %.1e of the initial kinetic energy" % en["largest_residual"], "1e-10"],
         ["a drum wall of radius R turning at Ω = U/R against a wall at rest hit at `(v_x − U, v_y)`",
          wall + " for R = 10, 100, 1000 m: falls like 1/R (the rotating frame's O(r_i/R) and O(Ω t_c) terms)",
