@@ -288,9 +288,8 @@ void read_report(const toml::table& t, const std::string& path, Plan& plan) {
     *target = node.as_string()->get();
     const auto axis = std::find_if(plan.axes.begin(), plan.axes.end(), [&](const Axis& a) { return a.key == *target; });
     if (axis == plan.axes.end()) reject(key, "\"" + *target + "\"", "not an [axes] key" + location(node, path));
-    const bool numeric =
-        std::all_of(axis->values.begin(), axis->values.end(), [](const AxisValue& v) { return v.number.has_value(); });
-    if (k == "x" && !numeric)
+    if (k == "x" &&
+        !std::all_of(axis->values.begin(), axis->values.end(), [](const AxisValue& v) { return v.number.has_value(); }))
       reject(key, "\"" + *target + "\"",
              "its values are not all numbers; allowed: an axis of numbers, the plot's "
              "abscissa" +

@@ -124,9 +124,10 @@ nlohmann::json read_point_record(const std::string& folder) {
   return r;
 }
 
-long running_child(const std::string& folder) { return live_pid(read_point_record(folder), folder); }
-
-std::string running_elsewhere(const std::string& folder) { return remote_host(read_point_record(folder)); }
+RecordedRun recorded_run(const std::string& folder) {
+  const nlohmann::json r = read_point_record(folder);
+  return {live_pid(r, folder), remote_host(r)};
+}
 
 double unix_time_s() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -140,13 +141,13 @@ std::string this_host() {
 PointStatus point_status(const std::string& folder, const std::string& scene_toml) {
   PointStatus s;
   std::ifstream in(fs::path(folder) / "summary.json");
-  const nlohmann::json summary = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json(nullptr);
+  s.summary = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json(nullptr);
   s.record = read_point_record(folder);
-  if (summary.is_object() && summary.contains("chi")) {
+  if (s.summary.is_object() && s.summary.contains("chi")) {
     s.word = folder_state(folder, scene_toml) == FolderState::finished ? "finished" : "to extend";
     return s;
   }
-  if (!s.record.is_object() || !s.record.contains("last") || !s.record["last"].is_object()) {
+  if (!s.record.contains("last")) {  // `last` an object where it is there (read_point_record)
     s.word = "not run";
     return s;
   }

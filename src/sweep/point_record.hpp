@@ -50,14 +50,17 @@ std::string status_of(int exit_code, int signal, bool summary_written);
 // its "last" entry, and the attempts before it (kept from the file already there) in "attempts".
 void write_point_record(const Plan& plan, std::size_t k, const std::string& folder, const Attempt& attempt);
 
-// The pid of a `drumdem run` still working in this folder by the record's last attempt (a sweep
-// killed with -9 leaves its children running), or 0: the record says "running" and that process
-// is alive with the folder on its command line.
-long running_child(const std::string& folder);
-
-// The host of the record's last attempt if it says "running" there and that host is not this one
-// (a SLURM task on another node, whose process cannot be checked from here), else "".
-std::string running_elsewhere(const std::string& folder);
+// Who, by the folder's record (one read of it), may be running the point now.
+struct RecordedRun {
+  // The pid of a `drumdem run` still working in this folder by the record's last attempt (a sweep
+  // killed with -9 leaves its children running), or 0: the record says "running" and that
+  // process is alive with the folder on its command line.
+  long pid = 0;
+  // The host of the last attempt if it says "running" there and that host is not this one (a
+  // SLURM task on another node, whose process cannot be checked from here), else "".
+  std::string remote_host;
+};
+RecordedRun recorded_run(const std::string& folder);
 
 // The record's JSON, or null if the folder has none (or it cannot be read).
 nlohmann::json read_point_record(const std::string& folder);
@@ -73,6 +76,7 @@ struct PointStatus {
   long pid = 0;             // the live process of a "running" point on this machine
   std::string remote_host;  // the host of a "running" point's attempt elsewhere, unchecked
   nlohmann::json record;    // its sweep-point.json, or null
+  nlohmann::json summary;   // its summary.json, or null (discarded if damaged)
 };
 PointStatus point_status(const std::string& folder, const std::string& scene_toml);
 

@@ -85,7 +85,8 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
                   << ") finished earlier: skipped\n";
         continue;
       }
-      if (const long busy = running_child(folder)) {
+      const RecordedRun recorded = recorded_run(folder);
+      if (const long busy = recorded.pid) {
         std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << ": still being run by pid " << busy
                   << " (an earlier sweep's child): not started\n";
         result.failures.push_back("point " + std::to_string(*k) + " (" + folder + "): still running as pid " +
@@ -94,9 +95,9 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
       }
       // Another host's record cannot be checked from here, and is most often a task lost with its
       // node (SIGKILL, preemption): resubmitting must resume it, so it is run, and the log says so.
-      if (const std::string host = running_elsewhere(folder); !host.empty())
-        std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << ": its record says running on " << host
-                  << " (not checked from here; taken as ended): run here\n";
+      if (!recorded.remote_host.empty())
+        std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << ": its record says running on "
+                  << recorded.remote_host << " (not checked from here; taken as ended): run here\n";
       fs::create_directories(folder);
       Running r{*k, folder, {}, std::chrono::steady_clock::now()};
       r.attempt.action = state == FolderState::resumable ? "resume" : "start";

@@ -34,13 +34,14 @@ nlohmann::json point_entry(const Plan& plan, const std::string& out_dir, std::si
   e["values"] = point_values_json(plan, k);
   const std::string base = point_base(plan, k);
   e["base"] = base.empty() ? nlohmann::json(nullptr) : nlohmann::json(base);
-  const nlohmann::json record = read_point_record(folder);
-  const nlohmann::json summary = read_json(fs::path(folder) / "summary.json");
-  e["status"] = point_status(folder, scene).word;
+  const PointStatus st = point_status(folder, scene);  // one read of the folder's record and summary
+  const nlohmann::json& record = st.record;
+  const nlohmann::json& summary = st.summary;
+  e["status"] = st.word;
   const bool finished = e["status"] == "finished";
   if (e["status"] == "to extend" && summary.contains("rotations"))  // a shorter run, to be extended
     e["rotations"] = summary["rotations"];
-  if (record.is_object() && record.contains("last")) {  // `last` an object (read_point_record)
+  if (record.contains("last")) {  // `last` an object (read_point_record)
     const nlohmann::json& last = record["last"];
     e["exit_code"] = last.value("exit_code", nlohmann::json());
     e["wall_seconds"] = last.value("wall_seconds", nlohmann::json());

@@ -102,13 +102,14 @@ void check_flags(const SweepOptions& o) {
 void check_sbatch_target(const Plan& plan, const std::string& file) {
   std::error_code ec;
   if (fs::is_directory(file, ec)) reject("--sbatch", file, "is a folder; allowed: the file to write the script to");
+  if (!fs::exists(file, ec)) return;  // a new file is no file the plan reads
   std::vector<std::string> inputs{plan.path};
   if (!plan.base_scene.empty()) inputs.push_back(plan.base_scene);
   for (const Axis& a : plan.axes)
     if (a.key == "base")
       for (const AxisValue& v : a.values) inputs.push_back(v.set_text);
   for (const std::string& in : inputs)
-    if (fs::exists(file, ec) && fs::equivalent(file, in, ec))
+    if (fs::equivalent(file, in, ec))
       reject("--sbatch", file,
              (in == plan.path ? std::string("is the plan") : "is " + in + ", a scene the plan reads") +
                  "; allowed: another file for the script");
@@ -118,9 +119,10 @@ void check_sbatch_target(const Plan& plan, const std::string& file) {
 // started (or a mistyped --out), which the status says in so many words.
 void check_status_folder(const std::string& out_dir) {
   std::error_code ec;
-  if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
+  if (!fs::exists(out_dir, ec))
+    std::cout << "(no folder " << out_dir << ": no point of this plan has run there)\n";
+  else if (!fs::is_directory(out_dir, ec))
     reject("--out", out_dir, "is not a folder; allowed: the --out folder of a sweep of this plan");
-  if (!fs::exists(out_dir, ec)) std::cout << "(no folder " << out_dir << ": no point of this plan has run there)\n";
 }
 
 void list_points(const Plan& plan, const std::string& out_dir) {
