@@ -45,9 +45,13 @@ park_one() { # FOLDER: parks it, or exits non-zero leaving the earlier parked co
     exit 2
   fi
   dest=$parked/$run/$point
-  if [ -d "$dest" ] && [ "${PARK_FORCE:-0}" != 1 ] && [ "$(rows "$dest")" -gt "$(rows "$folder")" ]; then
-    echo "park_runs.sh: $dest is further along ($(rows "$dest") rows of timeseries.csv) than $folder ($(rows "$folder")): left as it was; PARK_FORCE=1 replaces it" >&2
-    exit 1
+  if [ -d "$dest" ] && [ "${PARK_FORCE:-0}" != 1 ]; then
+    local parked_rows live_rows
+    parked_rows=$(rows "$dest") live_rows=$(rows "$folder")
+    if [ "$parked_rows" -gt "$live_rows" ]; then
+      echo "park_runs.sh: $dest is further along ($parked_rows rows of timeseries.csv) than $folder ($live_rows): left as it was; PARK_FORCE=1 replaces it" >&2
+      exit 1
+    fi
   fi
   rm -rf "$dest.tmp" && mkdir -p "$dest.tmp"
   cleanup=$dest.tmp # global: the EXIT trap runs after the function's locals are gone

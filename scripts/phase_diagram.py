@@ -44,7 +44,7 @@ import sys
 import tomllib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sweep_table import mean_error  # noqa: E402  (the same seed statistics as the sweep table)
+from sweep_table import mean_error, pooled_sd  # noqa: E402  (the same seed statistics as the sweep table)
 
 
 
@@ -175,8 +175,7 @@ def fill_spread(table):
     cells = [(k, c["chi_per_seed"]) for k, c in sorted(table.items()) if len(c["chi_per_seed"]) > 1]
     if not cells:
         return None
-    dof = sum(len(v) - 1 for _, v in cells)
-    pooled = math.sqrt(sum((len(v) - 1) * statistics.variance(v) for _, v in cells) / dof)
+    pooled, dof = pooled_sd(v for _, v in cells)
     return {"cells": [{"rb_over_rs": k[0], "rhob_over_rhos": k[1], "chi_per_seed": v, "sd": statistics.stdev(v)}
                       for k, v in cells], "pooled_sd": pooled, "degrees_of_freedom": dof}
 

@@ -67,6 +67,15 @@ def mean_error(values, single_error, spread=0.0):
     return m, math.inf if single_error is None else math.hypot(single_error, spread)
 
 
+def pooled_sd(groups):
+    """The sd of one value about its group's mean, pooled over groups of values (the sum of squared
+    deviations over the sum of (n - 1)), and its degrees of freedom; None for the sd without one."""
+    groups = [list(g) for g in groups]
+    dof = sum(len(g) - 1 for g in groups)
+    ss = sum(sum((x - statistics.fmean(g)) ** 2 for x in g) for g in groups)
+    return (math.sqrt(ss / dof) if dof > 0 else None), dof
+
+
 def with_error(entry, digits=3):
     """A summary.json time average as "mean ± se", or "—" without a mean (not recorded)."""
     if entry is None or entry.get("mean") is None:
@@ -284,11 +293,8 @@ def paired_table(rows, seed_key, baseline):
         if d:
             diffs[k] = d
     # the pooled sd of one fill's difference about its row's mean, per quantity
-    dof = sum(len(d) - 1 for d in diffs.values())
-    pooled = []
-    for q in range(3):
-        ss = sum(sum((x[q] - statistics.fmean(y[q] for _, y in d)) ** 2 for _, x in d) for d in diffs.values())
-        pooled.append(math.sqrt(ss / dof) if dof > 0 else None)
+    fits = [pooled_sd([x[q] for _, x in d] for d in diffs.values()) for q in range(3)]
+    pooled, dof = [s for s, _ in fits], fits[0][1]
     print("| setting | seeds | Δχ per seed | Δχ | Δχ / its error | Δh_b [mm] | Δh_s [mm] |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
 
