@@ -53,18 +53,17 @@ Checkpoint checkpoint_to_resume(const RunOptions& opt, const Scene& scene, const
   return c;
 }
 
-// A resume that raises output.rotations: the run goes on from its checkpoint (finished or not)
-// to the new total. The finished run's summary.json would describe the old total beside the new
-// scene.toml, so it goes (the samples it came from are all in the checkpoint and timeseries.csv,
-// and the new summary replaces it at the end).
-// The shorter run's summary.json goes before the longer run's scene.toml is written (announce):
-// a folder with the new scene and the old summary would read as the longer run finished. If the
-// resume then fails, the folder is left resumable (its checkpoint and the new scene), not finished.
+// A resume that raises output.rotations: the finished run's summary.json would describe the old
+// total beside the new scene.toml, so it goes (the samples it came from are all in the checkpoint
+// and timeseries.csv, and the new summary replaces it at the end), and before that scene.toml is
+// written (announce): a folder with the new scene and the old summary would read as the longer
+// run finished. If the resume then fails, the folder is left resumable, not finished.
 bool remove_shorter_runs_summary(const RunOptions& opt) {
   std::error_code ec;
   return fs::remove(fs::path(opt.out_dir) / "summary.json", ec);
 }
 
+// The run goes on from its checkpoint (finished or not) to the new total.
 void extend(DrumRun& run, double old_rotations, bool summary_removed) {
   run.rc.rotations_target = run.scene.output.rotations;
   if (run.rc.phase == RunPhase::finished) run.rc.phase = RunPhase::rotating;
