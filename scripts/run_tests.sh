@@ -9,7 +9,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 seconds() { echo $(( $(date +%s) - $1 )); }
 
 start=$(date +%s)
-export DRUMDEM_WERROR=ON  # a fresh ./build treats warnings as errors
+export DRUMDEM_WERROR=ON  # ./build treats warnings as errors (setup.sh reconfigures one made without)
 bash "$here/scripts/setup.sh"
 if ! ctest --test-dir "$here/build" --output-on-failure -j "$jobs"; then
   echo "drumdem tests: Release suite FAILED ($(seconds "$start") s)"

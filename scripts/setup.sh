@@ -25,8 +25,12 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
-if [ ! -f "$here/build/CMakeCache.txt" ]; then
-  # DRUMDEM_WERROR=ON (set by run_tests.sh): warnings are errors in the tested build.
+# DRUMDEM_WERROR=ON (set by run_tests.sh): warnings are errors in the tested build, also when
+# run_main.sh configured ./build first (without it); unset, an existing ./build keeps its setting.
+cache="$here/build/CMakeCache.txt"
+if [ ! -f "$cache" ]; then
   cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=Release -DDRUMDEM_WERROR="${DRUMDEM_WERROR:-OFF}" >&2
+elif [ -n "${DRUMDEM_WERROR:-}" ] && ! grep -qx "DRUMDEM_WERROR:BOOL=${DRUMDEM_WERROR}" "$cache"; then
+  cmake -S "$here" -B "$here/build" -DDRUMDEM_WERROR="$DRUMDEM_WERROR" >&2
 fi
 cmake --build "$here/build" -j "$jobs" >&2
