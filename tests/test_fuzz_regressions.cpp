@@ -140,5 +140,20 @@ TEST(FuzzRegressions, TheSeedCorporaAreReadOrRefusedCleanly) {
   expect_clean("corpus", "fuzz_checkpoint", read_checkpoint_input, true);
 }
 
+// The scene corpus starts the mutator from every shipped scene as it is now: a scene added or
+// changed (a new key, a new step) without its corpus copy fails here.
+TEST(FuzzRegressions, TheSceneCorpusHoldsEveryShippedSceneAsShipped) {
+  std::size_t scenes = 0;
+  for (const auto& e : fs::directory_iterator(DRUMDEM_SCENES)) {
+    if (e.path().extension() != ".toml") continue;
+    ++scenes;
+    const fs::path copy = fuzz_dir / "corpus" / "fuzz_scene" / e.path().filename();
+    ASSERT_TRUE(fs::is_regular_file(copy)) << copy << " missing: cp " << e.path() << " " << copy;
+    EXPECT_EQ(testing::slurp(copy.string()), testing::slurp(e.path().string()))
+        << copy << " differs from " << e.path() << ": copy it again";
+  }
+  EXPECT_GE(scenes, 6u);  // the five study scenes, the literal reading and small_test
+}
+
 }  // namespace
 }  // namespace drumdem
