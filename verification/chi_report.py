@@ -5,7 +5,8 @@ results/<name>/, regenerated from a finished `drumdem verify --full --json RUN/v
 Usage: python3 verification/chi_report.py RUN [NAME]   (NAME default: the folder's name, e.g. converge_stype)
 
 Copies the small files of the run folder to results/NAME/ (verify.json, chi_convergence.json and
-.png, every run's scene and summary.json), puts the same verify.json (its folders relative to
+.png, every run's scene, summary.json and timeseries.csv, the series from which `drumdem
+restate-errors` can state a summary's errors again), puts the same verify.json (its folders relative to
 results/NAME) under chi_convergence.NAME of docs/verification.json, leaving its other sections, and
 writes docs/verification.md's tables from that JSON (verification/report_lib/page.py; the chi
 table is `table` below, between the markers `generated: chi-NAME`). Nothing is computed here: every
@@ -38,7 +39,7 @@ def copy_results(run, dest, report):
     folders = {r["folder"] for r in c["table"] + c["seeds"]["runs"]}
     for f in sorted(folders):
         os.makedirs(os.path.join(dest, f), exist_ok=True)
-        for name in ("summary.json", "scene.toml"):
+        for name in ("summary.json", "scene.toml", "timeseries.csv"):
             if os.path.exists(os.path.join(run, f, name)):
                 shutil.copy(os.path.join(run, f, name), os.path.join(dest, f))
     with open(os.path.join(dest, "verify.json"), "w") as out:

@@ -12,4 +12,5 @@ void add_bench(CLI::App& app);
 void add_sweep(CLI::App& app);
 void add_verify(CLI::App& app);
 void add_advise(CLI::App& app);
+void add_restate(CLI::App& app);
 }  // namespace drumdem::cli

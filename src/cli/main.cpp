@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   drumdem::cli::add_sweep(app);
   drumdem::cli::add_verify(app);
   drumdem::cli::add_advise(app);
+  drumdem::cli::add_restate(app);
   // An unknown first word: CLI11 2.1 would say only "A subcommand is required".
   std::string allowed;
   bool known = false;

@@ -16,6 +16,8 @@ add_library(drumdem_drum
   timeseries_columns.cpp
   drum_summary.cpp
   block_average.cpp
+  summary_json.cpp
+  restate_errors.cpp
   drum_run.cpp
   stop_signals.cpp
   checkpoint.cpp

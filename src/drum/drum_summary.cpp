@@ -10,6 +10,7 @@
 #include "src/build_info.hpp"
 #include "src/drum/block_average.hpp"
 #include "src/drum/drum_phases.hpp"
+#include "src/drum/summary_json.hpp"
 #include "src/drum/summary_window.hpp"
 #include "src/output/atomic_output.hpp"
 #include "src/output/timeseries_plot.hpp"
@@ -18,20 +19,6 @@ namespace drumdem::drum {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A time average with its standard error (src/drum/block_average.hpp: blocking, or the lag-1
-// widening where that is larger).
-nlohmann::json to_json(const BlockAverage& b) {
-  auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); };
-  nlohmann::json j = {{"mean", opt(b.mean)},   {"standard_error", opt(b.standard_error)}, {"samples", b.samples},
-                      {"n_eff", opt(b.n_eff)}, {"block_size_samples", b.block_size},      {"plateau", b.plateau}};
-  if (b.lag1_autocorrelation) {
-    j["lag1_autocorrelation"] = *b.lag1_autocorrelation;
-    j["standard_error_method"] = b.method;
-  }
-  if (!b.reason.empty()) j["reason"] = b.reason;
-  return j;
-}
 
 // The energy budget over the window, from its first sample to its last (docs/model.md "Energy and
 // momentum budgets"): the change of each term, the wall's work, and the residual (the budget's
@@ -110,17 +97,17 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
     }
   }
   summary["window_rotations"] = window.length_rotations;
-  summary["chi"] = to_json(block_average(chi));
+  summary["chi"] = block_average_json(block_average(chi));
   // The flow regime (docs/scenes.md "Discs moving with the drum"); a sample of a checkpoint older
   // than format 6 has no with-drum count and is left out of its average.
-  summary["free_flight_fraction"] = to_json(block_average(free_flight));
-  summary["with_drum_fraction"] = to_json(block_average(with_drum));
+  summary["free_flight_fraction"] = block_average_json(block_average(free_flight));
+  summary["with_drum_fraction"] = block_average_json(block_average(with_drum));
   if (with_drum_not_recorded) summary["with_drum_fraction"]["samples_not_recorded"] = with_drum_not_recorded;
   if (energy_from) summary["energy"] = energy_window(*energy_from, rc.samples.back());
   for (std::size_t k = 0; k < names.size(); ++k) {
-    summary["h_m"][names[k]] = to_json(block_average(h[k]));
-    summary["omega_rad_s"][names[k]] = to_json(block_average(spin[k]));
-    summary["orbital_rad_s"][names[k]] = to_json(block_average(orbital[k]));
+    summary["h_m"][names[k]] = block_average_json(block_average(h[k]));
+    summary["omega_rad_s"][names[k]] = block_average_json(block_average(spin[k]));
+    summary["orbital_rad_s"][names[k]] = block_average_json(block_average(orbital[k]));
   }
   // The gate (drumdem verify --quick) that `drumdem run` passes first, or why there was none.
   summary["verified"] = !run.options.verification_json.empty();

@@ -1,0 +1,172 @@
+#include "src/drum/restate_errors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <tuple>
+#include <utility>
+
+#include "src/build_info.hpp"
+#include "src/drum/block_average.hpp"
+#include "src/drum/summary_json.hpp"
+#include "src/error.hpp"
+#include "src/output/atomic_output.hpp"
+#include "src/output/csv_columns.hpp"
+
+namespace drumdem::drum {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw InputError(p.string() + ": cannot be read; allowed: a finished run's folder");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+// The rows of timeseries.csv past rotation 0 (the mixed fill's sample), as numbers by column name.
+struct Series {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::size_t column(const std::string& name, const std::string& path) const {
+    const std::size_t c = output::find_column(header, name);
+    if (c == std::string::npos)
+      throw InputError(path + " has no column " + name + "; allowed: the run's timeseries.csv");
+    return c;
+  }
+};
+
+Series read_series(const fs::path& path) {
+  std::istringstream in(slurp(path));
+  Series s;
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path.string() + " is empty; allowed: the run's timeseries.csv");
+  s.header = output::split_csv_line(line);
+  const std::size_t rot = s.column("rotations", path.string());
+  for (std::size_t line_no = 2; std::getline(in, line); ++line_no) {
+    if (line.empty()) continue;
+    const std::vector<std::string> f = output::split_csv_line(line);
+    if (f.size() != s.header.size())
+      throw InputError(path.string() + " line " + std::to_string(line_no) + ": " + std::to_string(f.size()) +
+                       " fields under a header of " + std::to_string(s.header.size()));
+    std::vector<double> row(f.size());
+    for (std::size_t k = 0; k < f.size(); ++k) row[k] = std::strtod(f[k].c_str(), nullptr);  // "nan" reads as NaN
+    if (row[rot] > 0) s.rows.push_back(std::move(row));
+  }
+  return s;
+}
+
+std::set<std::string> keys(const nlohmann::json& j) {
+  std::set<std::string> k;
+  for (auto it = j.begin(); it != j.end(); ++it) k.insert(it.key());
+  return k;
+}
+
+struct Restater {
+  const Series& series;
+  std::string csv_path, dir;
+  std::size_t window_rows;  // the chi average's samples: the window's rows
+
+  // Restates `avg` (one time average of summary.json) from `column` / `divisor` (the discs, for a
+  // count read as a fraction); appends the field to `out`.
+  void restate(nlohmann::json& avg, const std::string& name, const std::string& column, double divisor,
+               RestatedSummary& out) const {
+    const std::size_t c = series.column(column, csv_path);
+    const std::size_t want = avg.at("samples").get<std::size_t>();
+    if (window_rows > series.rows.size())
+      throw InputError(dir + ": summary.json averages " + std::to_string(window_rows) +
+                       " samples, timeseries.csv has " + std::to_string(series.rows.size()) +
+                       " past rotation 0; allowed: the run's own timeseries.csv");
+    std::vector<double> x;
+    for (std::size_t i = series.rows.size() - window_rows; i < series.rows.size(); ++i)
+      if (std::isfinite(series.rows[i][c])) x.push_back(series.rows[i][c] / divisor);
+    if (x.size() != want)
+      throw InputError(dir + ": " + name + " has " + std::to_string(want) + " samples in summary.json, " +
+                       std::to_string(x.size()) + " in the window's rows of timeseries.csv; allowed: the run's own");
+    BlockAverage b = block_average(x);
+    double largest = 0;
+    for (double v : x) largest = std::max(largest, std::abs(v));
+    // timeseries.csv holds 10 significant digits: a mean within 1e-9 of the largest sample is the run's
+    if (b.mean && !avg.at("mean").is_null()) {
+      const double recorded = avg.at("mean").get<double>();
+      if (std::abs(*b.mean - recorded) > 1e-9 * largest + 1e-300) {
+        std::ostringstream os;
+        os.precision(12);
+        os << dir << ": " << name << ": the window's rows of timeseries.csv average " << *b.mean
+           << ", summary.json records " << recorded << "; allowed: the run's own timeseries.csv";
+        throw InputError(os.str());
+      }
+      b.mean = recorded;  // the run's own mean, from its samples at full precision
+    }
+    nlohmann::json fresh = block_average_json(b);
+    for (const char* kept : {"samples_not_recorded"})
+      if (avg.contains(kept)) fresh[kept] = avg[kept];
+    RestatedField f{name, std::nullopt, b.standard_error, b.method, b.lag1_autocorrelation};
+    if (!avg.at("standard_error").is_null()) f.old_standard_error = avg.at("standard_error").get<double>();
+    const bool same_error = f.old_standard_error.has_value() == f.new_standard_error.has_value() &&
+                            (!f.new_standard_error ||
+                             std::abs(*f.old_standard_error - *f.new_standard_error) <= 1e-6 * *f.new_standard_error);
+    if (!same_error || keys(avg) != keys(fresh)) out.changed = true;
+    avg = fresh;
+    out.fields.push_back(f);
+  }
+};
+
+}  // namespace
+
+RestatedSummary restate_errors(const std::string& dir) {
+  const fs::path summary_path = fs::path(dir) / "summary.json", csv = fs::path(dir) / "timeseries.csv";
+  RestatedSummary out;
+  out.dir = dir;
+  try {
+    out.summary = nlohmann::json::parse(slurp(summary_path));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(summary_path.string() + ": not JSON (" + e.what() + "); allowed: a finished run's summary.json");
+  }
+  nlohmann::json& s = out.summary;
+  if (!s.is_object() || !s.contains("chi") || !s.contains("h_m") || !s.contains("discs"))
+    throw InputError(summary_path.string() + ": no chi, h_m or discs; allowed: a finished run's summary.json");
+  const Series series = read_series(csv);
+  const Restater r{series, csv.string(), dir, s["chi"].at("samples").get<std::size_t>()};
+  const double discs = s["discs"].get<double>();
+  try {
+    r.restate(s["chi"], "chi", "chi", 1.0, out);
+    for (const auto& [key, column] :
+         {std::pair{"free_flight_fraction", "free_flight"}, {"with_drum_fraction", "with_drum"}})
+      if (s.contains(key)) r.restate(s[key], key, column, discs, out);
+    for (const auto& [group, prefix, suffix] :
+         {std::tuple{"h_m", "h_", "_m"}, {"omega_rad_s", "omega_", "_rad_s"}, {"orbital_rad_s", "orbital_", "_rad_s"}})
+      if (s.contains(group))
+        for (auto& [species, avg] : s[group].items())
+          r.restate(avg, std::string(group) + "." + species, prefix + species + suffix, 1.0, out);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(summary_path.string() + ": a time average without mean, standard_error or samples (" + e.what() +
+                     "); allowed: a finished run's summary.json");
+  }
+  return out;
+}
+
+void write_restated(const RestatedSummary& r) {
+  nlohmann::json s = r.summary;
+  nlohmann::json previous = nlohmann::json::object();  // the run's own errors, kept through a second restating
+  if (s.contains("errors_restated"))
+    previous = s["errors_restated"].at("previous_standard_error");
+  else
+    for (const RestatedField& f : r.fields)
+      previous[f.name] = f.old_standard_error ? nlohmann::json(*f.old_standard_error) : nlohmann::json(nullptr);
+  s["errors_restated"] = {
+      {"by", build_json()},
+      {"what",
+       "the time averages' standard errors (and n_eff, block sizes, lag-1 autocorrelations) recomputed by this build "
+       "from the same samples in timeseries.csv (drumdem restate-errors); the means and all else as the run wrote "
+       "them"},
+      {"previous_standard_error", previous}};
+  output::write_text_atomically((fs::path(r.dir) / "summary.json").string(), s.dump(2) + "\n");
+}
+
+}  // namespace drumdem::drum
