@@ -25,7 +25,10 @@ docs/verification.md, "Error bars of time averages"), and the AR(1) factor
 sqrt((1 + phi)/(1 - phi)) (phi in [0, 0.95]) widens both the standard error of a window's
 mean (sd/sqrt(n)) and that of the line's slope (from its residuals), per 100 rotations
 (Bartlett's large-sample variance of a mean of an AR(1) series; for a slope against time the same
-factor, the regressor being itself smooth). These are the errors of one fill's time average only:
+factor, the regressor being itself smooth). Kendall's correction is for deviations about a mean; about a
+fitted line the bias of r is larger, so these errors are a little low: over 4,000 simulated AR(1)
+series of 51 samples with phi = 0.5, r averages 0.44 about the mean and 0.41 about the line,
+corrected 0.49 and 0.46, an AR(1) factor of 1.64 against the true 1.73 (about 5 % low). These are the errors of one fill's time average only:
 the windows of one run share its fill, so the fill-to-fill spread (0.024) is common to them and
 cancels when one window is compared with another (over several fills: the fills' own errors
 combined, sqrt(sum se^2)/n). The crossings are phase_diagram.crossing's interpolation with these

@@ -6,7 +6,10 @@ mean over that row's seeds.
 
 The error of a row is the standard error of the mean over its seeds, sd/sqrt(n) (the runs are
 independent fills), or, with one seed, the run's standard error of its time average
-(docs/verification.md, "Error bars of time averages"), marked "(1 seed)". The per-seed chi follow
+(docs/verification.md, "Error bars of time averages"), marked "(1 seed)". With --single-seed-sd
+(and --single-seed-h-sd for h_p, in mm), a known sd of one fill's result floors it: max(sd,
+known)/sqrt(n), and with one seed the run's error and the known sd in quadrature, since two or
+three fills that agree by luck do not show the spread. The per-seed chi follow
 in the last column. Species are taken in the scene's order (the point's summary.json "species"):
 the first is b (h_b), the second s (h_s).
 
@@ -326,6 +329,10 @@ def main():
     ap.add_argument("--energy", action="store_true", help="the table of the drum's power (see above)")
     ap.add_argument("--fit", action="store_true", help="with --energy: chi's least-squares line on the wall's work")
     ap.add_argument("--paired", metavar="KEY=VALUE", help="each row's change from this row, fill by fill (see above)")
+    ap.add_argument("--single-seed-sd", type=float, default=0.0, metavar="SD",
+                    help="the known sd of one fill's chi: the floor of a row's error over its seeds (mean_error)")
+    ap.add_argument("--single-seed-h-sd", type=float, default=0.0, metavar="MM",
+                    help="the same for h_b and h_s, in mm")
     ap.add_argument("--where", action="append", default=[], metavar="KEY=VALUE",
                     help="only the points whose axis KEY has VALUE (as sweep.json gives it, e.g. fill.seed=1)")
     args = ap.parse_args()
@@ -349,7 +356,7 @@ def main():
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     names = row_names(rows)
     for key, group in rows.items():
-        s = row_stats(group, args.seed_key)
+        s = row_stats(group, args.seed_key, args.single_seed_sd, args.single_seed_h_sd)
         print(f"| {names[key]} | {markdown_cells(s)} |")
     if args.study:
         c, hb, hs = (float(x) for x in args.study.split(","))
