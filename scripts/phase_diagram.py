@@ -32,7 +32,12 @@ chi does not differ from that baseline by two errors. The crossing is the
 linear interpolation between the two neighbouring rhob/rhos values where the mean chi changes sign,
 x0 = x1 - chi1 (x2 - x1)/(chi2 - chi1), its error propagated from the two points' errors:
 sigma_x0 = (x2 - x1)/(chi2 - chi1)^2 sqrt(chi2^2 s1^2 + chi1^2 s2^2) (the interpolation's own error,
-the curvature between the grid points, is not included).
+the curvature between the grid points, is not included). That takes the two cells' errors as
+independent; but the cells of one curve share their fills (a seed and r_s place the same discs, the
+densities alone differ), so part of a fill's offset may be common to both, which moves x0 further:
+the table also gives the error were the two errors one shared offset, (x2 - x1)/(chi2 - chi1)^2
+(|chi2| s1 + |chi1| s2), the bound for positively correlated cells, and the crossing's move from one
+r_b/r_s to the next (other r_s: other fills, independent) is judged with both.
 """
 import argparse
 import json
@@ -109,16 +114,22 @@ def crossing(curve):
     changes = sum(1 for (_, c1, _), (_, c2, _) in zip(curve, curve[1:]) if (c1 > 0) != (c2 > 0))
     for (x1, c1, s1), (x2, c2, s2) in zip(curve, curve[1:]):
         if c1 == 0:
-            return {"rho_ratio": x1, "error": s1, "between": [x1, x1], "sign_changes": changes}
+            return {"rho_ratio": x1, "error": s1, "error_shared": s1, "between": [x1, x1], "sign_changes": changes}
         if (c1 > 0) != (c2 > 0):
             d = c2 - c1
             x0 = x1 - c1 * (x2 - x1) / d
             err = (x2 - x1) / d**2 * math.sqrt(c2**2 * s1**2 + c1**2 * s2**2)
-            return {"rho_ratio": x0, "error": err, "between": [x1, x2], "sign_changes": changes}
+            shared = (x2 - x1) / d**2 * (abs(c2) * s1 + abs(c1) * s2)  # one offset common to both cells
+            return {"rho_ratio": x0, "error": err, "error_shared": shared, "between": [x1, x2],
+                    "sign_changes": changes}
     if not curve:
         return None
     sign = "above" if curve[0][1] > 0 else "below"
     return {"rho_ratio": None, "note": f"no sign change on the finished cells: chi stays {sign} 0 from {curve[0][0]} to {curve[-1][0]}"}
+
+
+def side(d, e):
+    return "right" if d - 2 * e > 0 else "left" if d + 2 * e < 0 else "undecided"
 
 
 def claims(table, crossings):
@@ -139,8 +150,9 @@ def claims(table, crossings):
     known = [(r, crossings[r]) for r in ratios if crossings.get(r) and crossings[r].get("rho_ratio") is not None]
     for (lo, c1), (hi, c2) in zip(known, known[1:]):
         d, e = c2["rho_ratio"] - c1["rho_ratio"], math.hypot(c1["error"], c2["error"])
-        crossing_order.append({"rb_over_rs": [lo, hi], "crossing_difference": d, "error": e,
-                               "verdict": "right" if d - 2 * e > 0 else "left" if d + 2 * e < 0 else "undecided"})
+        e_shared = math.hypot(c1["error_shared"], c2["error_shared"])
+        crossing_order.append({"rb_over_rs": [lo, hi], "crossing_difference": d, "error": e, "verdict": side(d, e),
+                               "error_shared": e_shared, "verdict_shared": side(d, e_shared)})
     bne = [k for k in table if table[k]["verdict"] == "BNE"]
     rbne = [k for k in table if table[k]["verdict"] == "RBNE"]
     contradictions = [{"BNE": list(p), "RBNE": list(q)} for p in bne for q in rbne if p[1] >= q[1] and p[0] <= q[0]]
@@ -161,7 +173,8 @@ def print_claims(c, brief=False):
               f"{v.count('down')} down, {v.count('undecided')} undecided.")
     for o in c["crossing_order"]:
         print(f"The crossing moves from r_b/r_s = {o['rb_over_rs'][0]:g} to {o['rb_over_rs'][1]:g} by "
-              f"{o['crossing_difference']:+.3f} ± {o['error']:.3f} in ρ_b/ρ_s ({o['verdict']}).")
+              f"{o['crossing_difference']:+.3f} ± {o['error']:.3f} in ρ_b/ρ_s ({o['verdict']}; ± "
+              f"{o['error_shared']:.3f} with the crossings' shared-offset errors: {o['verdict_shared']}).")
     print(f"BNE upper left, RBNE lower right: {c['bne_cells']} BNE and {c['rbne_cells']} RBNE cells, "
           f"{len(c['layout_contradictions'])} pair(s) contradicting it"
           + "".join(f"; BNE at {x['BNE']} against RBNE at {x['RBNE']}" for x in c["layout_contradictions"]) + ".")
@@ -282,16 +295,17 @@ def main():
             print(f"| {k[0]:g} | {k[1]:g} | {len(c['seeds'])} | {c['rotations']:.3g} | {c['chi_mean']:.3f} ± "
                   f"{c['chi_error']:.3f}{one} | {base} | {c['verdict']} | {c['verdict_against_baseline'] or '—'} | {per} |")
         print()
-    print("| r_b/r_s | crossing χ = 0 at ρ_b/ρ_s | between |")
-    print("| --- | --- | --- |")
+    print("| r_b/r_s | crossing χ = 0 at ρ_b/ρ_s | its error were the two cells' errors one shared offset | between |")
+    print("| --- | --- | --- | --- |")
     for r, c in crossings.items():
         if c is None:
             continue
         if c.get("rho_ratio") is None:
-            print(f"| {r:g} | — | {c['note']} |")
+            print(f"| {r:g} | — | — | {c['note']} |")
         else:
             more = f" (the first of {c['sign_changes']} sign changes)" if c.get("sign_changes", 1) > 1 else ""
-            print(f"| {r:g} | {c['rho_ratio']:.3f} ± {c['error']:.2g}{more} | {c['between'][0]:g} and {c['between'][1]:g} |")
+            print(f"| {r:g} | {c['rho_ratio']:.3f} ± {c['error']:.2g}{more} | ± {c['error_shared']:.2g} | "
+                  f"{c['between'][0]:g} and {c['between'][1]:g} |")
     print_claims(doc["claims"], args.brief)
     if doc["fill_spread"]:
         print_fill_spread(doc["fill_spread"], args.single_seed_sd)
