@@ -223,7 +223,8 @@ def energy_table(rows, seed_key, fit=False):
     print("| --- | --- | --- | --- | --- | --- | --- |")
 
     def per_rotation_mj(p, key):  # an energy of the summary's window, per rotation of it, in mJ
-        return p["energy"][key] / (p["energy"]["to_rotations"] - p["energy"]["from_rotations"]) * 1e3
+        span = p["energy"]["to_rotations"] - p["energy"]["from_rotations"]
+        return p["energy"][key] / span * 1e3 if span > 0 else math.nan  # a window of one sample has no span
 
     def cell(group, key):
         per = [per_rotation_mj(p, key) for p in group]
