@@ -4,7 +4,7 @@
 // J. Chem. Phys. 91, 461 (1989)): the series is halved repeatedly by averaging neighbouring pairs;
 // the naive standard error of the blocked series rises with the block size until the blocks are
 // longer than the correlation time, where it levels off at the true standard error of the mean.
-// A short series (a window of 20 samples, one a rotation) has too few blocks for the levels to
+// A short series (a window of 20 rotations, 21 samples one a rotation) has too few blocks for the levels to
 // show a correlation that is there, so the naive error is also widened as for an AR(1) process of
 // coefficient phi, sqrt((1 + phi)/(1 - phi)) (the large-sample variance of the mean of an AR(1)
 // series; e.g. Box & Jenkins, "Time Series Analysis", 1970), phi the series' lag-1
