@@ -113,8 +113,9 @@ def crossing(curve):
     bound."""
     changes = sum(1 for (_, c1, _), (_, c2, _) in zip(curve, curve[1:]) if (c1 > 0) != (c2 > 0))
     for (x1, c1, s1), (x2, c2, s2) in zip(curve, curve[1:]):
-        if c1 == 0:
-            return {"rho_ratio": x1, "error": s1, "error_shared": s1, "between": [x1, x1], "sign_changes": changes}
+        if c1 == 0:  # x0 = x1; dx0/dchi1 = -(x2 - x1)/chi2, dx0/dchi2 = 0
+            err = (x2 - x1) * s1 / abs(c2) if c2 != 0 else math.inf
+            return {"rho_ratio": x1, "error": err, "error_shared": err, "between": [x1, x1], "sign_changes": changes}
         if (c1 > 0) != (c2 > 0):
             d = c2 - c1
             x0 = x1 - c1 * (x2 - x1) / d

@@ -7,6 +7,7 @@ gone. Every other field of the report stays as written.
     python3 scripts/refresh_sweep_averages.py results/NAME/sweep.json [...]
 """
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -28,7 +29,10 @@ def refresh(path):
                              f"{point[key]['mean']}: not the run the report describes")
                 point[key] = summary[key]
                 changed += 1
-    path.write_text(json.dumps(report, indent=2, ensure_ascii=False) + "\n")
+    if changed:  # atomically: a failed write leaves the report as it was
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_text(json.dumps(report, indent=2, ensure_ascii=False) + "\n")
+        os.replace(tmp, path)
     print(f"{path}: {changed} time averages refreshed")
 
 

@@ -27,9 +27,12 @@ std::string se_text(const std::optional<double>& se) {
 }
 
 void run_restate(const RestateArgs& a) {
-  // Every folder is read and checked before any is written: a bad one leaves all as they were.
+  // Every folder is read, checked and restated before any is written: a bad one leaves all as they were.
   std::vector<drum::RestatedSummary> restated;
   for (const std::string& d : a.dirs) restated.push_back(drum::restate_errors(d));
+  if (a.write)
+    for (const drum::RestatedSummary& r : restated)
+      if (r.changed) drum::write_restated(r);
   for (const drum::RestatedSummary& r : restated) {
     const drum::RestatedField& chi = r.fields.front();
     std::cout << r.dir << ": chi s.e. " << se_text(chi.old_standard_error) << " -> " << se_text(chi.new_standard_error)
@@ -40,7 +43,6 @@ void run_restate(const RestateArgs& a) {
                   : a.write  ? "summary.json rewritten"
                              : "would change (--write writes)")
               << "\n";
-    if (a.write && r.changed) drum::write_restated(r);
   }
 }
 

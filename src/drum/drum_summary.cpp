@@ -114,14 +114,7 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
   summary["verification"] = run.options.verification_json.empty()
                                 ? nlohmann::json{{"skipped", "the gate was not run (--no-verify, or a run from code)"}}
                                 : nlohmann::json::parse(run.options.verification_json);
-  summary["standard_error_note"] =
-      "standard errors of the samples in the window (the last window_rotations, sampled every "
-      "output.sample_every_rotations and output.fine_sample_s): the larger of block averaging's (Flyvbjerg & "
-      "Petersen, J. Chem. Phys. 91, 461 (1989); block_size_samples is its chosen block) and the naive error widened "
-      "by sqrt((1 + phi)/(1 - phi)), phi the lag-1 autocorrelation r corrected for its small-sample bias, "
-      "(n r + 1)/(n - 3), taken in [0, 0.95] (blocking cannot see a correlation in a window of a few tens of "
-      "samples); standard_error_method says which; n_eff = samples (naive SE / SE)^2; a "
-      "single sample has none (null)";
+  summary["standard_error_note"] = standard_error_note;
   output::write_text_atomically((fs::path(out_dir) / "summary.json").string(), summary.dump(2) + "\n");
 
   const IntegratorStats st = run.integrator->stats();

@@ -20,19 +20,22 @@ struct RestatedField {
 
 struct RestatedSummary {
   std::string dir;
-  nlohmann::json summary;  // the summary with its time averages' errors restated
+  nlohmann::json summary;  // the summary to write: its errors restated, with the record errors_restated
   std::vector<RestatedField> fields;
-  bool changed = false;  // some field's error or its record differs from what the file holds
+  bool changed = false;  // an error, a field's record or the standard_error_note differs from the file's
 };
 
-// Reads DIR/summary.json and DIR/timeseries.csv. Each time average's samples are the last
-// `samples` rows past rotation 0 (the summary's own count; with_drum's non-recorded rows
-// skipped); their mean must be the recorded mean to the CSV's 10 digits, or the series is not the
-// run's and an InputError names the folder, the field and both means. Writes nothing.
+// Reads DIR/summary.json and DIR/timeseries.csv. The window's samples are the last `samples`
+// (chi's count) rows past rotation 0 and up to the summary's `rotations` (rows a later,
+// unfinished resume appended are not the summary's); with_drum's non-recorded (NaN) rows are
+// skipped as the run skipped them, any other non-finite value is refused. Each average's mean over
+// its rows must be the recorded mean to the CSV's 10 digits, or the series is not the run's. The
+// returned summary carries errors_restated: the build, the errors this restating replaced, and
+// the run's own errors and note (kept from the first restating on). Every problem is an InputError
+// naming the folder; nothing is written.
 RestatedSummary restate_errors(const std::string& dir);
 
-// Writes r.summary to DIR/summary.json atomically, with a record `errors_restated` of the build
-// and the errors it replaced.
+// Writes r.summary to DIR/summary.json atomically.
 void write_restated(const RestatedSummary& r);
 
 }  // namespace drumdem::drum

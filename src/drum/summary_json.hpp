@@ -11,4 +11,7 @@ namespace drumdem::drum {
 // standard_error_method where the lag-1 estimate was made; reason where there is one.
 nlohmann::json block_average_json(const BlockAverage& b);
 
+// summary.json's standard_error_note: how its time averages' errors are estimated (block_average.hpp).
+extern const char* const standard_error_note;
+
 }  // namespace drumdem::drum
