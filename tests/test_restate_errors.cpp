@@ -70,8 +70,13 @@ TEST(RestateErrors, ASummaryOfTodaysEstimatorIsUnchanged) {
   const nlohmann::json before = summary_of(dir);
   EXPECT_EQ(before["standard_error_note"], standard_error_note);
   auto rows = csv_of(dir);
+  const std::size_t rot = output::find_column(rows.front(), "rotations");
+  // The CSV's 10 digits may round the last sample's count up past the summary's exact one.
+  nlohmann::json rounded = before;
+  rounded["rotations"] = std::stod(rows.back()[rot]) * (1 - 4e-10);
+  set_summary(dir, rounded);
   std::vector<std::string> later = rows.back();  // a row a later, unfinished resume appended
-  later[output::find_column(rows.front(), "rotations")] = "1.5";
+  later[rot] = "1.5";
   rows.push_back(later);
   set_csv(dir, rows);
   const RestatedSummary r = restate_errors(dir);

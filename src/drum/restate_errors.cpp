@@ -65,7 +65,8 @@ Series read_series(const fs::path& path, double last_rotations) {
                        "; allowed: the run's timeseries.csv");
     std::vector<double> row(f.size());
     for (std::size_t k = 0; k < f.size(); ++k) row[k] = std::strtod(f[k].c_str(), nullptr);  // "nan" reads as NaN
-    if (row[rot] > 0 && row[rot] <= last_rotations + 1e-9) s.rows.push_back(std::move(row));
+    // the CSV rounds the rotations to 10 digits, up to 5e-10 of them past the summary's exact count
+    if (row[rot] > 0 && row[rot] <= last_rotations * (1 + 1e-9) + 1e-12) s.rows.push_back(std::move(row));
   }
   return s;
 }
