@@ -238,7 +238,7 @@ def write_figures(out, table, crossings):
         f.write("set terminal pngcairo size 900,600 font ',12'\nset output 'fig6.png'\n"
                 "set xlabel 'ρ_b/ρ_s'\nset ylabel 'r_b/r_s'\nset grid\nset xrange [0:4.5]\nset yrange [1.1:2.15]\n"
                 'set title "BNE (▲), RBNE (▼), undecided (○) and the χ = 0 boundary (cf. the study\'s Fig. 6)"\n'
-                "set key outside right\n"
+                "set key outside bottom center horizontal\n"
                 "plot 'phase_diagram.dat' using 2:($6 == 1 ? $1 : 1/0) with points pt 9 ps 2.5 lc 'red' title 'BNE', \\\n"
                 "     '' using 2:($6 == -1 ? $1 : 1/0) with points pt 11 ps 2.5 lc 'blue' title 'RBNE', \\\n"
                 "     '' using 2:($6 == 0 ? $1 : 1/0) with points pt 6 ps 2.5 lc 'gray40' title 'undecided', \\\n"

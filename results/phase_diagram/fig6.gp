@@ -6,7 +6,7 @@ set grid
 set xrange [0:4.5]
 set yrange [1.1:2.15]
 set title "BNE (▲), RBNE (▼), undecided (○) and the χ = 0 boundary (cf. the study's Fig. 6)"
-set key outside right
+set key outside bottom center horizontal
 plot 'phase_diagram.dat' using 2:($6 == 1 ? $1 : 1/0) with points pt 9 ps 2.5 lc 'red' title 'BNE', \
      '' using 2:($6 == -1 ? $1 : 1/0) with points pt 11 ps 2.5 lc 'blue' title 'RBNE', \
      '' using 2:($6 == 0 ? $1 : 1/0) with points pt 6 ps 2.5 lc 'gray40' title 'undecided', \
