@@ -173,8 +173,9 @@ nlohmann::json to_json(const ChiConvergence& c) {
   j["passed"] = c.passed;
   j["rule"] =
       "a run agrees when |chi - chi_ref| <= 2 sqrt(e^2 + e_ref^2), chi_ref the finest step of the "
-      "reference integrator, e = max(se, sd_seeds), se the block-averaged standard error of the run's "
-      "summary window, sd_seeds the spread over the seed runs (the noise floor of one run); the "
+      "reference integrator, e = max(se, sd_seeds), se the standard error of the run's "
+      "summary window (summary.json: block averaging or the lag-1 widening, the larger), sd_seeds the "
+      "spread over the seed runs (the noise floor of one run); the "
       "recommended step is the coarsest at which it and every finer step agree";
   j["agreement_sigmas"] = kAgreementSigmas;
   j["reference"] = c.reference ? run_json(*c.reference) : nlohmann::json(nullptr);

@@ -3,7 +3,7 @@
 // time-averaged chi of one scene run at a ladder of steps, with several integrators and several
 // fill seeds, judged against the run at the finest step of the reference integrator. A run
 // agrees when |chi - chi_ref| <= kAgreementSigmas * sqrt(e^2 + e_ref^2), where a run's error bar
-// e = max(se, sd_seeds): se the block-averaged standard error of its summary window
+// e = max(se, sd_seeds): se the standard error of its summary window (block averaging, or the lag-1 widening)
 // (src/drum/block_average.hpp), sd_seeds the spread of chi over independent fills at one step,
 // the noise floor of a single run. The floor matters: the drum's chi is chaotic, so runs at two
 // steps are two realisations, and a window's se (correlations within one run) can be far below

@@ -55,7 +55,9 @@ def table(report, name):
     c = report["chi_convergence"]
     sig = c["agreement_sigmas"]
     lines = [f"Scene `{report['scene']}`; every run {c['rotations']:g} rotations, χ averaged over the last "
-             f"{c['window_rotations']:g} (`results/{name}/`). Error bars: block-averaged s.e. of the window; "
+             f"{c['window_rotations']:g} (`results/{name}/`). Error bars: the s.e. of the window (summary.json's: block "
+             f"averaging's, and for runs made since the lag-1 widening of 6b1648d the larger of that and the widened "
+             f"naive error, docs/verification.md \"Error bars of time averages\"); "
              f"the agreement bound is {sig:g} × √(e² + e_ref²) with e = max(s.e., seed sd).", "",
              "| integrator | dt/t_c | χ | s.e. | samples (plateau) | χ − χ_ref | bound | bound by s.e. alone | "
              "(χ − χ_ref)/seed sd | verdict |",

@@ -207,7 +207,7 @@ std::string plot_chi_convergence(const verification::ChiConvergence& c, const st
   s << "# drumdem verify --full: chi against dt/t_c\n"
     << output::pngcairo_terminal(900, 600) << output::gnuplot_output_lines(png.string())
     << "set grid\nset key below\nset logscale x\nset xlabel 'dt / t_c'\n"
-    << "set ylabel 'χ (mean of the summary window ± block-averaged s.e.)'\n"
+    << "set ylabel 'χ (mean of the summary window ± s.e.)'\n"
     << "set offsets graph 0.1, graph 0.1, graph 0.1, graph 0.1\n";
   if (c.seeds.mean && c.seeds.sd)  // the noise floor: the seeds' mean +- sd across the plot
     s << "set object 1 rect from graph 0, first " << *c.seeds.mean - *c.seeds.sd << " to graph 1, first "
