@@ -58,6 +58,12 @@ add_test(NAME SweepTableScript.PairedDifferences
 add_test(NAME PhaseDiagramScript.CrossingAndFillSpread
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/phase_diagram_test.py)
 
+# scripts/refresh_sweep_averages.py (restated summaries into a committed sweep.json): only the
+# finished points' time averages change, an up-to-date report is not rewritten, a foreign summary
+# is refused.
+add_test(NAME RefreshSweepAveragesScript.ReplacesOnlyTheTimeAverages
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/refresh_sweep_averages_test.py)
+
 # scripts/park_runs.sh, which keeps sweep points across machines: a round trip byte for byte, and
 # refusals and failed copies leave what was there (made-up folders, PARK_DIR in a temporary folder).
 add_test(NAME ParkScript.RoundTripAndRefusals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/park_runs_test.sh)
