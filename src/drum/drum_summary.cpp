@@ -97,7 +97,8 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
     }
   }
   summary["window_rotations"] = window.length_rotations;
-  summary["chi"] = block_average_json(block_average(chi));
+  const BlockAverage chi_average = block_average(chi);
+  summary["chi"] = block_average_json(chi_average);
   // The flow regime (docs/scenes.md "Discs moving with the drum"); a sample of a checkpoint older
   // than format 6 has no with-drum count and is left out of its average.
   summary["free_flight_fraction"] = block_average_json(block_average(free_flight));
@@ -122,7 +123,7 @@ double summarise(DrumRun& run, SampleRecorder& record, const RotationLoop& loop,
           << st.rejected_steps << " rejected, " << st.force_evaluations << " force evaluations; "
           << run.neighbours.builds() << " neighbour-list builds\n";
   std::cerr << "drumdem run: " << rot << " rotations in " << wall_seconds
-            << " s; chi = " << block_average(chi).mean.value_or(NAN) << " (mixed-fill baseline " << rc.chi_baseline
+            << " s; chi = " << chi_average.mean.value_or(NAN) << " (mixed-fill baseline " << rc.chi_baseline
             << "); outputs in " << out_dir << "\n";
   return wall_seconds;
 }

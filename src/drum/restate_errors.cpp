@@ -80,7 +80,7 @@ std::set<std::string> keys(const nlohmann::json& j) {
 struct Restater {
   const Series& series;
   std::string dir;
-  std::size_t window_rows;  // the chi average's samples: the window's rows
+  std::size_t first;  // the window's first row: its rows are the last (chi's samples) of the series
 
   // Restates `avg` (one time average of summary.json) from `column` / `divisor` (the discs, for a
   // count read as a fraction); `unrecorded_allowed`: NaN rows are samples the run did not record.
@@ -88,12 +88,8 @@ struct Restater {
                bool unrecorded_allowed, RestatedSummary& out) const {
     const std::size_t c = series.column(column);
     const std::size_t want = avg.at("samples").get<std::size_t>();
-    if (window_rows > series.rows.size())
-      throw InputError(dir + ": summary.json averages " + std::to_string(window_rows) + " samples, " + series.path +
-                       " has " + std::to_string(series.rows.size()) +
-                       " past rotation 0; allowed: the run's own timeseries.csv");
     std::vector<double> x;
-    for (std::size_t i = series.rows.size() - window_rows; i < series.rows.size(); ++i) {
+    for (std::size_t i = first; i < series.rows.size(); ++i) {
       const double v = series.rows[i][c];
       if (std::isfinite(v))
         x.push_back(v / divisor);
@@ -143,7 +139,12 @@ void restate_summary(const std::string& dir, const fs::path& csv, RestatedSummar
     throw InputError(dir + ": summary.json has no chi, h_m or discs; allowed: a finished run's summary.json");
   const double last = s.contains("rotations") ? s["rotations"].get<double>() : INFINITY;
   const Series series = read_series(csv, last);
-  const Restater r{series, dir, s["chi"].at("samples").get<std::size_t>()};
+  const std::size_t window_rows = s["chi"].at("samples").get<std::size_t>();
+  if (window_rows > series.rows.size())
+    throw InputError(dir + ": summary.json averages " + std::to_string(window_rows) + " samples, " + series.path +
+                     " has " + std::to_string(series.rows.size()) +
+                     " past rotation 0; allowed: the run's own timeseries.csv");
+  const Restater r{series, dir, series.rows.size() - window_rows};
   const double discs = s["discs"].get<double>();
   r.restate(s["chi"], "chi", "chi", 1.0, false, out);
   if (s.contains("free_flight_fraction"))
