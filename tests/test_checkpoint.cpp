@@ -257,7 +257,7 @@ TEST(Checkpoint, AFolderInPlaceOfTheCheckpointIsRefused) {
   const std::string path = fresh_dir("folder") + "/checkpoint.bin";
   fs::create_directories(path);
   const std::string msg = input_error([&] { read_checkpoint(path); });
-  EXPECT_NE(msg.find("checkpoint " + path + ": is a folder, not a file"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("checkpoint " + path + ": is a folder, not a checkpoint"), std::string::npos) << msg;
 }
 
 // The positions at the last neighbour build must be of the state's discs (both arrays, same size).

@@ -349,7 +349,7 @@ TEST(Faults, ACheckpointPathThatIsAFolderIsExitFour) {
   EXPECT_TRUE(temporaries(dir).empty());
   f = run_drumdem(resume(dir), dir + "/../drumdem_test_faults_ckdir_resume.log");
   EXPECT_EQ(f.status, 2) << f.output;
-  EXPECT_NE(f.output.find("checkpoint " + dir + "/checkpoint.bin: is a folder, not a file"), std::string::npos)
+  EXPECT_NE(f.output.find("checkpoint " + dir + "/checkpoint.bin: is a folder, not a checkpoint"), std::string::npos)
       << f.output;
 }
 

@@ -1,13 +1,11 @@
 #include "verification/collision_case.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
 #include "src/error.hpp"
+#include "src/input_file.hpp"
 #include "verification/collision_run.hpp"
 
 namespace drumdem::verification {
@@ -209,14 +207,10 @@ std::vector<CollisionCase> parse_cases(const std::string& text, const std::strin
   return out;
 }
 
-std::vector<CollisionCase> load_cases(const std::string& path) {
-  if (std::error_code ec; std::filesystem::is_directory(path, ec))  // an ifstream would read it as empty
-    reject("--cases", path, "is a folder, not a case file; allowed: a case file (JSON)");
-  std::ifstream in(path);
-  if (!in) reject("--cases", path, "the file cannot be read");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_cases(ss.str(), path);
+std::string read_case_file(const std::string& path) {
+  return read_input_file(path, "case file", "a collision case file for --cases (JSON, docs/verification.md)");
 }
+
+std::vector<CollisionCase> load_cases(const std::string& path) { return parse_cases(read_case_file(path), path); }
 
 }  // namespace drumdem::verification

@@ -1,8 +1,6 @@
 // drumdem collide: the public (or any) binary-collision cases as real two-body simulations.
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <nlohmann/json.hpp>
 #include <memory>
 
@@ -79,10 +77,8 @@ void add_collide(CLI::App& app) {
     using namespace verification;
     const std::vector<CollisionCase> all = load_cases(args->cases_path);
     if (!args->write_reference.empty()) {
-      std::ifstream in(args->cases_path);
-      std::stringstream text;
-      text << in.rdbuf();
-      output::write_text_atomically(args->write_reference, with_reference_outputs(text.str(), args->cases_path));
+      output::write_text_atomically(args->write_reference,
+                                    with_reference_outputs(read_case_file(args->cases_path), args->cases_path));
       std::printf("wrote %zu cases with the 2-D reference's outputs to %s\n", all.size(),
                   args->write_reference.c_str());
       return;

@@ -1,11 +1,8 @@
 #include "src/drum/checkpoint.hpp"
 
 #include <bit>
-#include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <limits>
 #include <sstream>
@@ -16,6 +13,7 @@
 #include "src/drum/scene_io.hpp"
 #include "src/drum/scene_writer.hpp"
 #include "src/error.hpp"
+#include "src/input_file.hpp"
 #include "src/output/atomic_output.hpp"
 
 namespace drumdem::drum {
@@ -30,9 +28,10 @@ constexpr std::uint32_t kByteOrderMark = 0x01020304u;
 constexpr std::size_t kHeaderSize = kMagicSize + 4 + 4 + 8;
 constexpr std::size_t kChecksumSize = 8;
 constexpr std::uint64_t kNotRecorded = ~std::uint64_t{0};  // a sample's with-drum count that was not recorded
-const std::string kAllowed = "allowed: a checkpoint written by drumdem (format versions " +
-                             std::to_string(checkpoint_oldest_readable_version) + " to " +
-                             std::to_string(checkpoint_format_version) + ")";
+const std::string kReadable = "a checkpoint written by drumdem (format versions " +
+                              std::to_string(checkpoint_oldest_readable_version) + " to " +
+                              std::to_string(checkpoint_format_version) + ")";
+const std::string kAllowed = "allowed: " + kReadable;
 
 std::string hex(std::uint64_t v) {
   std::ostringstream os;
@@ -493,13 +492,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError("checkpoint " + path + ": is a folder, not a file; " + kAllowed);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("checkpoint " + path + ": cannot be read (" + std::strerror(errno) + "); " + kAllowed);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return decode_checkpoint(bytes, path);
+  return decode_checkpoint(read_input_file(path, "checkpoint", kReadable), path);
 }
 
 bool extends_run(Scene saved, const Scene& given) {

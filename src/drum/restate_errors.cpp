@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -13,6 +12,7 @@
 #include "src/drum/block_average.hpp"
 #include "src/drum/summary_json.hpp"
 #include "src/error.hpp"
+#include "src/input_file.hpp"
 #include "src/output/atomic_output.hpp"
 #include "src/output/csv_columns.hpp"
 
@@ -21,13 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError(p.string() + ": cannot be read; allowed: a finished run's folder");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+std::string slurp(const fs::path& p) { return read_input_file(p.string(), "run file", "a finished run's folder"); }
 
 std::string number(double x) {
   std::ostringstream os;

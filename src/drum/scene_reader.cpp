@@ -2,16 +2,14 @@
 #include "src/drum/scene_reader.hpp"
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <string_view>
 #include <vector>
 
 #include "src/drum/scene_text.hpp"
 #include "src/drum/toml_guard.hpp"
 #include "src/error.hpp"
+#include "src/input_file.hpp"
 
 namespace drumdem::drum {
 
@@ -267,22 +265,9 @@ toml::table parse_scene_table(const std::string& text, const std::string& origin
   }
 }
 
-namespace {
-
-std::string read_file(const std::string& path) {
-  // An ifstream opens a folder on Linux and reads nothing: it would pass for an empty scene.
-  if (std::error_code ec; std::filesystem::is_directory(path, ec))
-    reject("scene file", quoted(path), "is a folder, not a scene file; allowed: a scene file (TOML, docs/scenes.md)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) reject("scene file", quoted(path), "cannot be opened for reading");
-  std::ostringstream os;
-  os << in.rdbuf();
-  if (in.bad()) reject("scene file", quoted(path), "could not be read");
-  return os.str();
+Scene scene_from_file(const std::string& path) {
+  return scene_from_table(
+      parse_scene_table(read_input_file(path, "scene file", "a scene file (TOML, docs/scenes.md)"), path));
 }
-
-}  // namespace
-
-Scene scene_from_file(const std::string& path) { return scene_from_table(parse_scene_table(read_file(path), path)); }
 
 }  // namespace drumdem::drum

@@ -8,12 +8,12 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "src/error.hpp"
+#include "src/input_file.hpp"
 
 namespace drumdem::sweep {
 
@@ -111,20 +111,6 @@ std::vector<std::pair<std::string, const toml::node*>> unique_leaves(const toml:
 // What kind of scalar a value is, for an axis's values being of one kind.
 const char* scalar_kind(const toml::node& n) {
   return n.is_string() ? "string" : n.is_boolean() ? "true/false" : "number";
-}
-
-std::string read_file(const std::string& path) {
-  if (std::error_code ec; fs::is_directory(path, ec))  // an ifstream would read it as empty
-    throw InputError("plan " + path +
-                     ": is a folder, not a plan file; allowed: a sweep plan file (TOML, docs/sweep.md)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError(
-        "plan " + path +
-        ": cannot be read (no such file, or no permission); allowed: a sweep plan file (TOML, docs/sweep.md)");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
 }
 
 // A scene file named relative to the plan, as an absolute path; an InputError if it is missing.
@@ -302,7 +288,9 @@ void read_report(const toml::table& t, const std::string& path, Plan& plan) {
 
 }  // namespace
 
-Plan load_plan(const std::string& path) { return parse_plan(read_file(path), path); }
+Plan load_plan(const std::string& path) {
+  return parse_plan(read_input_file(path, "plan file", "a sweep plan file (TOML, docs/sweep.md)"), path);
+}
 
 Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
   toml::table t;

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <csignal>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -13,6 +12,7 @@
 #include "src/drum/drum_run.hpp"
 #include "src/drum/scene_io.hpp"
 #include "src/error.hpp"
+#include "src/input_file.hpp"
 #include "src/output/atomic_output.hpp"
 #include "src/sweep/child_process.hpp"
 #include "src/sweep/mpi_dispatch.hpp"
@@ -30,10 +30,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
+  return read_input_file(p.string(), "sweep file", "a plan and the scene.toml of its points' folders, readable");
 }
 
 // Every point's scene loads and validates; a point folder already there holds this point's run,
