@@ -32,8 +32,7 @@ void add_sweep(CLI::App& app) {
       reject("--out", "''", "allowed: a folder (or leave --out out: sweep-<plan name>)");
     if (sbatch_option->count() > 0 && o->sbatch_path.empty())
       reject("--sbatch", "''", "allowed: the file to write the SLURM script to");
-    if (workers_option->count() > 0 && o->workers < 1)
-      reject("--workers", o->workers, "allowed: an integer >= 1 (or leave it out: cores / threads per point)");
+    if (workers_option->count() > 0 && o->workers < 1) reject("--workers", o->workers, sweep::kWorkersAllowed);
     if (point_option->count() > 0) {
       if (*point < 0) reject("--point", *point, "allowed: a point index >= 0 (see --list)");
       o->point = static_cast<std::size_t>(*point);

@@ -87,8 +87,7 @@ void check_flags(const SweepOptions& o) {
     first = name;
   }
   if (o.threads_per_point < 1) reject("--threads-per-point", o.threads_per_point, "allowed: an integer >= 1");
-  if (o.workers < 0)
-    reject("--workers", o.workers, "allowed: an integer >= 1 (or leave it out: cores / threads per point)");
+  if (o.workers < 0) reject("--workers", o.workers, kWorkersAllowed);
   if (o.workers > 0 && o.point) reject("--workers", o.workers, "not with --point K, which runs one point");
   if (o.workers > 0 && (o.list || o.status || o.report || !o.sbatch_path.empty()))
     reject("--workers", o.workers,

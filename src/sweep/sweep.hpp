@@ -8,6 +8,9 @@
 
 namespace drumdem::sweep {
 
+// What --workers allows (checked by run_sweep, and by the CLI for a given 0, which here means the default).
+inline constexpr const char* kWorkersAllowed = "allowed: an integer >= 1 (or leave it out: cores / threads per point)";
+
 struct SweepOptions {
   std::string plan_path;
   std::string out_dir;               // "" = sweep-<plan file stem> in the current folder
