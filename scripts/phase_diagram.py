@@ -15,10 +15,13 @@ neither used nor counted). Writes into --out (default RESULTS_DIR):
   script and data file;
 * the Markdown tables on stdout, for docs/reproduction.md, with the study's two claims tested:
   "the curve shifts up as rb/rs grows" (per rhob/rhos, chi of each larger rb/rs minus chi of the
-  next smaller one, with its error, and the crossings' order) and "BNE upper left, RBNE lower right"
+  next smaller one, with its error, and the crossings' order; the same for Fig. 5's own two curves,
+  rb/rs = 1.5 and 2.0) and "BNE upper left, RBNE lower right"
   (every pair of cells that contradicts it: a BNE cell at a larger or equal rhob/rhos and a smaller
   or equal rb/rs than an RBNE cell), and, where cells have several fills, the spread of chi over
-  them (each cell's sd and the sd pooled over the cells, to check --single-seed-sd against);
+  them (each cell's sd and the sd pooled over the cells with its 95 % interval, to check
+  --single-seed-sd against, and each later fill's mean offset from the first along a curve, which
+  says whether the cells' spreads are independent, as that interval takes them);
   --brief leaves out the per-cell tables.
 
 Errors: the mean over seeds has the standard error sd/sqrt(n) (independent fills), with sd at least
@@ -31,8 +34,10 @@ cell's baseline (chi of the settled fill before the drum turns, docs/model.md) g
 chi does not differ from that baseline by two errors. The crossing is the
 linear interpolation between the two neighbouring rhob/rhos values where the mean chi changes sign,
 x0 = x1 - chi1 (x2 - x1)/(chi2 - chi1), its error propagated from the two points' errors:
-sigma_x0 = (x2 - x1)/(chi2 - chi1)^2 sqrt(chi2^2 s1^2 + chi1^2 s2^2) (the interpolation's own error,
-the curvature between the grid points, is not included). That takes the two cells' errors as
+sigma_x0 = (x2 - x1)/(chi2 - chi1)^2 sqrt(chi2^2 s1^2 + chi1^2 s2^2). The interpolation's own error,
+the curvature between the grid points, is not included; as its check the table gives the crossings
+of the parabolas through three neighbouring cells (the bracket and the cell before it, the bracket
+and the cell after it). That takes the two cells' errors as
 independent; but the cells of one curve share their fills (a seed and r_s place the same discs, the
 densities alone differ), so part of a fill's offset may be common to both, which moves x0 further:
 the table also gives the error were the two errors one shared offset, (x2 - x1)/(chi2 - chi1)^2
@@ -74,6 +79,11 @@ def load_points(run, seeds=None):
         rhob, rhos = species[0]["density_kg_m3"], species[1]["density_kg_m3"]
         key = (round(rb / rs, 6), round(rhob / rhos, 6))
         cells.setdefault(key, []).append({"seed": p["values"].get("fill.seed"), "summary": summary, "folder": folder})
+    for key, runs in cells.items():  # a point extended to more rotations is no fill of the same cell
+        lengths = sorted({round(r["summary"]["rotations"]) for r in runs})
+        if len(lengths) > 1:
+            sys.exit(f"{run}: cell r_b/r_s = {key[0]:g}, ρ_b/ρ_s = {key[1]:g} holds runs of {lengths} rotations; "
+                     "allowed: one run length per cell (choose the fills with --seeds)")
     return report, cells, unfinished
 
 
@@ -107,30 +117,84 @@ def cell_stats(runs, single_seed_sd=0.0):
     }
 
 
+def parabola_roots(curve, i, x_lin):
+    """The chi = 0 crossing between curve[i] and curve[i + 1] read off the parabola through three
+    neighbouring cells (i - 1, i, i + 1 and i, i + 1, i + 2, where they exist): a check on the linear
+    interpolation, whose curvature error the propagated error leaves out. The root nearest x_lin."""
+    roots = []
+    for j in (i - 1, i):
+        if j < 0 or j + 2 >= len(curve):
+            continue
+        (xa, ya, _), (xb, yb, _), (xc, yc, _) = curve[j:j + 3]
+        # Newton's divided differences: chi(x) = ya + f1 (x - xa) + f2 (x - xa)(x - xb)
+        f1 = (yb - ya) / (xb - xa)
+        f2 = ((yc - yb) / (xc - xb) - f1) / (xc - xa)
+        a, b, c = f2, f1 - f2 * (xa + xb), ya - f1 * xa + f2 * xa * xb  # a x^2 + b x + c
+        if a == 0:
+            found = [-c / b] if b != 0 else []
+        else:
+            disc = b * b - 4 * a * c
+            found = [] if disc < 0 else [(-b + sq) / (2 * a) for sq in (math.sqrt(disc), -math.sqrt(disc))]
+        lo, hi = curve[i][0], curve[i + 1][0]
+        inside = [r for r in found if lo <= r <= hi]
+        if inside:
+            roots.append(min(inside, key=lambda r: abs(r - x_lin)))
+    return roots
+
+
+def sign(c):
+    return (c > 0) - (c < 0)
+
+
 def crossing(curve):
     """The first chi = 0 crossing of one rb/rs curve [(x, chi, err)] sorted by x, with the number of
     sign changes along it (more than one: a noisy or non-monotone curve, said in the table), or a
     bound."""
-    changes = sum(1 for (_, c1, _), (_, c2, _) in zip(curve, curve[1:]) if (c1 > 0) != (c2 > 0))
-    for (x1, c1, s1), (x2, c2, s2) in zip(curve, curve[1:]):
+    changes = sum(1 for (_, c1, _), (_, c2, _) in zip(curve, curve[1:]) if sign(c1) * sign(c2) < 0 or (c1 and not c2))
+    for i, ((x1, c1, s1), (x2, c2, s2)) in enumerate(zip(curve, curve[1:])):
         if c1 == 0:  # x0 = x1; dx0/dchi1 = -(x2 - x1)/chi2, dx0/dchi2 = 0
             err = (x2 - x1) * s1 / abs(c2) if c2 != 0 else math.inf
-            return {"rho_ratio": x1, "error": err, "error_shared": err, "between": [x1, x1], "sign_changes": changes}
-        if (c1 > 0) != (c2 > 0):
+            return {"rho_ratio": x1, "error": err, "error_shared": err, "between": [x1, x1], "sign_changes": changes,
+                    "parabolas": parabola_roots(curve, i, x1)}
+        if sign(c1) * sign(c2) <= 0:  # a change of sign, or chi2 exactly 0 (x0 = x2)
             d = c2 - c1
             x0 = x1 - c1 * (x2 - x1) / d
-            err = (x2 - x1) / d**2 * math.sqrt(c2**2 * s1**2 + c1**2 * s2**2)
-            shared = (x2 - x1) / d**2 * (abs(c2) * s1 + abs(c1) * s2)  # one offset common to both cells
+
+            def term(c, s):  # (c s)^2, 0 where c is (so that an infinite s beside a zero chi is no NaN)
+                return 0.0 if c == 0 else (c * s) ** 2
+
+            err = (x2 - x1) / d**2 * math.sqrt(term(c2, s1) + term(c1, s2))
+            shared = (x2 - x1) / d**2 * (math.sqrt(term(c2, s1)) + math.sqrt(term(c1, s2)))  # one common offset
             return {"rho_ratio": x0, "error": err, "error_shared": shared, "between": [x1, x2],
-                    "sign_changes": changes}
+                    "sign_changes": changes, "parabolas": parabola_roots(curve, i, x0)}
     if not curve:
         return None
-    sign = "above" if curve[0][1] > 0 else "below"
-    return {"rho_ratio": None, "note": f"no sign change on the finished cells: chi stays {sign} 0 from {curve[0][0]} to {curve[-1][0]}"}
+    where = "above" if curve[0][1] > 0 else "below"
+    return {"rho_ratio": None, "note": f"no sign change on the finished cells: chi stays {where} 0 from {curve[0][0]} to {curve[-1][0]}"}
 
 
 def side(d, e):
     return "right" if d - 2 * e > 0 else "left" if d + 2 * e < 0 else "undecided"
+
+
+def shift(table, lo, hi, x):
+    """chi at (hi, x) minus chi at (lo, x), with its error and verdict (the cells' fills independent:
+    another r_s places other discs)."""
+    a, b = table[(lo, x)], table[(hi, x)]
+    d, e = b["chi_mean"] - a["chi_mean"], math.hypot(a["chi_error"], b["chi_error"])
+    return {"rb_over_rs": [lo, hi], "rhob_over_rhos": x, "chi_difference": d, "error": e,
+            "verdict": "up" if d - 2 * e > 0 else "down" if d + 2 * e < 0 else "undecided"}
+
+
+def crossing_move(crossings, lo, hi):
+    c1, c2 = crossings[lo], crossings[hi]
+    d, e = c2["rho_ratio"] - c1["rho_ratio"], math.hypot(c1["error"], c2["error"])
+    e_shared = math.hypot(c1["error_shared"], c2["error_shared"])
+    return {"rb_over_rs": [lo, hi], "crossing_difference": d, "error": e, "verdict": side(d, e),
+            "error_shared": e_shared, "verdict_shared": side(d, e_shared)}
+
+
+FIG5 = (1.5, 2.0)  # the two r_b/r_s of the study's Fig. 5, whose order is its claim
 
 
 def claims(table, crossings):
@@ -140,25 +204,26 @@ def claims(table, crossings):
     for hi in ratios:
         for x in sorted(k[1] for k in table if k[0] == hi):
             below = [r for r in ratios if r < hi and (r, x) in table]  # the nearest finished smaller ratio
-            if not below:
-                continue
-            lo = below[-1]
-            a, b = table[(lo, x)], table[(hi, x)]
-            d, e = b["chi_mean"] - a["chi_mean"], math.hypot(a["chi_error"], b["chi_error"])
-            shifts.append({"rb_over_rs": [lo, hi], "rhob_over_rhos": x, "chi_difference": d, "error": e,
-                           "verdict": "up" if d - 2 * e > 0 else "down" if d + 2 * e < 0 else "undecided"})
-    crossing_order = []
-    known = [(r, crossings[r]) for r in ratios if crossings.get(r) and crossings[r].get("rho_ratio") is not None]
-    for (lo, c1), (hi, c2) in zip(known, known[1:]):
-        d, e = c2["rho_ratio"] - c1["rho_ratio"], math.hypot(c1["error"], c2["error"])
-        e_shared = math.hypot(c1["error_shared"], c2["error_shared"])
-        crossing_order.append({"rb_over_rs": [lo, hi], "crossing_difference": d, "error": e, "verdict": side(d, e),
-                               "error_shared": e_shared, "verdict_shared": side(d, e_shared)})
+            if below:
+                shifts.append(shift(table, below[-1], hi, x))
+    known = [r for r in ratios if crossings.get(r) and crossings[r].get("rho_ratio") is not None]
+    crossing_order = [crossing_move(crossings, lo, hi) for lo, hi in zip(known, known[1:])]
+    # Fig. 5's own pair, whether or not curves between them have been run
+    fig5 = {"rb_over_rs": list(FIG5),
+            "shifts": [shift(table, *FIG5, x) for x in sorted(k[1] for k in table if k[0] == FIG5[1])
+                       if (FIG5[0], x) in table],
+            "crossing_move": crossing_move(crossings, *FIG5) if all(r in known for r in FIG5) else None}
     bne = [k for k in table if table[k]["verdict"] == "BNE"]
     rbne = [k for k in table if table[k]["verdict"] == "RBNE"]
     contradictions = [{"BNE": list(p), "RBNE": list(q)} for p in bne for q in rbne if p[1] >= q[1] and p[0] <= q[0]]
-    return {"shift_with_rb_over_rs": shifts, "crossing_order": crossing_order,
+    return {"shift_with_rb_over_rs": shifts, "crossing_order": crossing_order, "fig5_pair": fig5,
             "layout_contradictions": contradictions, "bne_cells": len(bne), "rbne_cells": len(rbne)}
+
+
+def print_move(o):
+    print(f"The crossing moves from r_b/r_s = {o['rb_over_rs'][0]:g} to {o['rb_over_rs'][1]:g} by "
+          f"{o['crossing_difference']:+.3f} ± {o['error']:.3f} in ρ_b/ρ_s ({o['verdict']}; ± "
+          f"{o['error_shared']:.3f} with the crossings' shared-offset errors: {o['verdict_shared']}).")
 
 
 def print_claims(c, brief=False):
@@ -173,9 +238,16 @@ def print_claims(c, brief=False):
         print(f"\nThe curve shifts up with r_b/r_s: {v.count('up')} of {len(v)} pairs up by more than two errors, "
               f"{v.count('down')} down, {v.count('undecided')} undecided.")
     for o in c["crossing_order"]:
-        print(f"The crossing moves from r_b/r_s = {o['rb_over_rs'][0]:g} to {o['rb_over_rs'][1]:g} by "
-              f"{o['crossing_difference']:+.3f} ± {o['error']:.3f} in ρ_b/ρ_s ({o['verdict']}; ± "
-              f"{o['error_shared']:.3f} with the crossings' shared-offset errors: {o['verdict_shared']}).")
+        print_move(o)
+    f5 = c["fig5_pair"]
+    if f5["shifts"]:
+        v = [s["verdict"] for s in f5["shifts"]]
+        gaps = ", ".join(f"{s['chi_difference']:+.3f} ± {s['error']:.3f}" for s in f5["shifts"])
+        at = ", ".join(f"{s['rhob_over_rhos']:g}" for s in f5["shifts"])
+        print(f"Fig. 5's two curves, r_b/r_s = {f5['rb_over_rs'][0]:g} → {f5['rb_over_rs'][1]:g}: {gaps} at ρ_b/ρ_s = "
+              f"{at}: {v.count('up')} of {len(v)} up by more than two errors, {v.count('down')} down.")
+    if f5["crossing_move"]:
+        print_move(f5["crossing_move"])
     print(f"BNE upper left, RBNE lower right: {c['bne_cells']} BNE and {c['rbne_cells']} RBNE cells, "
           f"{len(c['layout_contradictions'])} pair(s) contradicting it"
           + "".join(f"; BNE at {x['BNE']} against RBNE at {x['RBNE']}" for x in c["layout_contradictions"]) + ".")
@@ -190,8 +262,58 @@ def fill_spread(table):
     if not cells:
         return None
     pooled, dof = pooled_sd(v for _, v in cells)
+    lo, hi = sd_interval(pooled, dof)
     return {"cells": [{"rb_over_rs": k[0], "rhob_over_rhos": k[1], "chi_per_seed": v, "sd": statistics.stdev(v)}
-                      for k, v in cells], "pooled_sd": pooled, "degrees_of_freedom": dof}
+                      for k, v in cells], "pooled_sd": pooled, "degrees_of_freedom": dof,
+            "pooled_sd_95": [lo, hi], "curve_offsets": curve_offsets(table)}
+
+
+def chi2_cdf(x, dof):
+    """P(chi-square with `dof` degrees of freedom <= x): the regularized lower incomplete gamma
+    P(dof/2, x/2) by its series (Abramowitz and Stegun 6.5.29), which converges for every x."""
+    if x <= 0:
+        return 0.0
+    a, y = dof / 2, x / 2
+    term = total = 1 / a
+    n = 0
+    while term > total * 1e-16:
+        n += 1
+        term *= y / (a + n)
+        total += term
+    return total * math.exp(-y + a * math.log(y) - math.lgamma(a))
+
+
+def chi2_quantile(p, dof):
+    lo, hi = 0.0, dof + 20 * math.sqrt(2 * dof) + 50
+    for _ in range(200):  # bisection: the cdf is monotone
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if chi2_cdf(mid, dof) < p else (lo, mid)
+    return (lo + hi) / 2
+
+
+def sd_interval(sd, dof, level=0.95):
+    """The interval of an sd estimated with `dof` degrees of freedom from independent normal values:
+    sd sqrt(dof / q) at the chi-square quantiles q of (1 + level)/2 and (1 - level)/2."""
+    return tuple(sd * math.sqrt(dof / chi2_quantile(p, dof)) for p in ((1 + level) / 2, (1 - level) / 2))
+
+
+def curve_offsets(table):
+    """Per r_b/r_s and fill k > the curve's lowest: chi of fill k minus chi of the lowest fill,
+    averaged over the curve's cells that have both, with its standard error over the cells. A mean
+    beyond its error is an offset a fill shares along its curve (one seed and r_s place the same
+    discs): then the cells' spreads are not independent, and the pooled sd's interval, which takes
+    them so, is too narrow."""
+    out = []
+    for r in sorted({k[0] for k in table}):
+        cells = [table[k] for k in sorted(table) if k[0] == r]
+        seeds = sorted({s for c in cells for s in c["seeds"]})
+        for k in seeds[1:]:
+            d = [c["chi_per_seed"][c["seeds"].index(k)] - c["chi_per_seed"][c["seeds"].index(seeds[0])]
+                 for c in cells if k in c["seeds"] and seeds[0] in c["seeds"]]
+            if len(d) > 1:
+                out.append({"rb_over_rs": r, "fills": [seeds[0], k], "cells": len(d), "mean": statistics.fmean(d),
+                            "error": statistics.stdev(d) / math.sqrt(len(d))})
+    return out
 
 
 def print_fill_spread(s, single_seed_sd):
@@ -201,8 +323,13 @@ def print_fill_spread(s, single_seed_sd):
         print(f"| {c['rb_over_rs']:g} | {c['rhob_over_rhos']:g} | {len(c['chi_per_seed'])} | "
               f"{', '.join(f'{x:.3f}' for x in c['chi_per_seed'])} | {c['sd']:.3f} |")
     n, dof = len(s["cells"]), s["degrees_of_freedom"]
+    lo, hi = s["pooled_sd_95"]
     print(f"\nThe sd of one fill's χ, pooled over {n} cell{'s' * (n != 1)} ({dof} degree{'s' * (dof != 1)} of "
-          f"freedom): {s['pooled_sd']:.3f}, against the {single_seed_sd:g} assumed for a single fill.")
+          f"freedom): {s['pooled_sd']:.3f} (95 % interval {lo:.3f}–{hi:.3f} were the cells independent), against the "
+          f"{single_seed_sd:g} assumed for a single fill.")
+    for o in s["curve_offsets"]:
+        print(f"Fill {o['fills'][1]} minus fill {o['fills'][0]} along r_b/r_s = {o['rb_over_rs']:g}, over its "
+              f"{o['cells']} cells with both: {o['mean']:+.4f} ± {o['error']:.4f}.")
 
 
 def gnuplot(script, cwd):
@@ -296,17 +423,19 @@ def main():
             print(f"| {k[0]:g} | {k[1]:g} | {len(c['seeds'])} | {c['rotations']:.3g} | {c['chi_mean']:.3f} ± "
                   f"{c['chi_error']:.3f}{one} | {base} | {c['verdict']} | {c['verdict_against_baseline'] or '—'} | {per} |")
         print()
-    print("| r_b/r_s | crossing χ = 0 at ρ_b/ρ_s | its error were the two cells' errors one shared offset | between |")
-    print("| --- | --- | --- | --- |")
+    print("| r_b/r_s | crossing χ = 0 at ρ_b/ρ_s | its error were the two cells' errors one shared offset | between "
+          "| through three neighbouring cells (parabolas) |")
+    print("| --- | --- | --- | --- | --- |")
     for r, c in crossings.items():
         if c is None:
             continue
         if c.get("rho_ratio") is None:
-            print(f"| {r:g} | — | — | {c['note']} |")
+            print(f"| {r:g} | — | — | {c['note']} | — |")
         else:
             more = f" (the first of {c['sign_changes']} sign changes)" if c.get("sign_changes", 1) > 1 else ""
+            para = ", ".join(f"{x:.3f}" for x in c["parabolas"]) or "—"
             print(f"| {r:g} | {c['rho_ratio']:.3f} ± {c['error']:.2g}{more} | ± {c['error_shared']:.2g} | "
-                  f"{c['between'][0]:g} and {c['between'][1]:g} |")
+                  f"{c['between'][0]:g} and {c['between'][1]:g} | {para} |")
     print_claims(doc["claims"], args.brief)
     if doc["fill_spread"]:
         print_fill_spread(doc["fill_spread"], args.single_seed_sd)
