@@ -20,7 +20,7 @@
 #   "$DRUMDEM" sweep plans/four_systems_100_seeds.toml --out /work/runs/four-100 --point 9
 set -euo pipefail
 [ $# -ge 1 ] || { echo "usage: run_queue.sh QUEUE [WORKERS]" >&2; exit 2; }
-queue=$(realpath "$1")
+queue=$(realpath -s "$1") # absolute, but a symlinked QUEUE stays the link: replacing it by mv works
 workers=${2:-2}
 here=$(pwd) # where the commands run: a copy of this script may live anywhere
 export DRUMDEM=${DRUMDEM:-$here/build/src/cli/drumdem}

@@ -4,7 +4,9 @@
 // interrupted or killed point resumes to the uninterrupted result, --list order, the SLURM
 // script, --status, and bad plans (exit 2 naming the key, nothing run).
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -242,6 +244,15 @@ TEST(Sweep, SbatchWritesAJobArrayOfThePlan) {
   EXPECT_NE(s.find(task), std::string::npos) << s;
   EXPECT_EQ(std::system(("bash -n " + script.string()).c_str()), 0) << "not valid bash:\n" << s;
   EXPECT_FALSE(fs::exists(dir / "out" / "points"));
+  // SLURM reads %A, %a... in --output as patterns: a '%' of the folder is written %%; a '"' is refused
+  const fs::path percent = dir / "50%";
+  ASSERT_EQ(run({"sweep", plan.string(), "--out", percent.string(), "--sbatch", script.string()}).status, 0);
+  EXPECT_NE(read(script).find("#SBATCH --output=\"" + (dir / "50%%").string() + "/slurm-%A_%a.log\"\n"),
+            std::string::npos)
+      << read(script);
+  const Result quote = run({"sweep", plan.string(), "--out", (dir / "a\"b").string(), "--sbatch", script.string()});
+  EXPECT_EQ(quote.status, 2) << quote.output;
+  EXPECT_NE(quote.output.find("--out = "), std::string::npos) << quote.output;
 }
 
 TEST(Sweep, BadPlansExitTwoNamingTheKeyAndRunNothing) {
@@ -292,6 +303,8 @@ TEST(Sweep, BadPlansExitTwoNamingTheKeyAndRunNothing) {
       {base + "[axes]\n\"fill.seed\" = [1, 2]\n[report]\nx = \"fill.seed\"\ncurves = \"fill.seed\"\n", "report.curves",
        "the same axis as report.x"},
       {base + "variant = []\n", "variant", "at least one [[variant]]"},
+      // the name goes into comment lines of the SLURM and gnuplot scripts
+      {base + "name = \"a\\nrm -rf x\"\n", "name", "without control characters"},
   };
   int i = 0;
   for (const Case& c : cases) {
@@ -423,6 +436,7 @@ TEST(Sweep, ARaisedTotalExtendsFinishedPointsToTheLongerRunsResult) {
   const Result refused = run({"sweep", other.string(), "--out", out.string()});
   EXPECT_EQ(refused.status, 2) << refused.output;
   EXPECT_NE(refused.output.find("is not the scene of point 0"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("it differs at "), std::string::npos) << refused.output;  // naming the key
 }
 
 TEST(Sweep, TwoMpiRanksGiveThePoolsResultsBitForBit) {
@@ -593,6 +607,57 @@ TEST(Sweep, InterruptedAndKilledPointsResumeToTheUninterruptedResult) {
   EXPECT_TRUE(fs::exists(out / "sweep.json"));
   EXPECT_FALSE(fs::exists(out / "chi.png"));
   EXPECT_NE(third.output.find("one point: no figure"), std::string::npos) << third.output;
+}
+
+// One process at a time runs a point: a sweep that finds its lock held (here by the test, as by a
+// second sweep on the same --out) starts nothing there. A point stopped alone (its run sent SIGTERM,
+// not the sweep) is no success: the sweep exits 1. SIGHUP to the sweep stops it like SIGTERM (129).
+// The points are started as the running binary: removing its file mid-sweep stops no later point.
+TEST(Sweep, OneProcessRunsAPointAndAStopIsNoSuccess) {
+  const fs::path dir = test_dir(), out = dir / "out", point = out / "points" / "0-seed=1";
+  const fs::path plan = write_plan(dir, "\"fill.seed\" = [1]\n", 0.6);
+  fs::create_directories(out / "locks");
+  const int fd = open((out / "locks" / "0-seed=1.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(flock(fd, LOCK_EX | LOCK_NB), 0);
+  const Result held = run({"sweep", plan.string(), "--out", out.string(), "--point", "0"});
+  EXPECT_EQ(held.status, 1) << held.output;
+  EXPECT_NE(held.output.find("being run by another sweep process"), std::string::npos) << held.output;
+  EXPECT_FALSE(fs::exists(point));
+  close(fd);
+
+  const auto running_child = [&] {
+    const nlohmann::json r = nlohmann::json::parse(read(point / "sweep-point.json"), nullptr, false);
+    return r.is_object() && r["last"]["status"] == "running" && lines(point / "timeseries.csv") >= 2
+               ? r["last"]["pid"].get<long>()
+               : 0L;
+  };
+  const pid_t sweep = start({"sweep", plan.string(), "--out", out.string()}, (dir / "sweep1.log").string());
+  long child = 0;
+  ASSERT_TRUE(wait_for([&] { return (child = running_child()) != 0; })) << read(dir / "sweep1.log");
+  kill(static_cast<pid_t>(child), SIGTERM);
+  EXPECT_EQ(wait_exit(sweep), 1) << read(dir / "sweep1.log");
+  EXPECT_EQ(read_json(point / "sweep-point.json")["last"]["status"], "interrupted");
+  EXPECT_NE(read(dir / "sweep1.log").find("1 point(s) failed"), std::string::npos) << read(dir / "sweep1.log");
+
+  const std::size_t rows = lines(point / "timeseries.csv");  // the resumed run past its start-up, signals caught
+  const pid_t again = start({"sweep", plan.string(), "--out", out.string()}, (dir / "sweep2.log").string());
+  ASSERT_TRUE(wait_for([&] { return running_child() != 0 && lines(point / "timeseries.csv") >= rows + 2; }))
+      << read(dir / "sweep2.log");
+  kill(again, SIGHUP);
+  EXPECT_EQ(wait_exit(again), 129) << read(dir / "sweep2.log");
+  EXPECT_EQ(read_json(point / "sweep-point.json")["last"]["status"], "interrupted");
+  EXPECT_NE(read(dir / "sweep2.log").find("SIGHUP"), std::string::npos) << read(dir / "sweep2.log");
+
+  const fs::path copy = dir / "drumdem-copy", two = write_plan(dir, "\"fill.seed\" = [1, 2]\n", 0.1, "two.toml");
+  fs::copy_file(DRUMDEM_EXE, copy);
+  const fs::path out2 = dir / "out2";
+  const pid_t from_copy = start_program(
+      copy.string(), {"sweep", two.string(), "--out", out2.string(), "--workers", "1"}, (dir / "sweep3.log").string());
+  ASSERT_TRUE(wait_for([&] { return fs::exists(out2 / "points" / "0-seed=1" / "sweep-point.json"); }));
+  fs::remove(copy);  // as a rebuild replaces the file
+  EXPECT_EQ(wait_exit(from_copy), 0) << read(dir / "sweep3.log");
+  EXPECT_TRUE(fs::exists(out2 / "points" / "1-seed=2" / "summary.json")) << read(dir / "sweep3.log");
 }
 
 }  // namespace

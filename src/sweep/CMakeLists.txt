@@ -2,6 +2,7 @@
 add_library(drumdem_sweep
   plan.cpp
   point_record.cpp
+  point_lock.cpp
   child_process.cpp
   pool.cpp
   mpi_dispatch.cpp

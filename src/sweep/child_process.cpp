@@ -1,4 +1,4 @@
-// posix_spawn of the point runs, non-blocking reaping, and the SIGINT/SIGTERM latch.
+// posix_spawn of the point runs, non-blocking reaping, and the SIGINT/SIGTERM/SIGHUP latch.
 #include "src/sweep/child_process.hpp"
 
 #include <fcntl.h>
@@ -22,16 +22,16 @@ namespace drumdem::sweep {
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
-struct sigaction g_old_int, g_old_term;
+struct sigaction g_old_int, g_old_term, g_old_hup;
 std::atomic<int> g_latches{0};
 
 extern "C" void latch_handler(int sig) { g_signal = sig; }
 
 }  // namespace
 
-pid_t spawn_child(const std::string& executable, const std::vector<std::string>& args, const std::string& log_path) {
+pid_t spawn_self(const std::string& argv0, const std::vector<std::string>& args, const std::string& log_path) {
   std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(executable.c_str()));
+  argv.push_back(const_cast<char*>(argv0.c_str()));
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
@@ -40,9 +40,9 @@ pid_t spawn_child(const std::string& executable, const std::vector<std::string>&
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, executable.c_str(), &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " + executable + ": " + std::strerror(rc));
+  if (rc != 0) throw std::runtime_error("cannot start " + argv0 + " (/proc/self/exe) again: " + std::strerror(rc));
   return pid;
 }
 
@@ -74,12 +74,15 @@ SignalLatch::SignalLatch() {
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, &g_old_int);
   sigaction(SIGTERM, &sa, &g_old_term);
+  sigaction(SIGHUP, nullptr, &g_old_hup);
+  if (g_old_hup.sa_handler != SIG_IGN) sigaction(SIGHUP, &sa, nullptr);
 }
 
 SignalLatch::~SignalLatch() {
   if (--g_latches > 0) return;
   sigaction(SIGINT, &g_old_int, nullptr);
   sigaction(SIGTERM, &g_old_term, nullptr);
+  sigaction(SIGHUP, &g_old_hup, nullptr);
 }
 
 int SignalLatch::pending() { return g_signal; }

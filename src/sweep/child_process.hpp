@@ -10,9 +10,11 @@
 
 namespace drumdem::sweep {
 
-// Starts `executable args...` with stdout and stderr appended to log_path (created if absent).
-// Throws std::runtime_error naming the executable if it cannot be started.
-pid_t spawn_child(const std::string& executable, const std::vector<std::string>& args, const std::string& log_path);
+// Starts this same program again, `argv0 args...`, with stdout and stderr appended to log_path
+// (created if absent). It is started as /proc/self/exe, the running binary, so that a rebuild of its
+// file while a sweep runs changes no point's build (and no resume's arithmetic). Throws
+// std::runtime_error if it cannot be started.
+pid_t spawn_self(const std::string& argv0, const std::vector<std::string>& args, const std::string& log_path);
 
 // How a child ended.
 struct ChildExit {
@@ -26,8 +28,9 @@ std::optional<ChildExit> try_reap(pid_t pid);
 // The path of the running executable (/proc/self/exe), so that points run the sweep's own build.
 std::string own_executable();
 
-// While alive, SIGINT and SIGTERM only set a flag that pending() reports (the last signal
-// caught, 0 if none); the previous handlers come back when it goes.
+// While alive, SIGINT, SIGTERM and SIGHUP only set a flag that pending() reports (the last signal
+// caught, 0 if none); the previous handlers come back when it goes. A SIGHUP ignored when it is
+// made (`nohup drumdem sweep`) stays ignored, as for a run (src/drum/stop_signals.hpp).
 class SignalLatch {
  public:
   SignalLatch();

@@ -307,8 +307,12 @@ Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
   for (const auto& [k, node] : t) {
     const std::string key(k.str());
     if (key == "name") {
-      if (!node.is_string() || node.as_string()->get().empty())
-        reject("name", toml_text(node), "must be a non-empty string" + location(node, path));
+      const auto control = [](unsigned char c) { return c < 0x20 || c == 0x7f; };
+      // the name goes into the comments of the SLURM script and of the report's gnuplot script
+      if (!node.is_string() || node.as_string()->get().empty() ||
+          std::any_of(node.as_string()->get().begin(), node.as_string()->get().end(), control))
+        reject("name", toml_text(node),
+               "must be a non-empty string without control characters (a newline, a tab)" + location(node, path));
       plan.name = node.as_string()->get();
     } else if (key == "base") {
       plan.base_scene = base_file(node, "base", path);

@@ -3,14 +3,19 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <vector>
 
 #include "src/build_info.hpp"
+#include "src/drum/scene_io.hpp"
+#include "src/drum/scene_writer.hpp"
+#include "src/error.hpp"
 #include "src/output/atomic_output.hpp"
 #include "src/output/csv_columns.hpp"
 
@@ -35,7 +40,9 @@ nlohmann::json attempt_json(const Attempt& a) {
 }
 
 // The pid of the record's last attempt if it is "running" and that process lives on this machine
-// with the folder on its command line (a pid reused by another program does not count), else 0.
+// as the point's run: its command line has --out or --resume followed by the point's folder,
+// however --out was spelt (a pid reused by another program, or a `tail -f` of the folder's log, or
+// the run of point "...seed=10" for "...seed=1", does not count); else 0.
 long live_pid(const nlohmann::json& r, const std::string& folder) {
   if (!r.is_object() || !r.contains("last") || !r["last"].is_object()) return 0;
   const nlohmann::json& last = r["last"];
@@ -45,8 +52,21 @@ long live_pid(const nlohmann::json& r, const std::string& folder) {
   const long pid = last["pid"].get<long>();
   std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline", std::ios::binary);
   const std::string cmdline{std::istreambuf_iterator<char>(in), {}};
-  const std::string tail = "points/" + fs::path(folder).filename().string();  // however --out was spelt
-  return pid > 0 && cmdline.find(tail) != std::string::npos ? pid : 0;
+  const std::string tail = "points/" + fs::path(folder).filename().string();
+  std::vector<std::string> args;
+  for (std::size_t at = 0; at < cmdline.size();) {  // NUL-separated arguments
+    const std::size_t end = std::min(cmdline.find('\0', at), cmdline.size());
+    args.push_back(cmdline.substr(at, end - at));
+    at = end + 1;
+  }
+  const auto is_folder = [&](std::string a) {
+    while (a.size() > 1 && a.back() == '/') a.pop_back();
+    return a == tail || (a.size() > tail.size() && a.compare(a.size() - tail.size(), tail.size(), tail) == 0 &&
+                         a[a.size() - tail.size() - 1] == '/');
+  };
+  for (std::size_t i = 1; i < args.size(); ++i)
+    if ((args[i - 1] == "--out" || args[i - 1] == "--resume") && is_folder(args[i])) return pid > 0 ? pid : 0;
+  return 0;
 }
 // The host of a record whose last attempt says "running" on a machine other than this one, else "".
 std::string remote_host(const nlohmann::json& r) {
@@ -63,11 +83,21 @@ FolderState folder_state(const std::string& folder, const std::string& scene_tom
   if (fs::is_regular_file(fs::path(folder) / "summary.json")) {
     std::ifstream in(fs::path(folder) / "scene.toml", std::ios::binary);
     const std::string echo{std::istreambuf_iterator<char>(in), {}};
-    if (echo == scene_toml || !fs::is_regular_file(fs::path(folder) / "checkpoint.bin")) return FolderState::finished;
+    if (same_scene(echo, scene_toml) || !fs::is_regular_file(fs::path(folder) / "checkpoint.bin"))
+      return FolderState::finished;
     return FolderState::resumable;
   }
   if (fs::is_regular_file(fs::path(folder) / "checkpoint.bin")) return FolderState::resumable;
   return FolderState::fresh;
+}
+
+bool same_scene(const std::string& echo_text, const std::string& resolved) {
+  if (echo_text == resolved) return true;
+  try {
+    return drum::to_toml(drum::parse_scene(echo_text, "scene.toml")) == resolved;
+  } catch (const InputError&) {  // not a scene this build reads: not this point's run
+    return false;
+  }
 }
 
 std::string point_folder(const Plan& plan, const std::string& out_dir, std::size_t k) {

@@ -17,6 +17,11 @@ enum class FolderState { fresh, resumable, finished };
 // change check_points lets through) and the run is resumable: `run --resume` extends it.
 FolderState folder_state(const std::string& folder, const std::string& scene_toml);
 
+// Whether a point folder's scene.toml text holds the scene `resolved` (to_toml of the plan's):
+// the same text, or the same once read and written again by this build (a build that writes a new
+// key with its default, or a number in another form, still knows its earlier points' runs).
+bool same_scene(const std::string& echo_text, const std::string& resolved);
+
 // The point's folder: OUT/points/<point_folder_name>.
 std::string point_folder(const Plan& plan, const std::string& out_dir, std::size_t k);
 

@@ -2,13 +2,18 @@
 #include "src/sweep/pool.hpp"
 
 #include <signal.h>
+#include <sys/wait.h>
 
+#include <cerrno>
 #include <chrono>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 
 #include "src/drum/checkpoint.hpp"
+#include "src/drum/stop_signals.hpp"
 #include "src/sweep/child_process.hpp"
+#include "src/sweep/point_lock.hpp"
 #include "src/sweep/point_record.hpp"
 
 namespace drumdem::sweep {
@@ -20,8 +25,26 @@ namespace {
 struct Running {
   std::size_t index;
   std::string folder;
+  PointLock lock;  // held while the point's run lives
   Attempt attempt;
   std::chrono::steady_clock::time_point started;
+};
+
+// If run_pool leaves by an exception (a record that cannot be written, a failed spawn), its
+// running children would go on unwatched, holding no lock: they are stopped as a signal stops
+// them (they checkpoint) and reaped before the error goes on.
+struct StopChildrenOnError {
+  std::vector<Running>& running;
+  const int exceptions = std::uncaught_exceptions();
+  ~StopChildrenOnError() {
+    if (std::uncaught_exceptions() == exceptions) return;
+    for (const Running& r : running) kill(static_cast<pid_t>(r.attempt.pid), SIGTERM);
+    for (const Running& r : running) {
+      int status = 0;
+      while (waitpid(static_cast<pid_t>(r.attempt.pid), &status, 0) < 0 && errno == EINTR) {
+      }
+    }
+  }
 };
 
 // The arguments of `drumdem run` for point k: a fresh start, or a resume from its checkpoint. A
@@ -56,6 +79,7 @@ double checkpoint_rotations(const std::string& folder) {
 PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
   PoolResult result;
   std::vector<Running> running;
+  const StopChildrenOnError guard{running};
   bool stopping = false, exhausted = false;
   int forwarded = 0;
   const Plan& plan = *ctx.plan;
@@ -67,24 +91,35 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
       stopping = true;
       forwarded = sig;
       for (const Running& r : running) kill(static_cast<pid_t>(r.attempt.pid), sig);
-      std::cerr << ctx.log_prefix << ": " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << ": passed on to "
-                << running.size() << " running point(s), which write their checkpoints; no new point starts\n";
+      std::cerr << ctx.log_prefix << ": " << drum::signal_name(sig) << ": passed on to " << running.size()
+                << " running point(s), which write their checkpoints; no new point starts\n";
       result.interrupted_by = sig;
     }
-    while (!stopping && !exhausted && static_cast<int>(running.size()) < slots) {
+    // a signal caught while points start ends the starting at once (it is passed on above next turn)
+    while (!stopping && !exhausted && static_cast<int>(running.size()) < slots && SignalLatch::pending() == 0) {
       const std::optional<std::size_t> k = source.next();
       if (!k) {
         exhausted = true;
         break;
       }
       const std::string folder = point_folder(plan, ctx.out_dir, *k);
-      const FolderState state = folder_state(folder, ctx.scenes.at(*k));
-      if (state == FolderState::finished) {
+      const auto finished_earlier = [&] {
+        if (folder_state(folder, ctx.scenes.at(*k)) != FolderState::finished) return false;
         ++result.skipped;
         std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << " (" << point_description(plan, *k)
                   << ") finished earlier: skipped\n";
+        return true;
+      };
+      if (finished_earlier()) continue;
+      std::optional<PointLock> lock = PointLock::try_take(folder);
+      if (!lock) {
+        std::cerr << ctx.log_prefix << ": point " << *k << "/" << total
+                  << ": being run by another sweep process (its lock is held): not started\n";
+        result.failures.push_back("point " + std::to_string(*k) + " (" + folder + "): run by another sweep process");
         continue;
       }
+      if (finished_earlier()) continue;  // by the process that held the lock a moment ago
+      const FolderState state = folder_state(folder, ctx.scenes.at(*k));
       const RecordedRun recorded = recorded_run(folder);
       if (const long busy = recorded.pid) {
         std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << ": still being run by pid " << busy
@@ -99,19 +134,20 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
         std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << ": its record says running on "
                   << recorded.remote_host << " (not checked from here; taken as ended): run here\n";
       fs::create_directories(folder);
-      Running r{*k, folder, {}, std::chrono::steady_clock::now()};
+      Running r{*k, folder, std::move(*lock), {}, std::chrono::steady_clock::now()};
       r.attempt.action = state == FolderState::resumable ? "resume" : "start";
       r.attempt.status = "running";
       r.attempt.started_unix_s = unix_time_s();
       r.attempt.start_rotations = state == FolderState::resumable ? checkpoint_rotations(folder) : 0;
       r.attempt.host = this_host();
-      r.attempt.pid = spawn_child(ctx.executable, run_arguments(ctx, *k, folder, state == FolderState::resumable),
-                                  (fs::path(folder) / "run.log").string());
-      write_point_record(plan, *k, folder, r.attempt);
+      r.attempt.pid = spawn_self(ctx.executable, run_arguments(ctx, *k, folder, state == FolderState::resumable),
+                                 (fs::path(folder) / "run.log").string());
+      running.push_back(std::move(r));  // from here the guard stops it if the record cannot be written
+      Running& started = running.back();
+      write_point_record(plan, *k, folder, started.attempt);
       std::cerr << ctx.log_prefix << ": point " << *k << "/" << total << " (" << point_description(plan, *k)
                 << "): " << (state == FolderState::resumable ? "resumed from its checkpoint" : "started") << ", pid "
-                << r.attempt.pid << "\n";
-      running.push_back(std::move(r));
+                << started.attempt.pid << "\n";
     }
     for (auto it = running.begin(); it != running.end();) {
       const std::optional<ChildExit> e = try_reap(static_cast<pid_t>(it->attempt.pid));
@@ -132,7 +168,9 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
         const std::string how =
             a.signal ? "signal " + std::to_string(a.signal) : "exit status " + std::to_string(a.exit_code);
         std::cerr << " (" << how << "; its log: " << (fs::path(it->folder) / "run.log").string() << ")";
-        if (a.status != "interrupted")
+        // An interrupted point is the sweep's own stop only if the sweep was signalled too; a
+        // signal sent to the point alone (kill PID) leaves it unfinished, which is no success.
+        if (a.status != "interrupted" || (result.interrupted_by == 0 && SignalLatch::pending() == 0))
           result.failures.push_back("point " + std::to_string(it->index) + " (" + it->folder + "): " + a.status + ", " +
                                     how);
       } else {

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <sstream>
 
+#include "src/error.hpp"
+
 namespace drumdem::sweep {
 
 namespace {
@@ -22,6 +24,21 @@ std::string job_name(const std::string& name) {
   return out;
 }
 
+// The --out folder inside the #SBATCH --output line's double quotes: '%' doubled (SLURM reads %A,
+// %a, %j... there as patterns; %% is a percent sign); a '"', a backslash or a control character,
+// which that line cannot hold, refused.
+std::string sbatch_path(const std::string& path) {
+  std::string out;
+  for (const char c : path) {
+    if (c == '"' || c == '\\' || static_cast<unsigned char>(c) < 0x20)
+      reject("--out", path,
+             "holds a '\"', a backslash or a control character, which an #SBATCH line cannot; "
+             "allowed with --sbatch: a folder name without them");
+    out += c == '%' ? std::string("%%") : std::string(1, c);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string sbatch_script(const Plan& plan, const SbatchSettings& s) {
@@ -34,7 +51,7 @@ std::string sbatch_script(const Plan& plan, const SbatchSettings& s) {
      << "#SBATCH --array=0-" << n - 1 << "\n"
      << "#SBATCH --ntasks=1\n"
      << "#SBATCH --cpus-per-task=" << s.threads_per_point << "\n"
-     << "#SBATCH --output=\"" << s.out_dir << "/slurm-%A_%a.log\"\n"  // sbatch reads a quoted path whole
+     << "#SBATCH --output=\"" << sbatch_path(s.out_dir) << "/slurm-%A_%a.log\"\n"  // sbatch reads a quoted path whole
      << "# Add your site's limits, e.g. #SBATCH --time=02:00:00 and #SBATCH --partition=...: at the time\n"
      << "# limit SLURM sends SIGTERM, the point writes its checkpoint and the next submission resumes it.\n"
      << "set -euo pipefail\n"

@@ -11,6 +11,8 @@
 #include "src/drum/checkpoint.hpp"
 #include "src/drum/drum_run.hpp"
 #include "src/drum/scene_io.hpp"
+#include "src/drum/scene_writer.hpp"
+#include "src/drum/stop_signals.hpp"
 #include "src/error.hpp"
 #include "src/input_file.hpp"
 #include "src/output/atomic_output.hpp"
@@ -50,16 +52,22 @@ std::vector<std::string> check_points(const Plan& plan, const std::string& out_d
     const fs::path folder = point_folder(plan, out_dir, k), echo = folder / "scene.toml";
     if (!fs::is_regular_file(echo)) continue;
     const std::string text = read_text(echo);
-    if (text == scenes.back()) continue;
+    if (same_scene(text, scenes.back())) continue;
     bool extends = false;
+    drum::SceneDifference d{"(not a scene this build reads)", "", ""};
     try {
-      extends = drum::extends_run(drum::parse_scene(text, echo.string()), scene) &&
-                fs::is_regular_file(folder / "checkpoint.bin");
+      const drum::Scene earlier = drum::parse_scene(text, echo.string());
+      extends = drum::extends_run(earlier, scene) && fs::is_regular_file(folder / "checkpoint.bin");
+      d = drum::first_scene_difference(drum::to_toml(earlier), scenes.back());
     } catch (const InputError&) {  // not a scene: not this point's run
     }
     if (!extends)
       throw InputError("--out " + out_dir + ": " + echo.string() + " is not the scene of point " + std::to_string(k) +
-                       " of plan " + plan.path +
+                       " of plan " + plan.path + ": it differs at " +
+                       (d.key.empty() ? std::string("(formatting)") : d.key) +
+                       (d.checkpoint_value.empty() && d.given_value.empty()
+                            ? std::string()
+                            : " (the folder's " + d.checkpoint_value + ", the plan's " + d.given_value + ")") +
                        " (the plan changed since that run, or the folder belongs to another plan; only a larger "
                        "output.rotations, with the run's checkpoint there, extends it); allowed: an --out folder of "
                        "this plan, or a new one");
@@ -141,7 +149,7 @@ void list_points(const Plan& plan, const std::string& out_dir) {
 
 [[noreturn]] void interrupted(int sig, const std::string& plan_path, const std::string& out_dir) {
   std::ostringstream os;
-  os << "sweep interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
+  os << "sweep interrupted by " << drum::signal_name(sig)
      << "; the running points wrote their checkpoints; continue with: drumdem sweep " << plan_path << " --out "
      << out_dir;
   throw drum::RunInterrupted(sig, os.str());
