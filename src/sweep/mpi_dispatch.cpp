@@ -10,6 +10,8 @@
 #include <mpi.h>
 
 #include <array>
+#include <string>
+#include <vector>
 #endif
 
 namespace drumdem::sweep {
@@ -92,6 +94,32 @@ class WorkerSource : public PointSource {
 
 bool mpi_available() { return true; }
 
+namespace {
+
+// Every rank's failures into rank 0's MpiOutcome::failures, so that its message names them all (one text a rank,
+// lines joined by newlines; a failure's text holds no newline).
+void gather_failures(MpiOutcome& out) {
+  std::string mine;
+  for (const std::string& f : out.local.failures) mine += f + "\n";
+  int length = static_cast<int>(mine.size());
+  std::vector<int> lengths(out.rank == 0 ? out.ranks : 0), offsets(lengths.size());
+  MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::string all;
+  if (out.rank == 0) {
+    for (std::size_t r = 1; r < lengths.size(); ++r) offsets[r] = offsets[r - 1] + lengths[r - 1];
+    all.resize(lengths.empty() ? 0 : static_cast<std::size_t>(offsets.back() + lengths.back()));
+  }
+  MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (out.rank != 0) return;
+  for (std::size_t at = 0; at < all.size();) {
+    const std::size_t end = all.find('\n', at);
+    out.failures.push_back(all.substr(at, end - at));
+    at = end + 1;
+  }
+}
+
+}  // namespace
+
 MpiOutcome run_mpi(const SweepContext& ctx_in, int slots_per_rank) {
   MPI_Init(nullptr, nullptr);
   MpiOutcome out;
@@ -115,6 +143,7 @@ MpiOutcome run_mpi(const SweepContext& ctx_in, int slots_per_rank) {
   out.ran = sum[0];
   out.skipped = sum[1];
   out.failed = sum[2];
+  gather_failures(out);
   MPI_Finalize();
   return out;
 }

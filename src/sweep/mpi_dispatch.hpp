@@ -13,6 +13,7 @@ struct MpiOutcome {
   int rank = 0, ranks = 1;
   PoolResult local;                              // this rank's own points
   std::size_t ran = 0, skipped = 0, failed = 0;  // summed over the ranks (rank 0 only)
+  std::vector<std::string> failures;             // every rank's (rank 0 only)
   int interrupted_by = 0;                        // any rank's signal (rank 0 only)
 };
 

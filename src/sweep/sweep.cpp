@@ -216,7 +216,7 @@ void run_sweep(const SweepOptions& o) {
     const MpiOutcome m = run_mpi(ctx, o.workers > 0 ? o.workers : 1);
     if (m.rank == 0) {
       output::write_text_atomically((fs::path(out_dir) / "plan.toml").string(), read_text(o.plan_path));
-      report_and_finish(ctx, o, m.ran, m.skipped, m.local.failures, m.failed, m.interrupted_by);
+      report_and_finish(ctx, o, m.ran, m.skipped, m.failures, m.failed, m.interrupted_by);
     } else if (m.local.interrupted_by) {
       interrupted(m.local.interrupted_by, o.plan_path, out_dir);
     }
