@@ -5,8 +5,8 @@
 # repository at a stop and unparked by the next session:
 #   bash scripts/park_runs.sh park RUNS POINT_FOLDER...   # RUNS/RUN/points/POINT -> results/parked/RUN/POINT
 #   bash scripts/park_runs.sh unpark RUNS                 # every parked point back under RUNS
-# A parked point is its folder's small files (not the pictures, which the run writes again at its
-# end, nor VTK frames) and checkpoint.bin compressed with xz (~0.5 MB for 3,620 discs, tested
+# A parked point is its folder's small files (not VTK frames, nor an unfinished point's pictures,
+# which its run writes again at its end) and checkpoint.bin compressed with xz (~0.5 MB for 3,620 discs, tested
 # before it replaces anything), with BUILD naming the commit that ran it ($DRUMDEM_COMMIT if set,
 # else the last attempt's build in its sweep-point.json). Parking replaces an earlier parked copy
 # only if the live folder has come at least as far (timeseries.csv rows; PARK_FORCE=1 overrides),
@@ -61,7 +61,10 @@ park_one() { # FOLDER: parks it, or exits non-zero leaving the earlier parked co
   xz -T1 -6 -c "$folder/checkpoint.bin" > "$dest.tmp/checkpoint.bin.xz"
   xz -t "$dest.tmp/checkpoint.bin.xz"
   # one cp for all (find then fails if it fails, which -exec ... \; would not)
-  find "$folder" -maxdepth 1 -type f ! -name 'checkpoint.bin*' ! -name '*.tmp*' ! -name '*.png' \
+  # a finished point's pictures too: a sweep skips it when it comes back, and writes them no more
+  local pictures=(! -name '*.png')
+  [ ! -f "$folder/summary.json" ] || pictures=()
+  find "$folder" -maxdepth 1 -type f ! -name 'checkpoint.bin*' ! -name '*.tmp*' "${pictures[@]}" \
     ! -name '*.vtu' -exec cp -p -t "$dest.tmp/" {} +
   build=${DRUMDEM_COMMIT:-$(recorded_commit "$folder")}
   [ -z "$build" ] || echo "$build" > "$dest.tmp/BUILD"

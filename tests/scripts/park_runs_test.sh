@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # ctest ParkScript.RoundTripAndRefusals: scripts/park_runs.sh on made-up run folders (PARK_DIR in a
 # temporary folder, nothing of the repository touched): a parked point unparks byte for byte (its
-# checkpoint through xz); unparking over an existing folder is refused (exit 1) and leaves both;
+# checkpoint through xz), a finished one with its pictures; unparking over an existing folder is refused (exit 1) and leaves both;
 # parking an older folder over a further-along parked copy is refused unless PARK_FORCE=1; a park
 # whose copy fails exits non-zero and leaves the earlier parked copy whole.
 set -euo pipefail
@@ -15,7 +15,7 @@ mkdir -p "$point"
 head -c 200000 /dev/urandom > "$point/checkpoint.bin"
 seq 1 50 > "$point/timeseries.csv"
 echo '{"last": {"drumdem": {"commit": "0123abcd"}}}' > "$point/sweep-point.json"
-echo 'x' > "$point/final.png" # pictures are not parked
+echo 'x' > "$point/final.png" # an unfinished point's pictures are not parked
 
 bash "$script" park "$tmp/runs" "$point" > /dev/null
 [ "$(cat "$PARK_DIR/sweep-a/3-seed=2/BUILD")" = 0123abcd ] || fail "BUILD is not the recorded build"
@@ -24,6 +24,16 @@ bash "$script" unpark "$tmp/fresh" > /dev/null
 back=$tmp/fresh/sweep-a/points/3-seed=2
 cmp "$point/checkpoint.bin" "$back/checkpoint.bin" || fail "the checkpoint did not come back byte for byte"
 cmp "$point/timeseries.csv" "$back/timeseries.csv" || fail "timeseries.csv did not come back"
+
+# a finished point (summary.json) keeps its pictures: a sweep skips it and draws them no more
+done_point=$tmp/runs/sweep-a/points/4-seed=3
+mkdir -p "$done_point"
+head -c 1000 /dev/urandom > "$done_point/checkpoint.bin"
+echo '{}' > "$done_point/summary.json"
+echo 'y' > "$done_point/final.png"
+bash "$script" park "$tmp/runs" "$done_point" > /dev/null
+cmp "$done_point/final.png" "$PARK_DIR/sweep-a/4-seed=3/final.png" || fail "a finished point's picture was not parked"
+rm -rf "$PARK_DIR/sweep-a/4-seed=3"
 
 # unparking over a folder that exists: refused, nothing changed
 echo changed > "$back/timeseries.csv"
