@@ -79,12 +79,18 @@ def pooled_sd(groups):
     return (math.sqrt(ss / dof) if dof > 0 else None), dof
 
 
+LOWER_BOUND_NOTE = ("± ≥: the error is a lower bound (its lag-1 autocorrelation at the estimator's cap: "
+                    "a trend across the window, or a correlation longer than it; summary.json lower_bound)")
+
+
 def with_error(entry, digits=3):
-    """A summary.json time average as "mean ± se", or "—" without a mean (not recorded)."""
+    """A summary.json time average as "mean ± se" ("mean ± ≥se" where se is a lower bound), or "—"
+    without a mean (not recorded)."""
     if entry is None or entry.get("mean") is None:
         return "—"
     se = entry.get("standard_error")  # to two significant figures: a small one is not shown as 0
-    return f"{entry['mean']:.{digits}f}" + (f" ± {se:.2g}" if se is not None else "")
+    bound = "≥" if entry.get("lower_bound") else ""
+    return f"{entry['mean']:.{digits}f}" + (f" ± {bound}{se:.2g}" if se is not None else "")
 
 
 def read_points(report_paths):
@@ -212,6 +218,8 @@ def flow_table(points):
         print(f"| {r['rpm']:g} | {r['fr']:.2f} | {with_error(r['with_drum'], 4)} | {with_error(r['free_flight'], 4)} "
               f"| {with_error(r['chi'])} | {r['orbital_big']:.2f} / {r['orbital_small']:.2f} "
               f"| {r['wall_rad_s']:.2f} | {r['rotations']:.0f} |")
+    if any((r[k] or {}).get("lower_bound") for r in rows for k in ("with_drum", "free_flight", "chi")):
+        print(f"\n{LOWER_BOUND_NOTE}.")
     if unfinished:
         print(f"\n{unfinished} point(s) not finished are left out.", file=sys.stderr)
 

@@ -130,5 +130,22 @@ TEST(BlockAverage, ShortSeriesAreTreatedAsIndependentAndSaySo) {
   EXPECT_NE(b.reason.find("independent"), std::string::npos);
 }
 
+// A window that drifts (a straight line: r -> 1) widens to the cap and says its error is a lower
+// bound; an AR(1) series of moderate phi, long enough for blocking's plateau, is no lower bound.
+TEST(BlockAverage, AWideningAtItsCapIsALowerBoundAndSaysSo) {
+  std::vector<double> line(21);
+  for (std::size_t i = 0; i < line.size(); ++i) line[i] = 0.2 + 0.003 * static_cast<double>(i);
+  const BlockAverage b = block_average(line);
+  ASSERT_TRUE(b.standard_error);
+  EXPECT_EQ(b.method, "lag-1 (AR(1))");
+  EXPECT_TRUE(b.lower_bound);
+  EXPECT_NE(b.reason.find("at its cap"), std::string::npos) << b.reason;
+  // naive error times sqrt(1.95/0.05), the cap's factor 6.2
+  EXPECT_NEAR(*b.standard_error, b.levels[0].standard_error * std::sqrt(1.95 / 0.05), 1e-12);
+  const BlockAverage a = block_average(ar1(1 << 14, 0.5, 1.0, 3));
+  EXPECT_TRUE(a.plateau);
+  EXPECT_FALSE(a.lower_bound) << a.reason;
+}
+
 }  // namespace
 }  // namespace drumdem::drum

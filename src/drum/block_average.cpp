@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace drumdem::drum {
 
@@ -77,9 +78,18 @@ BlockAverage block_average(const std::vector<double>& series) {
       series.size() >= 2 * kMinBlocks ? (n * *r.lag1_autocorrelation + 1) / (n - 3) : *r.lag1_autocorrelation;
   const double lag1 = std::clamp(phi, 0.0, kMaxLag1);
   r.ar1_standard_error = naive * std::sqrt((1 + lag1) / (1 - lag1));
+  r.lower_bound = !r.plateau && considered > 1;  // blocking's, still rising (reason above)
   if (*r.ar1_standard_error > *r.standard_error) {
     r.standard_error = r.ar1_standard_error;
     r.method = "lag-1 (AR(1))";
+    r.lower_bound = phi >= kMaxLag1;
+    if (r.lower_bound) {
+      std::ostringstream os;
+      os.precision(3);
+      os << "lag-1 autocorrelation at its cap (phi " << phi << " >= " << kMaxLag1
+         << ": a trend across the window, or a correlation longer than it), so the error is a lower bound";
+      r.reason = os.str();
+    }
   }
   r.n_eff = *r.standard_error > 0
                 ? static_cast<double>(r.samples) * (naive / *r.standard_error) * (naive / *r.standard_error)

@@ -32,8 +32,13 @@ struct BlockAverage {
   std::optional<double> lag1_autocorrelation;  // of the samples about their mean (2 samples or more)
   std::optional<double> ar1_standard_error;    // the naive SE times sqrt((1 + phi)/(1 - phi)), phi in [0, kMaxLag1]
   std::string method;                          // which estimate standard_error is: "blocking" or "lag-1 (AR(1))"
-  bool plateau = false;  // the chosen level is followed by levels that agree with it within their errors
-  std::string reason;    // why there is no standard error, or why the plateau was not reached
+  bool plateau = false;      // blocking's chosen level is followed by levels that agree with it within their errors
+                             // (blocking's own verdict; with 21 samples it has two later levels and says little)
+  bool lower_bound = false;  // standard_error is a lower bound: blocking's without a plateau, or the lag-1
+                             // widening at its cap kMaxLag1 (a trend across the window, or a correlation
+                             // longer than it)
+  std::string reason;        // why there is no standard error, why the plateau was not reached, or why
+                             // the error is a lower bound
   std::vector<BlockLevel> levels;
 };
 

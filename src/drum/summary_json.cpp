@@ -10,6 +10,7 @@ nlohmann::json block_average_json(const BlockAverage& b) {
     j["lag1_autocorrelation"] = *b.lag1_autocorrelation;
     j["standard_error_method"] = b.method;
   }
+  if (b.lower_bound) j["lower_bound"] = true;  // written only when true: older summaries stay as they were
   if (!b.reason.empty()) j["reason"] = b.reason;
   return j;
 }

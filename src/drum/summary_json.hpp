@@ -7,8 +7,9 @@
 
 namespace drumdem::drum {
 
-// mean, standard_error, samples, n_eff, block_size_samples, plateau; lag1_autocorrelation and
-// standard_error_method where the lag-1 estimate was made; reason where there is one.
+// mean, standard_error, samples, n_eff, block_size_samples, plateau; lag1_autocorrelation (the raw
+// r; the widening uses phi = (n r + 1)/(n - 3)) and standard_error_method where the lag-1 estimate
+// was made; lower_bound (true) where the error is one; reason where there is one.
 nlohmann::json block_average_json(const BlockAverage& b);
 
 // summary.json's standard_error_note: how its time averages' errors are estimated (block_average.hpp).
