@@ -136,7 +136,8 @@ def parabola_roots(curve, i, x_lin):
             disc = b * b - 4 * a * c
             found = [] if disc < 0 else [(-b + sq) / (2 * a) for sq in (math.sqrt(disc), -math.sqrt(disc))]
         lo, hi = curve[i][0], curve[i + 1][0]
-        inside = [r for r in found if lo <= r <= hi]
+        slack = 1e-9 * (hi - lo)  # a root on the bracket's end (a chi of exactly 0) may round outside it
+        inside = [min(max(r, lo), hi) for r in found if lo - slack <= r <= hi + slack]
         if inside:
             roots.append(min(inside, key=lambda r: abs(r - x_lin)))
     return roots
@@ -169,7 +170,7 @@ def crossing(curve):
                     "sign_changes": changes, "parabolas": parabola_roots(curve, i, x0)}
     if not curve:
         return None
-    where = "above" if curve[0][1] > 0 else "below"
+    where = {1: "above", -1: "below", 0: "at"}[sign(curve[0][1])]
     return {"rho_ratio": None, "note": f"no sign change on the finished cells: chi stays {where} 0 from {curve[0][0]} to {curve[-1][0]}"}
 
 

@@ -20,30 +20,31 @@
 #   "$DRUMDEM" sweep plans/four_systems_100_seeds.toml --out /work/runs/four-100 --point 9
 set -euo pipefail
 [ $# -ge 1 ] || { echo "usage: run_queue.sh QUEUE [WORKERS]" >&2; exit 2; }
-queue=$(realpath -s "$1") # absolute, but a symlinked QUEUE stays the link: replacing it by mv works
+queue=$(realpath -s "$1") # read through the path as given: a symlinked QUEUE replaced by mv is read anew
+state=$(realpath "$1")    # but its lock and records sit beside the file itself, whatever path names it
 workers=${2:-2}
 here=$(pwd) # where the commands run: a copy of this script may live anywhere
 export DRUMDEM=${DRUMDEM:-$here/build/src/cli/drumdem}
 # Held while the runner or any command it started lives (they inherit the descriptor), so a
 # second start cannot take the lines that are running.
-exec 8> "$queue.run.lock"
-flock -n 8 || { echo "run_queue.sh: $queue is already being run (lock $queue.run.lock)" >&2; exit 1; }
-touch "$queue.done"
-: > "$queue.taken" # nothing of an earlier start runs now: the lines it took are free again
+exec 8> "$state.run.lock"
+flock -n 8 || { echo "run_queue.sh: $queue is already being run (lock $state.run.lock)" >&2; exit 1; }
+touch "$state.done"
+: > "$state.taken" # nothing of an earlier start runs now: the lines it took are free again
 
 take() { # prints the first line neither done (status 0) nor taken, and marks it taken
   (
     flock 9
     while IFS= read -r line; do # a last line without its newline may be half-written: not yet taken
       [[ -z "${line//[[:space:]]/}" || "$line" =~ ^[[:space:]]*# ]] && continue
-      grep -qxF -e "0	$line" "$queue.done" && continue
-      grep -qxF -e "$line" "$queue.taken" && continue
-      printf '%s\n' "$line" >> "$queue.taken"
+      grep -qxF -e "0	$line" "$state.done" && continue
+      grep -qxF -e "$line" "$state.taken" && continue
+      printf '%s\n' "$line" >> "$state.taken"
       printf '%s\n' "$line"
       exit 0
     done < "$queue"
     exit 1
-  ) 9> "$queue.lock" 8>&-
+  ) 9> "$state.lock" 8>&-
 }
 
 worker() { # exits 1 if a line it ran failed
@@ -52,7 +53,7 @@ worker() { # exits 1 if a line it ran failed
     echo "$(date -u +%FT%TZ) worker $1 starts: $line"
     status=0
     (cd "$here" && nice -n 19 bash -c "$line") || status=$?
-    (flock 9; printf '%s\t%s\n' "$status" "$line" >> "$queue.done") 9> "$queue.lock"
+    (flock 9; printf '%s\t%s\n' "$status" "$line" >> "$state.done") 9> "$state.lock"
     echo "$(date -u +%FT%TZ) worker $1 ends ($status): $line"
     [ "$status" -eq 0 ] || failed=1
   done

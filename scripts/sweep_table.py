@@ -79,8 +79,9 @@ def pooled_sd(groups):
     return (math.sqrt(ss / dof) if dof > 0 else None), dof
 
 
-LOWER_BOUND_NOTE = ("± ≥: the error is a lower bound (its lag-1 autocorrelation at the estimator's cap: "
-                    "a trend across the window, or a correlation longer than it; summary.json lower_bound)")
+LOWER_BOUND_NOTE = ("± ≥: the error is a lower bound (its lag-1 autocorrelation at the estimator's cap, or "
+                    "blocking without a plateau: a trend across the window, or a correlation longer than it; "
+                    "summary.json lower_bound)")
 
 
 def with_error(entry, digits=3):
@@ -174,6 +175,10 @@ def row_stats(points, seed_key, spread=0.0, h_spread_mm=0.0):
         "spin": tuple(statistics.fmean(p["omega_rad_s"][s]["mean"] for p in points) for s in (big, small)),
         "chi_per_seed": [p["chi"]["mean"] for p in seeds],
         "species": (big, small),
+        # one run's error that is a lower bound (summary.json lower_bound): "≥" in the tables
+        "lower_bound": {name: len(points) == 1 and bool(get(points[0]).get("lower_bound"))
+                        for name, get in (("chi", lambda p: p["chi"]), ("h_b_mm", lambda p: p["h_m"][big]),
+                                          ("h_s_mm", lambda p: p["h_m"][small]))},
     }
 
 
@@ -182,7 +187,9 @@ def markdown_cells(s):
     one = " (1 seed)" if s["seeds"] == 1 else ""
     (c, ce), (hb, hbe), (hs, hse), (bed, bede) = s["chi"], s["h_b_mm"], s["h_s_mm"], s["bed_mm"]
     bed_cell = f"{bed:.2f}" + (f" ± {bede:.2f}" if s["seeds"] > 1 else "")
-    return (f"{s['seeds']} | {s['rotations']:.0f} | {c:.3f} ± {ce:.3f}{one} | {hb:.2f} ± {hbe:.2f} | {hs:.2f} ± {hse:.2f} "
+    ge = {k: "≥" if v else "" for k, v in s.get("lower_bound", {}).items()}
+    return (f"{s['seeds']} | {s['rotations']:.0f} | {c:.3f} ± {ge.get('chi', '')}{ce:.3f}{one} "
+            f"| {hb:.2f} ± {ge.get('h_b_mm', '')}{hbe:.2f} | {hs:.2f} ± {ge.get('h_s_mm', '')}{hse:.2f} "
             f"| {bed_cell} "
             f"| {s['orbital'][0]:.2f} / {s['orbital'][1]:.2f} | {s['spin'][0]:.2f} / {s['spin'][1]:.2f} "
             f"| {', '.join(f'{x:.3f}' for x in s['chi_per_seed'])}")

@@ -5,7 +5,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "src/error.hpp"
@@ -19,10 +18,15 @@ inline std::string read_input_file(const std::string& path, const std::string& k
     throw InputError(where + "is a folder, not a " + kind + "; allowed: " + allowed);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(where + "cannot be read (" + std::strerror(errno) + "); allowed: " + allowed);
-  std::ostringstream os;
-  os << in.rdbuf();
+  // istream::read reports a failed read (EIO) as badbit; `os << in.rdbuf()` would lose it
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (!in) break;
+  }
   if (in.bad()) throw InputError(where + "could not be read to its end; allowed: " + allowed);
-  return os.str();
+  return text;
 }
 
 }  // namespace drumdem

@@ -34,6 +34,7 @@ pid_t start_program(const std::string& program, const std::vector<std::string>& 
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     if (!freopen(log.c_str(), "w", stdout)) _exit(126);
+    signal(SIGHUP, SIG_DFL);  // as in a terminal: a ctest run under nohup would pass its ignored SIGHUP on
     dup2(fileno(stdout), STDERR_FILENO);
     execv(program.c_str(), argv.data());
     _exit(127);
@@ -655,6 +656,7 @@ TEST(Sweep, OneProcessRunsAPointAndAStopIsNoSuccess) {
   const pid_t from_copy = start_program(
       copy.string(), {"sweep", two.string(), "--out", out2.string(), "--workers", "1"}, (dir / "sweep3.log").string());
   ASSERT_TRUE(wait_for([&] { return fs::exists(out2 / "points" / "0-seed=1" / "sweep-point.json"); }));
+  ASSERT_FALSE(fs::exists(out2 / "points" / "1-seed=2")) << "point 1 began before the binary was removed";
   fs::remove(copy);  // as a rebuild replaces the file
   EXPECT_EQ(wait_exit(from_copy), 0) << read(dir / "sweep3.log");
   EXPECT_TRUE(fs::exists(out2 / "points" / "1-seed=2" / "summary.json")) << read(dir / "sweep3.log");

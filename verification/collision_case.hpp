@@ -44,7 +44,8 @@ struct CollisionCase {
 };
 
 // Reads and validates every case; throws InputError naming the case, key and value.
-// The case file's text (an InputError naming --cases if it is a folder or unreadable), and its cases.
+// The case file's text (an InputError "case file PATH: ..." that names --cases in what it allows, if it is a folder or
+// unreadable), and its cases.
 std::string read_case_file(const std::string& path);
 std::vector<CollisionCase> load_cases(const std::string& path);
 std::vector<CollisionCase> parse_cases(const std::string& json_text, const std::string& origin);

@@ -82,8 +82,11 @@ BlockAverage block_average(const std::vector<double>& series) {
   if (*r.ar1_standard_error > *r.standard_error) {
     r.standard_error = r.ar1_standard_error;
     r.method = "lag-1 (AR(1))";
-    r.lower_bound = phi >= kMaxLag1;
-    if (r.lower_bound) {
+    // still a lower bound if blocking's rose to its last level (a correlation longer than its
+    // blocks, which one lag cannot measure either), and one if phi is at its cap
+    const bool capped = phi >= kMaxLag1;
+    r.lower_bound = r.lower_bound || capped;
+    if (capped) {
       std::ostringstream os;
       os.precision(3);
       os << "lag-1 autocorrelation at its cap (phi " << phi << " >= " << kMaxLag1

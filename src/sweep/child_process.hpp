@@ -1,6 +1,6 @@
 #pragma once
 // The sweep's child processes: each point is `drumdem run ...` in a process of its own
-// (posix_spawn), so a crash of one point does not take the sweep down, and SIGINT/SIGTERM to
+// (posix_spawn), so a crash of one point does not take the sweep down, and SIGINT/SIGTERM/SIGHUP to
 // the sweep are caught and passed on to the children, which checkpoint and stop.
 #include <sys/types.h>
 

@@ -38,8 +38,10 @@ struct StopChildrenOnError {
   const int exceptions = std::uncaught_exceptions();
   ~StopChildrenOnError() {
     if (std::uncaught_exceptions() == exceptions) return;
-    for (const Running& r : running) kill(static_cast<pid_t>(r.attempt.pid), SIGTERM);
+    for (const Running& r : running)
+      if (r.attempt.pid > 0) kill(static_cast<pid_t>(r.attempt.pid), SIGTERM);  // never 0: the whole group
     for (const Running& r : running) {
+      if (r.attempt.pid <= 0) continue;
       int status = 0;
       while (waitpid(static_cast<pid_t>(r.attempt.pid), &status, 0) < 0 && errno == EINTR) {
       }
@@ -155,29 +157,32 @@ PoolResult run_pool(const SweepContext& ctx, PointSource& source, int slots) {
         ++it;
         continue;
       }
-      Attempt& a = it->attempt;
+      // Out of `running` before anything can throw: the guard must not signal a reaped (and maybe
+      // reused) pid. Its lock is held until its record is written, at the end of this block.
+      Running done = std::move(*it);
+      it = running.erase(it);
+      Attempt& a = done.attempt;
       a.exit_code = e->exit_code;
       a.signal = e->signal;
-      a.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->started).count();
+      a.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - done.started).count();
       a.status = status_of(e->exit_code, e->signal,
-                           folder_state(it->folder, ctx.scenes.at(it->index)) == FolderState::finished);
-      write_point_record(plan, it->index, it->folder, a);
-      std::cerr << ctx.log_prefix << ": point " << it->index << "/" << total << ": " << a.status << " after "
+                           folder_state(done.folder, ctx.scenes.at(done.index)) == FolderState::finished);
+      write_point_record(plan, done.index, done.folder, a);
+      std::cerr << ctx.log_prefix << ": point " << done.index << "/" << total << ": " << a.status << " after "
                 << a.wall_seconds << " s";
       if (a.status != "finished") {
         const std::string how =
             a.signal ? "signal " + std::to_string(a.signal) : "exit status " + std::to_string(a.exit_code);
-        std::cerr << " (" << how << "; its log: " << (fs::path(it->folder) / "run.log").string() << ")";
+        std::cerr << " (" << how << "; its log: " << (fs::path(done.folder) / "run.log").string() << ")";
         // An interrupted point is the sweep's own stop only if the sweep was signalled too; a
         // signal sent to the point alone (kill PID) leaves it unfinished, which is no success.
         if (a.status != "interrupted" || (result.interrupted_by == 0 && SignalLatch::pending() == 0))
-          result.failures.push_back("point " + std::to_string(it->index) + " (" + it->folder + "): " + a.status + ", " +
-                                    how);
+          result.failures.push_back("point " + std::to_string(done.index) + " (" + done.folder + "): " + a.status +
+                                    ", " + how);
       } else {
         ++result.ran;
       }
       std::cerr << "\n";
-      it = running.erase(it);
     }
     if (running.empty() && (stopping || exhausted)) break;
     poll_pause();

@@ -3,7 +3,7 @@
 // PointSource (a counter for the local pool, rank 0 of an MPI job for the other ranks). A point
 // whose folder holds summary.json of its scene is skipped, one with a checkpoint is resumed
 // (`run --resume`, with the point's scene: a larger output.rotations extends the run), any other
-// starts. On SIGINT/SIGTERM the pool passes the signal to its children, takes no new
+// starts. On SIGINT, SIGTERM or SIGHUP the pool passes the signal to its children, takes no new
 // point, and waits for the children to write their checkpoints and stop.
 #include <cstddef>
 #include <optional>

@@ -181,6 +181,8 @@ void report_and_finish(const SweepContext& ctx, const SweepOptions& o, std::size
 void run_sweep(const SweepOptions& o) {
   check_flags(o);
   const Plan plan = load_plan(o.plan_path);
+  // its text as read now: written to OUT/plan.toml at the end, whatever became of the file since
+  const std::string plan_text = read_text(o.plan_path);
   const std::string out_dir = o.out_dir.empty() ? "sweep-" + fs::path(o.plan_path).stem().string() : o.out_dir;
   const std::size_t n = point_count(plan);
   if (o.point && *o.point >= n)
@@ -201,10 +203,11 @@ void run_sweep(const SweepOptions& o) {
   const int threads = o.threads_per_point;
   if (!o.sbatch_path.empty()) {
     check_sbatch_target(plan, o.sbatch_path);
-    fs::create_directories(out_dir);  // SLURM writes the tasks' logs there
     const SbatchSettings s{own_executable(), fs::absolute(o.plan_path).string(), fs::absolute(out_dir).string(),
                            threads};
-    output::write_text_atomically(o.sbatch_path, sbatch_script(plan, s));
+    const std::string script = sbatch_script(plan, s);  // refuses an --out its lines cannot hold
+    fs::create_directories(out_dir);                    // SLURM writes the tasks' logs there
+    output::write_text_atomically(o.sbatch_path, script);
     std::cout << o.sbatch_path << ": SLURM job array of " << n << " tasks (submit with: sbatch " << o.sbatch_path
               << ")\n";
     return;
@@ -215,7 +218,7 @@ void run_sweep(const SweepOptions& o) {
   if (o.mpi) {
     const MpiOutcome m = run_mpi(ctx, o.workers > 0 ? o.workers : 1);
     if (m.rank == 0) {
-      output::write_text_atomically((fs::path(out_dir) / "plan.toml").string(), read_text(o.plan_path));
+      output::write_text_atomically((fs::path(out_dir) / "plan.toml").string(), plan_text);
       report_and_finish(ctx, o, m.ran, m.skipped, m.failures, m.failed, m.interrupted_by);
     } else if (m.local.interrupted_by) {
       interrupted(m.local.interrupted_by, o.plan_path, out_dir);
@@ -223,7 +226,7 @@ void run_sweep(const SweepOptions& o) {
     return;
   }
   fs::create_directories(out_dir);
-  output::write_text_atomically((fs::path(out_dir) / "plan.toml").string(), read_text(o.plan_path));
+  output::write_text_atomically((fs::path(out_dir) / "plan.toml").string(), plan_text);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int slots = o.point ? 1 : o.workers > 0 ? o.workers : std::max(1, cores / threads);
   CountingSource source(o.point.value_or(0), o.point ? *o.point + 1 : n);

@@ -25,7 +25,7 @@ struct SweepOptions {
 };
 
 // Runs the mode the options select. Throws InputError (bad plan or flags, exit 2),
-// drum::RunInterrupted (SIGINT/SIGTERM: the running points checkpointed, exit 130/143) and
+// drum::RunInterrupted (SIGINT/SIGTERM/SIGHUP: the running points checkpointed, exit 130/143/129) and
 // std::runtime_error when a point failed (exit 1; its sweep-point.json and run.log say why).
 void run_sweep(const SweepOptions& options);
 

@@ -47,6 +47,10 @@ def edge_cases():
         c = pd.crossing(curve)
         if c.get("rho_ratio") != 2 or not math.isclose(c["error"], 0.2) or not math.isclose(c["error_shared"], 0.2):
             sys.exit(f"crossing({curve}) = {c}; expected 2 +/- 0.2")
+    # a root exactly on the bracket's end is kept by its parabola (rounding once put it just outside)
+    c = pd.crossing([(1, 0.1, 0.01), (2, 0.05, 0.01), (3, 0.0, 0.01)])
+    if c.get("parabolas") != [3]:
+        sys.exit(f"the parabola of a curve ending at chi = 0: {c}")
     # chi-square quantiles of 13 degrees of freedom (tables: 5.009 and 24.736)
     if abs(pd.chi2_quantile(0.025, 13) - 5.009) > 1e-3 or abs(pd.chi2_quantile(0.975, 13) - 24.736) > 1e-3:
         sys.exit("chi2_quantile(13) off the tables")
