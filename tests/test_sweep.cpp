@@ -339,6 +339,7 @@ TEST(Sweep, BadFlagsExitTwoNamingTheFlagAndWriteNothing) {
       {{"--out", o, "--sbatch", plan.string()}, "is the plan"},
       {{"--out", o, "--sbatch", DRUMDEM_SCENES "/small_test.toml"}, "a scene the plan reads"},
       {{"--out", plan.string(), "--status"}, "is not a folder"},
+      {{"--out", plan.string()}, "is not a folder"},  // the pool, which made the point folders under it
   };
   for (const auto& [flags, what] : cases) {
     std::vector<std::string> args = p;

@@ -184,6 +184,9 @@ void run_sweep(const SweepOptions& o) {
   // its text as read now: written to OUT/plan.toml at the end, whatever became of the file since
   const std::string plan_text = read_text(o.plan_path);
   const std::string out_dir = o.out_dir.empty() ? "sweep-" + fs::path(o.plan_path).stem().string() : o.out_dir;
+  // a file there would pass the checks below and fail only at the first point's folder (exit 4)
+  if (std::error_code ec; fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
+    reject("--out", out_dir, "is not a folder; allowed: a new folder, or the --out folder of a sweep of this plan");
   const std::size_t n = point_count(plan);
   if (o.point && *o.point >= n)
     reject("--point", *o.point, "allowed: a point index from 0 to " + std::to_string(n - 1) + " (see --list)");
