@@ -129,6 +129,10 @@ bool writes_a_new_folder(const RunOptions& opt) {
 
 RunResult run_drum(const Scene& scene, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
+  // From the start: a stop signal while the run sets up (reads its checkpoint, builds the packing)
+  // is held until the first step, which writes a checkpoint and stops (exit 128 + signal), rather
+  // than killing a run that a sweep would then record as killed.
+  std::optional<StopSignals> signals(std::in_place);
   validate(scene);
   const std::string resolved = to_toml(scene);
   std::string resume_path;
@@ -156,7 +160,6 @@ RunResult run_drum(const Scene& scene, const RunOptions& opt) {
     run.start();
   }
 
-  std::optional<StopSignals> signals(std::in_place);
   settle(run);
   SampleRecorder record(run);
   start_rotation(run, record, resume_path);
