@@ -285,4 +285,55 @@ std::vector<Disc> discs_in_rows_in_circle(const std::vector<Species>& species, c
   return discs;
 }
 
+std::vector<Disc> add_discs_in_holes(std::vector<Disc> placed, const std::vector<Species>& species,
+                                     const std::vector<std::size_t>& counts, double radius_m, std::uint64_t seed) {
+  double r_max = 0;
+  for (const Species& sp : species) r_max = std::max(r_max, sp.radius_m);
+  const double gap = 0.02 * r_max, big_r = radius_m - gap;  // as the rows keep (discs_in_rows_in_circle)
+  std::vector<std::size_t> missing;                         // species indices, largest first
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    const auto have = static_cast<std::size_t>(
+        std::count_if(placed.begin(), placed.end(), [k](const Disc& d) { return d.species == k; }));
+    if (have < counts[k]) missing.insert(missing.end(), counts[k] - have, k);
+  }
+  std::stable_sort(missing.begin(), missing.end(),
+                   [&](std::size_t a, std::size_t b) { return species[a].radius_m > species[b].radius_m; });
+  // a cell list over the circle's square, cells one largest contact reach wide
+  const double cell = 2 * r_max + gap;
+  const auto n = static_cast<std::size_t>(std::ceil(2 * radius_m / cell)) + 1;
+  std::vector<std::vector<std::size_t>> cells(n * n);
+  auto index = [&](double v) {
+    return std::min(n - 1, static_cast<std::size_t>(std::max(0.0, (v + radius_m) / cell)));
+  };
+  for (std::size_t q = 0; q < placed.size(); ++q) cells[index(placed[q].y_m) * n + index(placed[q].x_m)].push_back(q);
+  Random rng(seed ^ 0x9e3779b97f4a7c15ULL);  // not the rows' stream
+  constexpr std::size_t tries = 2'000'000;
+  for (const std::size_t k : missing) {
+    const double r = species[k].radius_m, lim = big_r - r;
+    bool ok = false;
+    double x = 0, y = 0;
+    for (std::size_t t = 0; t < tries && !ok && lim > 0; ++t) {
+      x = rng.uniform(-lim, lim);
+      y = rng.uniform(-lim, lim);
+      if (x * x + y * y > lim * lim) continue;
+      ok = true;
+      const std::size_t gx = index(x), gy = index(y);
+      for (std::size_t cy = gy > 0 ? gy - 1 : 0; ok && cy <= std::min(gy + 1, n - 1); ++cy)
+        for (std::size_t cx = gx > 0 ? gx - 1 : 0; ok && cx <= std::min(gx + 1, n - 1); ++cx)
+          for (const std::size_t q : cells[cy * n + cx]) {
+            const double dx = x - placed[q].x_m, dy = y - placed[q].y_m;
+            const double reach = r + species[placed[q].species].radius_m + gap;
+            if (dx * dx + dy * dy < reach * reach) {
+              ok = false;
+              break;
+            }
+          }
+    }
+    if (!ok) break;  // no hole for this one: the caller says how many fit
+    placed.push_back(Disc{x, y, 0, 0, 0, k});
+    cells[index(y) * n + index(x)].push_back(placed.size() - 1);
+  }
+  return placed;
+}
+
 }  // namespace drumdem

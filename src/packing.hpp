@@ -42,6 +42,16 @@ std::vector<Disc> random_discs_in_circle(const std::vector<Species>& species, co
 std::vector<Disc> discs_in_rows_in_circle(const std::vector<Species>& species, const std::vector<std::size_t>& counts,
                                           double radius_m, std::uint64_t seed);
 
+// The discs of counts[] that `placed` lacks (those discs_in_rows_in_circle found no row for),
+// added by random sequential addition into the holes between them inside the circle of radius
+// `radius_m` about the origin, with the rows' gap (0.02 r_max) to every disc and to the circle;
+// largest first, up to 2e6 tries a disc, from `seed`. Returns `placed` with those that found room
+// appended: fewer than asked if some found none. A fill the rows hold is never passed here, so
+// its placement stays as it was; one that the rows miss by a few discs (5,566 of 5,569 at rb/rs =
+// 2, fill.seed 3) fits.
+std::vector<Disc> add_discs_in_holes(std::vector<Disc> placed, const std::vector<Species>& species,
+                                     const std::vector<std::size_t>& counts, double radius_m, std::uint64_t seed);
+
 // Area of the circular segment of height h (0 <= h <= 2 r) of a circle of radius r.
 double circular_segment_area_m2(double radius_m, double height_m);
 

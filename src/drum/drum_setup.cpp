@@ -106,6 +106,9 @@ std::vector<Disc> initial_placement(const Scene& s, const std::vector<std::size_
   std::vector<Disc> discs = discs_in_rows_in_circle(species, counts, drum_radius_m(s), s.fill.seed);
   std::size_t wanted = 0;
   for (const std::size_t c : counts) wanted += c;
+  // the rows' last few, if any, into the holes between them (a fill the rows hold is untouched)
+  if (discs.size() < wanted)
+    discs = add_discs_in_holes(std::move(discs), species, counts, drum_radius_m(s), s.fill.seed);
   if (discs.size() < wanted) {
     std::ostringstream os;
     os << "the fill cannot fit: " << wanted << " discs are needed but only " << discs.size()

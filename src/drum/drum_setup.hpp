@@ -25,7 +25,8 @@ double fill_disc_count(const Scene& s, std::size_t species);
 double fill_area_m2(const Scene& s);
 
 // Overlap-free, randomly mixed placement in rows from the top of the drum down, the drum at
-// rest (discs_in_rows_in_circle, src/packing.hpp); the discs then fall and settle under
+// rest (discs_in_rows_in_circle, src/packing.hpp; where the rows fall a few discs short, those
+// go into the holes between them, add_discs_in_holes); the discs then fall and settle under
 // gravity. Throws InputError when the fill cannot fit.
 std::vector<Disc> initial_placement(const Scene& s, const std::vector<std::size_t>& counts);
 
