@@ -302,6 +302,7 @@ Plan parse_plan(const std::string& toml_text_in, const std::string& path) {
   }
   Plan plan;
   plan.path = path;
+  plan.text = toml_text_in;
   plan.name = fs::path(path).stem().string();
   std::optional<std::vector<std::string>> order;
   for (const auto& [k, node] : t) {

@@ -30,6 +30,7 @@ struct Axis {
 
 struct Plan {
   std::string path;                     // the plan file as given
+  std::string text;                     // its text as read (the sweep writes it to OUT/plan.toml)
   std::string name;                     // `name`, else the file's stem
   std::string base_scene;               // the base scene file (absolute), or "" for the built-in S-type
                                         // (or for a base axis)

@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string read_text(const fs::path& p) {
-  return read_input_file(p.string(), "sweep file", "a plan and the scene.toml of its points' folders, readable");
+  return read_input_file(p.string(), "point file", "the scene.toml of a point's folder, readable");
 }
 
 // Every point's scene loads and validates; a point folder already there holds this point's run,
@@ -119,14 +119,11 @@ void check_sbatch_target(const Plan& plan, const std::string& file) {
                  "; allowed: another file for the script");
 }
 
-// --status reads a sweep's folder: a file there is a typing error; no folder at all is a sweep not
-// started (or a mistyped --out), which the status says in so many words.
-void check_status_folder(const std::string& out_dir) {
-  std::error_code ec;
-  if (!fs::exists(out_dir, ec))
+// --status reads a sweep's folder (a file there run_sweep has refused already): no folder at all is a
+// sweep not started (or a mistyped --out), which the status says in so many words.
+void say_if_no_folder(const std::string& out_dir) {
+  if (std::error_code ec; !fs::exists(out_dir, ec))
     std::cout << "(no folder " << out_dir << ": no point of this plan has run there)\n";
-  else if (!fs::is_directory(out_dir, ec))
-    reject("--out", out_dir, "is not a folder; allowed: the --out folder of a sweep of this plan");
 }
 
 void list_points(const Plan& plan, const std::string& out_dir) {
@@ -180,9 +177,7 @@ void report_and_finish(const SweepContext& ctx, const SweepOptions& o, std::size
 
 void run_sweep(const SweepOptions& o) {
   check_flags(o);
-  const Plan plan = load_plan(o.plan_path);
-  // its text as read now: written to OUT/plan.toml at the end, whatever became of the file since
-  const std::string plan_text = read_text(o.plan_path);
+  const Plan plan = load_plan(o.plan_path);  // its text as read now goes to OUT/plan.toml, whatever becomes of the file
   const std::string out_dir = o.out_dir.empty() ? "sweep-" + fs::path(o.plan_path).stem().string() : o.out_dir;
   // a file there would pass the checks below and fail only at the first point's folder (exit 4)
   if (std::error_code ec; fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
@@ -194,7 +189,7 @@ void run_sweep(const SweepOptions& o) {
 
   if (o.list) return list_points(plan, out_dir);
   if (o.status) {
-    check_status_folder(out_dir);
+    say_if_no_folder(out_dir);
     return print_status(plan, out_dir, scenes, std::cout);
   }
   if (o.report) {
@@ -221,7 +216,7 @@ void run_sweep(const SweepOptions& o) {
   if (o.mpi) {
     const MpiOutcome m = run_mpi(ctx, o.workers > 0 ? o.workers : 1);
     if (m.rank == 0) {
-      output::write_text_atomically((fs::path(out_dir) / "plan.toml").string(), plan_text);
+      output::write_text_atomically((fs::path(out_dir) / "plan.toml").string(), plan.text);
       report_and_finish(ctx, o, m.ran, m.skipped, m.failures, m.failed, m.interrupted_by);
     } else if (m.local.interrupted_by) {
       interrupted(m.local.interrupted_by, o.plan_path, out_dir);
@@ -229,7 +224,7 @@ void run_sweep(const SweepOptions& o) {
     return;
   }
   fs::create_directories(out_dir);
-  output::write_text_atomically((fs::path(out_dir) / "plan.toml").string(), plan_text);
+  output::write_text_atomically((fs::path(out_dir) / "plan.toml").string(), plan.text);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int slots = o.point ? 1 : o.workers > 0 ? o.workers : std::max(1, cores / threads);
   CountingSource source(o.point.value_or(0), o.point ? *o.point + 1 : n);
