@@ -441,6 +441,41 @@ TEST(Sweep, ARaisedTotalExtendsFinishedPointsToTheLongerRunsResult) {
   EXPECT_NE(refused.output.find("it differs at "), std::string::npos) << refused.output;  // naming the key
 }
 
+// An --out whose points/ holds runs under names no point of the plan has (another plan's, or
+// this plan's before its axes changed) is refused before anything runs or is written, its
+// plan.toml kept; --status and --list still answer, the first with a note.
+TEST(Sweep, AnOutFolderOfAnotherPlansPointsIsRefusedAndKept) {
+  const fs::path dir = test_dir(), out = dir / "out";
+  const fs::path plan = write_plan(dir, "\"fill.seed\" = [1, 2]\n");
+  const fs::path stranger = out / "points" / "0-seed=7";
+  fs::create_directories(stranger);
+  std::ofstream(stranger / "scene.toml") << "# another plan's point\n";
+  std::ofstream(out / "plan.toml") << "# the other plan\n";
+  const std::string before = listing(out);
+  const Result refused = run({"sweep", plan.string(), "--out", out.string(), "--workers", "2"});
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("--out = " + out.string() + ": " + out.string() +
+                                "/points holds 1 point folder(s) of no point of this plan (0-seed=7)"),
+            std::string::npos)
+      << refused.output;
+  for (const char* mode : {"--report", "--point"}) {
+    std::vector<std::string> args{"sweep", plan.string(), "--out", out.string(), mode};
+    if (std::string(mode) == "--point") args.push_back("0");
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 2) << mode << ": " << r.output;
+    EXPECT_NE(r.output.find("of no point of this plan (0-seed=7)"), std::string::npos) << mode << ": " << r.output;
+  }
+  EXPECT_EQ(listing(out), before) << "a refused sweep changed the output folder";
+  const Result status = run({"sweep", plan.string(), "--out", out.string(), "--status"});
+  EXPECT_EQ(status.status, 0) << status.output;
+  EXPECT_NE(status.output.find("of no point of this plan (0-seed=7)"), std::string::npos) << status.output;
+  EXPECT_EQ(run({"sweep", plan.string(), "--out", out.string(), "--list"}).status, 0);
+  // A folder with no run in it (a user's notes) is no point folder.
+  fs::remove(stranger / "scene.toml");
+  const Result report = run({"sweep", plan.string(), "--out", out.string(), "--report"});
+  EXPECT_EQ(report.status, 0) << report.output;
+}
+
 TEST(Sweep, TwoMpiRanksGiveThePoolsResultsBitForBit) {
 #ifndef DRUMDEM_MPIEXEC
   GTEST_SKIP() << "MPI not found at configure time";
@@ -525,8 +560,28 @@ TEST(Sweep, StatusSaysWhereEveryPointStandsAndWritesNothing) {
   EXPECT_NE(stopped.output.find("1\tstopped\t"), std::string::npos) << stopped.output;
   EXPECT_EQ(listing(out), listing_before) << "--status changed the output folder";
 
-  // An attempt recorded on another machine: its pid means nothing here, so it is not judged.
+  // A live process given the same point of another sweep's folder is not this point's run (it
+  // was, before the process's working directory resolved the folder); one given this very
+  // folder by a relative path is.
   nlohmann::json record = read_json(point / "sweep-point.json");
+  const auto held_by = [&](const fs::path& given) {
+    const pid_t holder =
+        start_program("/bin/sh", {"-c", "sleep 60; :", "sh", "--out", given.string()}, (dir / "holder.log").string());
+    EXPECT_TRUE(wait_for(
+        [&] { return read("/proc/" + std::to_string(holder) + "/cmdline").find("--out") != std::string::npos; }));
+    record["last"]["pid"] = holder;
+    std::ofstream(point / "sweep-point.json") << record.dump(2);
+    const Result r = run(status_args);
+    kill(holder, SIGKILL);
+    wait_exit(holder);
+    return r.output;
+  };
+  const std::string elsewhere = held_by(dir / "another-sweep" / "points" / point.filename());
+  EXPECT_NE(elsewhere.find("1\tstopped\t"), std::string::npos) << elsewhere;
+  const std::string relative = held_by(fs::relative(point));
+  EXPECT_NE(relative.find("1\trunning (pid "), std::string::npos) << relative;
+
+  // An attempt recorded on another machine: its pid means nothing here, so it is not judged.
   record["last"]["host"] = "another-host";
   std::ofstream(point / "sweep-point.json") << record.dump(2);
   const Result remote = run(status_args);

@@ -42,7 +42,8 @@ nlohmann::json attempt_json(const Attempt& a) {
 // The pid of the record's last attempt if it is "running" and that process lives on this machine
 // as the point's run: its command line has --out or --resume followed by the point's folder,
 // however --out was spelt (a pid reused by another program, or a `tail -f` of the folder's log, or
-// the run of point "...seed=10" for "...seed=1", does not count); else 0.
+// the run of point "...seed=10" for "...seed=1", or of the same point in another sweep's folder,
+// does not count); else 0.
 long live_pid(const nlohmann::json& r, const std::string& folder) {
   if (!r.is_object() || !r.contains("last") || !r["last"].is_object()) return 0;
   const nlohmann::json& last = r["last"];
@@ -59,10 +60,19 @@ long live_pid(const nlohmann::json& r, const std::string& folder) {
     args.push_back(cmdline.substr(at, end - at));
     at = end + 1;
   }
+  // The process's own working directory resolves a relative folder it was given; where it cannot
+  // be read (another user's process) the folder's last two names must match.
+  std::error_code ec;
+  const fs::path cwd = fs::read_symlink("/proc/" + std::to_string(pid) + "/cwd", ec);
+  const fs::path here = ec ? fs::path() : fs::weakly_canonical(folder, ec);
   const auto is_folder = [&](std::string a) {
     while (a.size() > 1 && a.back() == '/') a.pop_back();
-    return a == tail || (a.size() > tail.size() && a.compare(a.size() - tail.size(), tail.size(), tail) == 0 &&
-                         a[a.size() - tail.size() - 1] == '/');
+    const bool tail_matches =
+        a == tail || (a.size() > tail.size() && a.compare(a.size() - tail.size(), tail.size(), tail) == 0 &&
+                      a[a.size() - tail.size() - 1] == '/');
+    if (!tail_matches || here.empty()) return tail_matches;
+    std::error_code e;
+    return fs::weakly_canonical(cwd / a, e) == here && !e;
   };
   for (std::size_t i = 1; i < args.size(); ++i)
     if ((args[i - 1] == "--out" || args[i - 1] == "--resume") && is_folder(args[i])) return pid > 0 ? pid : 0;

@@ -75,6 +75,30 @@ std::vector<std::string> check_points(const Plan& plan, const std::string& out_d
   return scenes;
 }
 
+// Folders under OUT/points that hold a point's run (a scene.toml or a sweep-point.json) under a
+// name no point of this plan has: another plan's, or this plan's before its axes changed (folders
+// are named by index and values). A sweep there would run every point afresh beside them and
+// replace OUT/plan.toml, the one record of what they were.
+std::vector<std::string> foreign_point_folders(const Plan& plan, const std::string& out_dir) {
+  std::vector<std::string> names, foreign;
+  for (std::size_t k = 0; k < point_count(plan); ++k) names.push_back(point_folder_name(plan, k));
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(fs::path(out_dir) / "points", ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_directory() && std::find(names.begin(), names.end(), name) == names.end() &&
+        (fs::exists(e.path() / "scene.toml") || fs::exists(e.path() / "sweep-point.json")))
+      foreign.push_back(name);
+  }
+  std::sort(foreign.begin(), foreign.end());
+  return foreign;
+}
+
+std::string foreign_note(const std::string& out_dir, const std::vector<std::string>& foreign) {
+  return out_dir + "/points holds " + std::to_string(foreign.size()) + " point folder(s) of no point of this plan (" +
+         foreign.front() + (foreign.size() > 1 ? ", ..." : "") +
+         "): another plan's, or this plan's before its axes changed (folders are named by index and values)";
+}
+
 void reject_combination(const char* a, const char* b) {
   throw InputError(std::string(a) + " with " + b +
                    ": allowed: one of --list, --report, --status, --sbatch, --point K, --mpi "
@@ -187,11 +211,20 @@ void run_sweep(const SweepOptions& o) {
     reject("--point", *o.point, "allowed: a point index from 0 to " + std::to_string(n - 1) + " (see --list)");
   std::vector<std::string> scenes = check_points(plan, out_dir);
 
+  const std::vector<std::string> foreign = foreign_point_folders(plan, out_dir);
+
   if (o.list) return list_points(plan, out_dir);
   if (o.status) {
     say_if_no_folder(out_dir);
-    return print_status(plan, out_dir, scenes, std::cout);
+    print_status(plan, out_dir, scenes, std::cout);
+    if (!foreign.empty()) std::cout << "(" << foreign_note(out_dir, foreign) << ")\n";
+    return;
   }
+  if (!foreign.empty())
+    reject("--out", out_dir,
+           foreign_note(out_dir, foreign) +
+               "; allowed: the --out folder of this plan, or a new one (nothing was run "
+               "or written)");
   if (o.report) {
     const ReportResult r = write_report(plan, out_dir, scenes);
     std::cout << r.json_path << ": " << r.finished << " of " << r.points << " points finished\n"
