@@ -275,6 +275,26 @@ TEST(Reference2d, FrictionlessElasticObliqueContactKeepsItsSpeeds) {
   EXPECT_EQ(r.omega_i_final_rad_s, 0.0);
 }
 
+// A damping whose effect lies below the solver's tolerance is none (phased::kNegligibleDamping):
+// Q1 with A = 1e-30 s rebounded at e_n = 1.034 (its stick's end, at tau ~ 1e-50, came out of the
+// round-off) and with 1e-66 s GSL's step failed; now both are the undamped contact, and a damping
+// just above the limit still counts.
+TEST(Reference2d, ANegligibleDampingIsTheUndampedContact) {
+  CollisionCase c = cases_2d()[0];  // Q1: 35 deg, mu 0.5
+  c.dissipation_a_s = 0;
+  const Reference2dResult undamped = solve_reference_collision_2d(reference_2d_inputs(c));
+  for (const double a_s : {1e-300, 1e-66, 1e-30}) {
+    c.dissipation_a_s = a_s;
+    const Reference2dResult r = solve_reference_collision_2d(reference_2d_inputs(c));
+    EXPECT_EQ(r.e_n, undamped.e_n) << a_s;
+    EXPECT_EQ(r.e_t, undamped.e_t) << a_s;
+  }
+  c.dissipation_a_s = 1e-12;  // b ~ 1e-7: 1 - e_n moves by about that
+  const Reference2dResult damped = solve_reference_collision_2d(reference_2d_inputs(c));
+  EXPECT_LT(damped.e_n, undamped.e_n - 1e-9);
+  EXPECT_GT(damped.e_n, undamped.e_n - 1e-5);
+}
+
 TEST(Reference2d, BadInputsNameTheField) {
   const Reference2dInputs good = reference_2d_inputs(cases_2d()[0]);
   auto expect_field = [](Reference2dInputs in, const std::string& field) {

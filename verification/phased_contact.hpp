@@ -15,6 +15,12 @@
 namespace drumdem::verification::phased {
 
 constexpr std::size_t kMaxDim = 10;
+
+// A scaled damping b (1 - e_n ~ b) below which both reference solvers take the contact as
+// undamped: the effect lies far below their tolerance, while with b > 0 the contact starts in
+// stick, whose end, at tau ~ b^2 (1e-50 for A ~ 1e-30 s with the study's discs), cannot be
+// located (a rebound above e = 1 came out of the round-off, or GSL's step failed).
+constexpr double kNegligibleDamping = 1e-20;
 using Vec = std::array<double, kMaxDim>;
 enum class Variable { u_forward, tau, u_backward };
 

@@ -283,6 +283,7 @@ Reference2dResult solve_reference_collision_2d(const Reference2dInputs& in) {
 
   Problem pb;
   pb.b = (in.eta_n / in.k_n) * std::pow(in.k_n / m_eff, 0.4) * std::pow(v, 0.2);
+  if (pb.b < phased::kNegligibleDamping) pb.b = 0.0;
   pb.end = in.end;
   pb.law = in.law;
   // No slip at touch and no tangential relative motion (head-on, no spins, wall at rest): by

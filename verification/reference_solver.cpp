@@ -255,7 +255,7 @@ Outcome solve_dimensionless(const Problem& pb) {
 
 Problem dimensionless_normal_problem(double b, EndCriterion end, double rel_tol) {
   Problem pb;
-  pb.b = b;
+  pb.b = b < phased::kNegligibleDamping ? 0.0 : b;
   pb.end = end;
   pb.rel_tol = rel_tol;
   return pb;
