@@ -65,8 +65,8 @@ void validate(const ContactSettings& c, const std::string& p) {
   if (!(c.friction_mu >= 0) || !std::isfinite(c.friction_mu))
     reject(p + "friction_mu", c.friction_mu, "must be a finite number >= 0");
   if (!(c.c_tn > 0) || !std::isfinite(c.c_tn)) reject(p + "c_tn", c.c_tn, "must be > 0 (3.21 or 3.2180654597)");
-  if (!(c.impact_speed_floor_m_s > 0))
-    reject(p + "impact_speed_floor_m_s", c.impact_speed_floor_m_s, "must be > 0 [m/s]");
+  if (!(c.impact_speed_floor_m_s > 0) || !std::isfinite(c.impact_speed_floor_m_s))
+    reject(p + "impact_speed_floor_m_s", c.impact_speed_floor_m_s, "must be a finite number > 0 [m/s]");
   if (!(c.max_overlap_fraction > 0 && c.max_overlap_fraction < 1))
     reject(p + "max_overlap_fraction", c.max_overlap_fraction, "must lie in (0, 1)");
 }

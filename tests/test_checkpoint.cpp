@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -420,6 +421,50 @@ TEST(Checkpoint, ResumeWithALargerTotalExtendsTheRun) {
   EXPECT_TRUE(slurp(a + "/scene.toml") == slurp(b + "/scene.toml"));
   EXPECT_NE(slurp(b + "/summary.json"), short_summary);
   EXPECT_EQ(read_checkpoint(b + "/checkpoint.bin").run.rotations_target, 0.3);
+}
+
+// A resume refused by the checkpoint's own state (here its integrator, written as another's with the
+// checksum made good) leaves a finished run's folder as it was: summary.json and scene.toml kept,
+// so that a plain resume, or the sweep, still finds the run finished. Before, the extension's
+// summary.json had gone and scene.toml named the new total by the time the refusal came.
+TEST(Checkpoint, AResumeRefusedByTheCheckpointsStateLeavesTheFolderAsItWas) {
+  const std::string dir = fresh_dir("refused_resume");
+  ASSERT_TRUE(run_drum(extension_scene("0.1"), quiet(dir)).finished);
+  Checkpoint c = read_checkpoint(dir + "/checkpoint.bin");
+  c.integrator = "gear5";
+  write_checkpoint(dir + "/checkpoint.bin", c);
+  const std::string summary = slurp(dir + "/summary.json"), scene = slurp(dir + "/scene.toml");
+  RunOptions resume = quiet(dir);
+  resume.resume_dir = dir;
+  const std::string msg = input_error([&] { run_drum(extension_scene("0.15"), resume); });
+  EXPECT_NE(msg.find("integrator \"gear5\", the scene's is \"verlet\""), std::string::npos) << msg;
+  EXPECT_EQ(slurp(dir + "/summary.json"), summary);
+  EXPECT_EQ(slurp(dir + "/scene.toml"), scene);
+}
+
+// A checkpoint whose schedules are out of range (one edited, its checksum made good) is refused as
+// a damaged one: a next checkpoint at -1e300 held the rotation loop adding the interval for ever,
+// deaf to SIGTERM.
+TEST(Checkpoint, ScheduleCountersOutOfRangeAreRefused) {
+  const std::string dir = fresh_dir("bad_schedule");
+  ASSERT_TRUE(run_drum(extension_scene("0.1"), quiet(dir)).finished);
+  const Checkpoint good = read_checkpoint(dir + "/checkpoint.bin");
+  for (const auto& [name, edit] : std::vector<std::pair<std::string, std::function<void(RunCounters&)>>>{
+           {"next checkpoint", [](RunCounters& r) { r.next_checkpoint_rotations = -1e300; }},
+           {"next sample", [](RunCounters& r) { r.next_sample_rotations = NAN; }},
+           {"next sample", [](RunCounters& r) { r.next_sample_rotations = INFINITY; }},
+           {"rotations", [](RunCounters& r) { r.rotations = -1; }}}) {
+    Checkpoint c = good;
+    edit(c.run);
+    const std::string path = dir + "/edited.bin";
+    write_checkpoint(path, c);
+    const std::string msg = input_error([&] { read_checkpoint(path); });
+    EXPECT_NE(msg.find("its " + name + " at "), std::string::npos) << msg;
+  }
+  Checkpoint off = good;  // a schedule that is off (infinite) is one
+  off.run.next_checkpoint_rotations = INFINITY;
+  write_checkpoint(dir + "/off.bin", off);
+  EXPECT_EQ(read_checkpoint(dir + "/off.bin").run.next_checkpoint_rotations, INFINITY);
 }
 
 // A run whose first total is off the sampling grid (0.17 with a sample every 0.05) samples its

@@ -220,6 +220,84 @@ TEST(HostileInput, InstabilityAdviceNamesDtSWhenDtSSetTheStep) {
   EXPECT_EQ(r.output.find("fraction_of_tc"), std::string::npos) << r.output;
 }
 
+// ---- (8) the review of 2026-12-24: schedules, names, empty paths, collisions without a reference
+
+// An interval below the round-off of the count it is added to never moved the schedule on: a
+// checkpoint interval of 1e-300 wrote checkpoints for ever, deaf to SIGTERM.
+TEST(HostileInput, OutputIntervalsBelowTheirFloorsAreRefused) {
+  expect_refused("ckpt_tiny", {"output.checkpoint_every_rotations=1e-300"},
+                 {"output.checkpoint_every_rotations = 1e-300", ">= 1e-06 (or 0: off)"});
+  expect_refused("sample_zero", {"output.sample_every_rotations=0"}, {"output.sample_every_rotations = 0", ">= 1e-06"});
+  expect_refused("fine_tiny", {"output.fine_sample_s=1e-300"}, {"output.fine_sample_s = 1e-300", ">= 1e-09"});
+}
+
+TEST(HostileInput, AnInfiniteImpactSpeedFloorIsRefused) {
+  expect_refused("floor_inf", {"contact.impact_speed_floor_m_s=inf"},
+                 {"contact.impact_speed_floor_m_s = inf", "finite number > 0"});
+}
+
+// A species' name heads columns of timeseries.csv, which has no quoting.
+TEST(HostileInput, NamesThatWouldBreakTheTimeSeriesOrTheLogAreRefused) {
+  expect_refused("name_comma", {"species[0].name=a,b"}, {"species[0].name = \"a,b\"", "commas or double quotes"});
+  expect_refused("name_quote", {"species[1].name=a\"b"}, {"species[1].name = \"a\\\"b\""});
+  expect_refused("name_newline", {"materials[0].name=a\nb"}, {"materials[0].name = \"a\\u000ab\"", "control"});
+}
+
+// The gate's collisions of a scene whose contact never ends have no reference solution: an input
+// error naming the collision, not an exit 1 with the solver's words alone.
+TEST(HostileInput, AContactThatNeverEndsFailsTheGateAsBadInput) {
+  expect_refused("a_huge", {"materials[0].dissipation_a_s=1e300"},
+                 {"the gate's collision", "has no reference solution", "dissipation_a_s"});
+}
+
+// "" (an unset shell variable) names no folder: `--resume ""` ran afresh, `run ""` the built-in
+// scene.
+TEST(HostileInput, EmptyPathsAreRefused) {
+  const std::string dir = fresh_dir("hostile", "empty_paths");
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{{"run", small_scene, "--resume", "", "--out", dir + "/out"},
+                                             {"run", small_scene, "--out", ""},
+                                             {"run", "", "--out", dir + "/out"},
+                                             {"collide", "--cases", ""},
+                                             {"verify", small_scene, "--json", ""}}) {
+    const auto r = run_drumdem(args, dir + "/log");
+    EXPECT_EQ(r.status, 2) << args[2] << ": " << r.output;
+    EXPECT_NE(r.output.find(": \"\" names no file or folder"), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
+// Flags of the verification commands out of range: exit 2 naming the flag, no folder made.
+TEST(HostileInput, VerificationFlagsOutOfRangeAreRefused) {
+  const std::string dir = fresh_dir("hostile", "verification_flags"),
+                    cases = std::string(DRUMDEM_TEST_DATA) + "/public_cases.json";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> refused = {
+      {{"collide", "--cases", cases, "--dt", "inf"}, "--dt = inf"},
+      {{"collide", "--cases", cases, "--steps-per-tc", "1e300"}, "--steps-per-tc = 1e+300"},
+      {{"collide", "--cases", cases, "--flight-steps", "1e300"}, "--flight-steps = 1e+300"},
+      {{"stress", "--discs", "-1", "--out", dir + "/out"}, "--discs"},
+      {{"workprecision", "--cases", cases, "--id", "nope", "--out", dir + "/out"}, "--id = nope"},
+      {{"workprecision", "--cases", cases, "--discs", "0", "--out", dir + "/out"}, "--discs"},
+      {{"verify", small_scene, "--full", "--workers", "0", "--out", dir + "/out"}, "--workers = 0"},
+      {{"verify", small_scene, "--full", "--seed-step", "0", "--out", dir + "/out"}, "--seed-step = 0"},
+  };
+  for (const auto& [args, what] : refused) {
+    const auto r = run_drumdem(args, dir + "/log");
+    EXPECT_EQ(r.status, 2) << what << ": " << r.output;
+    EXPECT_NE(r.output.find(what), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
+// A case file nested thousands deep overflowed the stack in the serialiser of its error message.
+TEST(HostileInput, ACaseFileNestedTooDeepIsRefused) {
+  const std::string dir = fresh_dir("hostile", "deep_json"), path = dir + "/deep.json";
+  spit(path, "{\"cases\": " + std::string(100000, '[') + std::string(100000, ']') + "}");
+  const auto r = run_drumdem({"collide", "--cases", path}, dir + "/log");
+  EXPECT_EQ(r.status, 2) << r.output.substr(0, 400);
+  EXPECT_NE(r.output.find("must nest at most 32 levels deep"), std::string::npos) << r.output.substr(0, 400);
+}
+
 TEST(HostileInput, UnknownSubcommandIsNamedWithTheAllowedOnes) {
   const std::string dir = fresh_dir("hostile", "subcommand");
   const auto r = run_drumdem({"rnu", "scene.toml"}, dir + "/log");

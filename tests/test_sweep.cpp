@@ -332,8 +332,8 @@ TEST(Sweep, BadFlagsExitTwoNamingTheFlagAndWriteNothing) {
   const std::vector<std::string> p{"sweep", plan.string()};
   const std::string o = out.string();
   const std::pair<std::vector<std::string>, std::string> cases[] = {
-      {{"--out", o, "--sbatch", ""}, "--sbatch = ''"},
-      {{"--out", ""}, "--out = ''"},
+      {{"--out", o, "--sbatch", ""}, "--sbatch: \"\" names no file or folder"},
+      {{"--out", ""}, "--out: \"\" names no file or folder"},
       {{"--out", o, "--workers", "0"}, "--workers = 0"},
       {{"--out", o, "--workers", "2", "--list"}, "--workers = 2"},
       {{"--out", o, "--sbatch", plan.string()}, "is the plan"},

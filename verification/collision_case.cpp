@@ -24,6 +24,16 @@ const char* to_string(Partner p) {
 namespace {
 using nlohmann::json;
 
+// A value as an error message shows it: its JSON, cut to a line.
+std::string shown(const json& v) {
+  const std::string text = v.dump();
+  return text.size() <= 80 ? text : text.substr(0, 77) + "...";
+}
+
+// A case file nests three deep; the limit refuses a document that would take the serialiser (and
+// the recursion of its error messages) thousands of levels deep.
+constexpr int kMaxDepth = 32;
+
 struct Reader {
   const json& inputs;
   std::string where;  // "cases[2] (P3).inputs."
@@ -40,7 +50,7 @@ struct Reader {
       if (fallback) return *fallback;
       reject(where + key, "(missing)", "a number is required");
     }
-    if (!v->is_number()) reject(where + key, v->dump(), "must be a number");
+    if (!v->is_number()) reject(where + key, shown(*v), "must be a number");
     return v->get<double>();
   }
   std::string text(const std::string& key, std::optional<std::string> fallback = std::nullopt) {
@@ -49,7 +59,7 @@ struct Reader {
       if (fallback) return *fallback;
       reject(where + key, "(missing)", "a string is required");
     }
-    if (!v->is_string()) reject(where + key, v->dump(), "must be a string");
+    if (!v->is_string()) reject(where + key, shown(*v), "must be a string");
     return v->get<std::string>();
   }
   void positive(const std::string& key, double v, const char* unit) {
@@ -70,12 +80,12 @@ Partner parse_partner(const std::string& key, const std::string& v) {
 CollisionCase parse_case(const json& j, std::size_t index) {
   CollisionCase c;
   std::string label = "cases[" + std::to_string(index) + "]";
-  if (!j.is_object()) reject(label, j.dump(), "must be an object");
+  if (!j.is_object()) reject(label, shown(j), "must be an object");
   if (!j.contains("id") || !j["id"].is_string()) reject(label + ".id", "(missing)", "a string id is required");
   c.id = j["id"].get<std::string>();
   label += " (" + c.id + ")";
   if (j.contains("description") && !j["description"].is_string())
-    reject(label + ".description", j["description"].dump(), "must be a string");
+    reject(label + ".description", shown(j["description"]), "must be a string");
   c.description = j.value("description", "");
   if (!j.contains("inputs") || !j["inputs"].is_object())
     reject(label + ".inputs", "(missing)", "an object is required");
@@ -178,7 +188,7 @@ CollisionCase parse_case(const json& j, std::size_t index) {
                                                 "tangential_law",
                                                 "wall_geometry",
                                                 "lever_arm"};
-    if (!known.count(key)) reject(r.where + key, value.dump(), "unknown key");
+    if (!known.count(key)) reject(r.where + key, shown(value), "unknown key");
   }
   if (j.contains("outputs") && j["outputs"].is_object())
     for (const auto& [key, value] : j["outputs"].items())
@@ -190,7 +200,12 @@ CollisionCase parse_case(const json& j, std::size_t index) {
 std::vector<CollisionCase> parse_cases(const std::string& text, const std::string& origin) {
   json doc;
   try {
-    doc = json::parse(text);
+    doc = json::parse(text, [&](int depth, json::parse_event_t, json&) {
+      if (depth > kMaxDepth)
+        reject(origin, "(nested " + std::to_string(depth) + " deep)",
+               "a case file must nest at most " + std::to_string(kMaxDepth) + " levels deep");
+      return true;
+    });
   } catch (const json::exception& e) {  // parse_error, and out_of_range for a number beyond a double (1e505)
     reject(origin, "(not JSON)", std::string("the file must be JSON: ") + e.what());
   }

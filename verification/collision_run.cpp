@@ -125,12 +125,24 @@ EndFrame end_frame(const CollisionCase& c, const System& sys, double t_end) {
 }  // namespace
 
 CollisionOutcome simulate_collision(const CollisionCase& c, const CollisionOptions& opt) {
-  if (opt.dt_s && !(*opt.dt_s > 0)) reject("--dt", *opt.dt_s, "must be > 0 [s]");
-  if (!opt.dt_s && !(opt.steps_per_tc > 0)) reject("--steps-per-tc", opt.steps_per_tc, "must be > 0");
-  if (!(opt.flight_steps >= 0) || !std::isfinite(opt.flight_steps))
-    reject("--flight-steps", opt.flight_steps, "must be a finite number >= 0");
+  // At most kMaxStepsPerTc steps a contact and kMaxFlightSteps before it: beyond any measurement's
+  // need, and within what the step count (100 t_c at most) can hold.
+  constexpr double kMaxStepsPerTc = 1e7, kMaxFlightSteps = 1e6;
+  if (opt.dt_s && !(*opt.dt_s > 0 && std::isfinite(*opt.dt_s)))
+    reject("--dt", *opt.dt_s, "must be a finite number > 0 [s]");
+  if (!opt.dt_s && !(opt.steps_per_tc > 0 && opt.steps_per_tc <= kMaxStepsPerTc))
+    reject("--steps-per-tc", opt.steps_per_tc, "must lie in (0, " + std::to_string(int(kMaxStepsPerTc)) + "]");
+  if (!(opt.flight_steps >= 0 && opt.flight_steps <= kMaxFlightSteps))
+    reject("--flight-steps", opt.flight_steps, "must lie in [0, " + std::to_string(int(kMaxFlightSteps)) + "]");
   const double t_hertz = elastic_duration(c);
+  if (!(t_hertz > 0 && std::isfinite(t_hertz)))
+    reject("case " + c.id + ": its elastic contact time", t_hertz,
+           "must be a finite number > 0 [s]: the case's radii, densities, moduli, thickness and impact speed give "
+           "none (a value beyond a double's range on the way)");
   const double dt = opt.dt_s ? *opt.dt_s : t_hertz / opt.steps_per_tc;
+  if (opt.dt_s && !(t_hertz / dt <= kMaxStepsPerTc))
+    reject("--dt", dt,
+           "must be at least t_c / 1e7 = " + std::to_string(t_hertz / kMaxStepsPerTc) + " s for case " + c.id);
   const double v_n0 = c.impact_speed_m_s * std::cos(c.impact_angle_deg * std::numbers::pi / 180.0);
 
   const double t0 = -opt.flight_steps * dt;

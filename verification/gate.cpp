@@ -162,7 +162,20 @@ std::vector<SceneCollision> scene_collisions(const drum::Scene& s) {
                      number(angle, "%.0f") + " deg";
           sc.collision.id = sc.label;
           sc.reference.id = sc.label;
-          attach_reference(sc.collision, sc.reference);
+          try {
+            attach_reference(sc.collision, sc.reference);
+          } catch (const InputError&) {
+            throw;
+          } catch (const std::runtime_error& e) {  // the reference solver's own failure: the scene's contact law
+            std::ostringstream os;
+            os.precision(6);
+            os << "the gate's collision " << sc.label << " (E " << sc.collision.youngs_i_pa << " and "
+               << sc.collision.youngs_j_pa << " Pa, A = " << sc.collision.dissipation_a_s
+               << " s, mu = " << sc.collision.mu << ") has no reference solution: " << e.what()
+               << "; allowed: materials (youngs_modulus_pa, dissipation_a_s or restitution and "
+                  "restitution_speed_m_s) and contact settings under which such a collision ends";
+            throw InputError(os.str());
+          }
           out.push_back(std::move(sc));
         }
     }

@@ -61,7 +61,7 @@ void add_advise(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "advise",
       "the step (or tolerance) each integrator needs for a collision-error target, and its cost per rotation");
-  sub->add_option("scene", args->scene_path, "scene file (TOML); none: the built-in S-type scene");
+  sub->add_option("scene", args->scene_path, "scene file (TOML); none: the built-in S-type scene")->check(a_path());
   sub->add_option("--set", args->overrides, "override a scene key (repeatable)");
   sub->add_option("--target-en-error", args->target_en,
                   "largest absolute e_n error allowed over the scene's collisions (e.g. 1e-4)");
@@ -72,7 +72,7 @@ void add_advise(CLI::App& app) {
                 "time from the bench's prepared state (established flow; prepared and cached on first use, which "
                 "takes as long as the scene's settling, spin-up and one rotation) instead of the initial fill");
   sub->add_option("--cache", args->cache_dir, "bench cache folder for --flow (default as drumdem bench)");
-  sub->add_option("--json", args->json_out, "also write the advice as JSON to this file");
+  sub->add_option("--json", args->json_out, "also write the advice as JSON to this file")->check(a_path());
   sub->callback([args] {
     using namespace verification;
     if (!(args->target_en > 0) && !(args->target_tc > 0))

@@ -22,7 +22,7 @@ struct BenchArgs {
 void add_bench(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* sub = app.add_subcommand("bench", "per-step cost of a scene in established flow (no scene: S-type)");
-  sub->add_option("scene", a->scene_path, "scene file (TOML)");
+  sub->add_option("scene", a->scene_path, "scene file (TOML)")->check(a_path());
   sub->add_option("--set", a->overrides, "override a scene key (repeatable)");
   sub->add_option("--threads", a->options.threads, "OpenMP threads (default: OMP_NUM_THREADS, else every core)")
       ->check(CLI::Range(1, 1024));

@@ -59,7 +59,9 @@ void run_convergence(const std::vector<verification::CollisionCase>& cases, cons
 void add_collide(CLI::App& app) {
   auto args = std::make_shared<CollideArgs>();
   CLI::App* sub = app.add_subcommand("collide", "run binary-collision cases and compare them with the reference");
-  sub->add_option("--cases", args->cases_path, "case file (JSON, schema of tests/data/public_cases.json)")->required();
+  sub->add_option("--cases", args->cases_path, "case file (JSON, schema of tests/data/public_cases.json)")
+      ->check(a_path())
+      ->required();
   sub->add_option("--id", args->ids, "run only these case ids (repeatable)");
   sub->add_option("--integrator", args->integrator, "time integrator (see `drumdem integrators`)");
   auto* spt = sub->add_option("--steps-per-tc", args->steps_per_tc, "steps per elastic contact time (default 200)");
@@ -67,7 +69,7 @@ void add_collide(CLI::App& app) {
   spt->excludes(dt);
   sub->add_option("--flight-steps", args->flight_steps,
                   "steps of free flight before the touch (default 2.5: the onset mid-step; 0: on a step boundary)");
-  sub->add_option("--json", args->json_out, "also write the results as one JSON object to this file");
+  sub->add_option("--json", args->json_out, "also write the results as one JSON object to this file")->check(a_path());
   sub->add_option("--write-reference", args->write_reference,
                   "write the case file again with every case's outputs set to drumdem's 2-D reference solution "
                   "(no simulation)");

@@ -3,6 +3,17 @@
 #include <CLI/CLI.hpp>
 
 namespace drumdem::cli {
+// For every flag that names a file or folder: CLI11 takes "" as given, and "" names none (a
+// `--resume ""` would otherwise run afresh, a `run ""` the built-in scene).
+inline CLI::Validator a_path(const std::string& allowed = "a path") {
+  return CLI::Validator(
+      [allowed](std::string& s) {
+        return s.empty() ? "\"\" names no file or folder (an unset shell variable?); allowed: " + allowed
+                         : std::string();
+      },
+      "PATH", "a_path");
+}
+
 void add_collide(CLI::App& app);
 void add_integrators(CLI::App& app);
 void add_run(CLI::App& app);

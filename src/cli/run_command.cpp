@@ -33,13 +33,15 @@ std::string verify_or_skip(const drum::Scene& scene, const RunArgs& args) {
 void add_run(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "run a drum scene (no scene: the built-in S-type scene)");
-  sub->add_option("scene", args->scene_path, "scene file (TOML); see docs/scenes.md");
+  sub->add_option("scene", args->scene_path, "scene file (TOML); see docs/scenes.md")->check(a_path());
   sub->add_option("--set", args->overrides, "override a scene key, e.g. --set output.rotations=10 (repeatable)");
   CLI::Option* out =
-      sub->add_option("--out", args->options.out_dir, "output folder (default drumdem-out; with --resume, DIR)");
+      sub->add_option("--out", args->options.out_dir, "output folder (default drumdem-out; with --resume, DIR)")
+          ->check(a_path());
   sub->add_option("--resume", args->options.resume_dir,
                   "continue the run whose checkpoint.bin is in DIR (the scene comes from the checkpoint; a scene "
-                  "file or --set given as well must agree with it); see docs/checkpoint.md");
+                  "file or --set given as well must agree with it); see docs/checkpoint.md")
+      ->check(a_path());
   sub->add_flag("--overwrite", args->options.overwrite,
                 "start afresh in an --out folder that holds an earlier run's results (checkpoint, time series, "
                 "summary, snapshots, vtk/), deleting them first; without it such a folder is refused");

@@ -141,10 +141,10 @@ void run_stress(const StressArgs& a) {
 void add_stress(CLI::App& app) {
   auto a = std::make_shared<StressArgs>();
   CLI::App* sub = app.add_subcommand("stress", "largest stable step of each integrator, and extreme inputs");
-  sub->add_option("--cases", a->cases_path, "collision case file (needs P1, P3, P8)");
+  sub->add_option("--cases", a->cases_path, "collision case file (needs P1, P3, P8)")->check(a_path());
   sub->add_option("--integrator", a->integrators, "integrators (default: all fixed-step ones)");
-  sub->add_option("--discs", a->discs, "discs in the loaded pile (default 300)");
-  sub->add_option("--out", a->out_dir, "output folder (default stress-out)");
+  sub->add_option("--discs", a->discs, "discs in the loaded pile (default 300)")->check(CLI::Range(2, 1000000));
+  sub->add_option("--out", a->out_dir, "output folder (default stress-out)")->check(a_path());
   sub->callback([a] { run_stress(*a); });
 }
 

@@ -38,7 +38,6 @@ ChiLadder ladder_from(const drum::Scene& scene, const VerifyArgs& a) {
     reject("--window", a.window, "allowed: rotations at the end of each run, > 0 and below --rotations");
   if (a.seeds < 2) reject("--seeds", a.seeds, "allowed: an integer >= 2 (independent fills)");
   if (!(a.seed_step >= 0 && a.seed_step <= 0.2)) reject("--seed-step", a.seed_step, "allowed: a dt/t_c in (0, 0.2]");
-  if (a.workers < 0) reject("--workers", a.workers, "allowed: an integer >= 1");
   l.rotations = a.rotations;
   l.window_rotations = a.window > 0 ? a.window : a.rotations / 2;
   if (a.seed_step > 0) l.seed_dt_over_tc = a.seed_step;
@@ -55,13 +54,14 @@ void add_verify(CLI::App& app) {
   auto args = std::make_shared<VerifyArgs>();
   CLI::App* sub = app.add_subcommand(
       "verify", "check a scene's collisions, step and momentum budget before a run (no scene: the built-in S-type)");
-  sub->add_option("scene", args->scene_path, "scene file (TOML); see docs/scenes.md");
+  sub->add_option("scene", args->scene_path, "scene file (TOML); see docs/scenes.md")->check(a_path());
   sub->add_option("--set", args->overrides, "override a scene key, e.g. --set time_step.fraction_of_tc=0.05");
   sub->add_flag("--quick", args->quick,
                 "the quick gate that `drumdem run` runs: a 100-disc momentum cloud over 40 t_c (else 300 over 150)");
   sub->add_flag("--full", args->full,
                 "the quick gate, then chi against step, integrator and seed: drum runs as a sweep in --out");
-  sub->add_option("--out", args->out_dir, "--full: the runs' folder (default verify-<scene stem>); a rerun resumes");
+  sub->add_option("--out", args->out_dir, "--full: the runs' folder (default verify-<scene stem>); a rerun resumes")
+      ->check(a_path());
   sub->add_option("--workers", args->workers, "--full: runs at once (default: cores)");
   sub->add_option("--rotations", args->rotations, "--full: rotations of each run (default 20)");
   sub->add_option("--window", args->window, "--full: rotations averaged at the end of each run (default half)");
@@ -70,11 +70,17 @@ void add_verify(CLI::App& app) {
                   "integrator at 4, 2, 1, 1/2 x its step, the other of verlet/gear5 at 2 and 1 x)");
   sub->add_option("--seeds", args->seeds, "--full: fills (seeds from the scene's) at the seed step (default 4)");
   sub->add_option("--seed-step", args->seed_step, "--full: dt/t_c of the seed runs (default 2 x the scene's step)");
-  sub->add_option("--json", args->json_out, "also write the gate's results as JSON to this file");
+  sub->add_option("--json", args->json_out, "also write the gate's results as JSON to this file")->check(a_path());
   sub->callback([args, sub] {
     for (const char* flag : {"--out", "--workers", "--rotations", "--window", "--ladder", "--seeds", "--seed-step"})
       if (!args->full && sub->get_option(flag)->count() > 0)
         reject(flag, sub->get_option(flag)->as<std::string>(), "only with --full (the chi convergence)");
+    // 0 stands for "not given" in these three; given, 0 is no value of theirs
+    const auto given = [&](const char* flag) { return sub->get_option(flag)->count() > 0; };
+    if (given("--workers") && args->workers < 1) reject("--workers", args->workers, "allowed: an integer >= 1");
+    if (given("--window") && !(args->window > 0)) reject("--window", args->window, "allowed: rotations > 0");
+    if (given("--seed-step") && !(args->seed_step > 0))
+      reject("--seed-step", args->seed_step, "allowed: a dt/t_c in (0, 0.2]");
     const drum::Scene scene = drum::load_scene(args->scene_path, args->overrides);
     check_step_before_gate(scene);
     const std::optional<ChiLadder> ladder =

@@ -1,6 +1,7 @@
 // drumdem workprecision: every integrator over its ladder (dt for fixed-step, tolerance for
 // adaptive) on the collision cases and on a many-disc granular gas; a table (CSV, JSON) and a
 // log–log plot of error against CPU time, one line per integrator (docs/integrators.md).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -45,6 +46,9 @@ void run_workprecision(const WorkPrecisionArgs& a) {
   using namespace verification;
   const std::vector<CollisionCase> cases = load_cases(a.cases_path);
   const std::vector<std::string> names = chosen_integrators(a.integrators);
+  for (const std::string& id : a.ids)  // before the folder is made
+    if (std::none_of(cases.begin(), cases.end(), [&](const CollisionCase& k) { return k.id == id; }))
+      reject("--id", id, "no case with this id in " + a.cases_path);
   fs::create_directories(a.out_dir);
   std::ostringstream csv, plot_en, plot_many;
   csv << "scene,integrator,adaptive,control,dt_s,cpu_s,force_evaluations,steps,rejected_steps,err_e_n,err_t_c,"
@@ -61,7 +65,6 @@ void run_workprecision(const WorkPrecisionArgs& a) {
   for (const std::string& id : a.ids) {
     const CollisionCase* c = nullptr;
     for (const CollisionCase& k : cases) c = k.id == id ? &k : c;
-    if (!c) reject("--id", id, "no case with this id in " + a.cases_path);
     for (const std::string& name : names) {
       std::cerr << "workprecision: " << id << " " << name << "\n";
       const ConvergenceResult r = run_ladder(*c, name, spec);
@@ -137,11 +140,11 @@ void run_workprecision(const WorkPrecisionArgs& a) {
 void add_workprecision(CLI::App& app) {
   auto a = std::make_shared<WorkPrecisionArgs>();
   CLI::App* sub = app.add_subcommand("workprecision", "error against CPU time for every integrator");
-  sub->add_option("--cases", a->cases_path, "collision case file");
+  sub->add_option("--cases", a->cases_path, "collision case file")->check(a_path());
   sub->add_option("--id", a->ids, "collision cases to use (default P1 P5 P8; the plot shows the first)");
   sub->add_option("--integrator", a->integrators, "integrators (default: all)");
-  sub->add_option("--discs", a->discs, "discs in the many-disc gas (default 300)");
-  sub->add_option("--out", a->out_dir, "output folder (default workprecision-out)");
+  sub->add_option("--discs", a->discs, "discs in the many-disc gas (default 300)")->check(CLI::Range(2, 1000000));
+  sub->add_option("--out", a->out_dir, "output folder (default workprecision-out)")->check(a_path());
   sub->add_flag("--quick", a->quick, "shorter ladders");
   // An adaptive run stops at every output (ARKODE stop time; odeint reaches each t + dt), so the
   // output interval caps its step: at t_c/200 it cannot take fewer than 200 steps per contact.

@@ -1,6 +1,7 @@
 #include "src/drum/checkpoint.hpp"
 
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -230,6 +231,20 @@ RunCounters get_run(Reader& r, std::uint32_t version) {
   c.next_sample_rotations = r.get<double>();
   c.next_fine_sample_s = r.get<double>();
   c.next_checkpoint_rotations = r.get<double>();
+  // The schedules the rotation loop advances: a negative or NaN one would hold it (a checkpoint
+  // or a sample at every step, for ever), so a checkpoint edited with its checksum mended is
+  // refused here as a damaged one is.
+  struct Schedule {
+    const char* name;
+    double value;
+    bool may_be_infinite;  // a schedule that is off
+  };
+  for (const Schedule& q :
+       {Schedule{"rotations", c.rotations, false}, Schedule{"next sample", c.next_sample_rotations, false},
+        Schedule{"next fine sample", c.next_fine_sample_s, true},
+        Schedule{"next checkpoint", c.next_checkpoint_rotations, true}})
+    if (!(q.value >= 0) || (std::isinf(q.value) && !q.may_be_infinite))
+      r.fail(std::string("its ") + q.name + " at " + std::to_string(q.value) + " is out of range");
   c.next_snapshot = r.get<std::uint64_t>();
   c.settle_speed_m_s = r.get<double>();
   c.settled_fill_height_m = r.get<double>();

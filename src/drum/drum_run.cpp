@@ -146,14 +146,16 @@ RunResult run_drum(const Scene& scene, const RunOptions& opt) {
   if (new_folder && !opt.overwrite) refuse_or_clear_output_folder(opt.out_dir, false);
 
   DrumRun run(scene, opt, resolved);
+  // The checkpoint's state goes in before the folder is touched: one the run refuses (another
+  // integrator or skin than the scene's, a state that does not fit) leaves the folder as it was.
+  const double old_rotations = resumed ? resumed->run.rotations_target : 0;
+  if (resumed) run.resume(*resumed, resume_path);
   if (new_folder && opt.overwrite)  // only now: a scene the run refuses leaves the old results alone
     for (const std::string& f : refuse_or_clear_output_folder(opt.out_dir, true))
       std::cerr << "drumdem run: --overwrite: removed " << f << "\n";
   const bool summary_removed = extends && remove_shorter_runs_summary(opt);
   announce(run);
   if (resumed) {
-    const double old_rotations = resumed->run.rotations_target;
-    run.resume(*resumed, resume_path);
     if (extends) extend(run, old_rotations, summary_removed);
     report_resume(run, resume_path);
   } else {

@@ -28,6 +28,13 @@ void finite_positive(const std::string& key, double v, const std::string& unit) 
 void finite_non_negative(const std::string& key, double v, const std::string& unit) {
   if (!(v >= 0) || !std::isfinite(v)) reject(key, v, "must be a finite number >= 0 [" + unit + "]");
 }
+// A finite interval of at least `floor` (or 0 where zero_allowed: off).
+void at_least_or_zero(const std::string& key, double v, double floor, const std::string& unit, bool zero_allowed) {
+  if ((zero_allowed && v == 0) || (v >= floor && std::isfinite(v))) return;
+  reject(key, v,
+         "must be a finite number >= " + number_text(floor) + (zero_allowed ? " (or 0: off)" : "") + " [" + unit + "]");
+}
+constexpr double kMinIntervalRotations = 1e-6, kMinFineSampleS = 1e-9;
 void open_interval(const std::string& key, double v, double lo, double hi) {
   if (!(v > lo && v < hi)) reject(key, v, "must lie in (" + number_text(lo) + ", " + number_text(hi) + ")");
 }
@@ -44,8 +51,21 @@ void known_material(const Scene& s, const std::string& key, const std::string& n
     reject(key, quoted(name), "must name one of the [[materials]]: " + join(names));
 }
 
-void valid_name(const std::string& key, const std::string& name, std::vector<std::string>& seen) {
+// Names go into logs, plots' labels and (a species') the column names of timeseries.csv: one line
+// of text, and for a column no comma or double quote (the CSV has no quoting).
+void plain_name(const std::string& key, const std::string& name, const std::string& also_refused) {
+  for (unsigned char c : name)
+    if (c < 0x20 || c == 0x7f || also_refused.find(static_cast<char>(c)) != std::string::npos)
+      reject(key, quoted(name),
+             "must be a name without control characters (line breaks, tabs)" +
+                 (also_refused.empty() ? std::string()
+                                       : ", commas or double quotes (it names columns of timeseries.csv)"));
+}
+
+void valid_name(const std::string& key, const std::string& name, std::vector<std::string>& seen,
+                const std::string& also_refused = "") {
   if (name.empty()) reject(key, quoted(name), "must be a non-empty name");
+  plain_name(key, name, also_refused);
   if (std::find(seen.begin(), seen.end(), name) != seen.end())
     reject(key, quoted(name), "must be unique; an earlier entry has the same name");
   seen.push_back(name);
@@ -103,7 +123,7 @@ void validate_species(const Scene& s) {
   for (std::size_t i = 0; i < s.species.size(); ++i) {
     const SpeciesSpec& sp = s.species[i];
     const std::string p = "species[" + std::to_string(i) + "].";
-    valid_name(p + "name", sp.name, seen);
+    valid_name(p + "name", sp.name, seen, ",\"");
     finite_positive(p + "radius_m", sp.radius_m, "m");
     finite_positive(p + "density_kg_m3", sp.density_kg_m3, "kg/m^3");
     known_material(s, p + "material", sp.material);
@@ -166,15 +186,20 @@ void validate_integrator(const Scene& s) {
 void validate_output(const Scene& s) {
   const OutputSpec& o = s.output;
   finite_positive("output.rotations", o.rotations, "rotations");
-  finite_positive("output.sample_every_rotations", o.sample_every_rotations, "rotations");
-  finite_non_negative("output.fine_sample_s", o.fine_sample_s, "s");
+  // Floors far below any step (150 rpm at t_c/100: 3e-6 rotations, 1.3e-6 s a step) that keep
+  // each schedule moving: an interval below the round-off of the count it is added to would
+  // never advance it (a checkpoint written forever, a sample every step).
+  at_least_or_zero("output.sample_every_rotations", o.sample_every_rotations, kMinIntervalRotations, "rotations",
+                   false);
+  at_least_or_zero("output.fine_sample_s", o.fine_sample_s, kMinFineSampleS, "s", true);
   for (std::size_t i = 0; i < o.snapshot_rotations.size(); ++i) {
     const double r = o.snapshot_rotations[i];
     if (!(r >= 0 && r <= o.rotations))
       reject("output.snapshot_rotations[" + std::to_string(i) + "]", r,
              "must lie in [0, output.rotations = " + number_text(o.rotations) + "]");
   }
-  finite_non_negative("output.checkpoint_every_rotations", o.checkpoint_every_rotations, "rotations");  // 0: off
+  at_least_or_zero("output.checkpoint_every_rotations", o.checkpoint_every_rotations, kMinIntervalRotations,
+                   "rotations", true);
   if (!(o.summary_last_rotations > 0 && o.summary_last_rotations <= o.rotations))
     reject("output.summary_last_rotations", o.summary_last_rotations,
            "must lie in (0, output.rotations = " + number_text(o.rotations) + "]");
@@ -184,6 +209,7 @@ void validate_output(const Scene& s) {
 
 void validate(const Scene& s) {
   if (s.name.empty()) reject("name", quoted(s.name), "must be a non-empty name");
+  plain_name("name", s.name, "");
   validate_materials(s);
   validate_drum(s);
   validate_species(s);
