@@ -80,6 +80,8 @@ TEST(CliErrors, MissingKey) {
   std::ofstream(path) << text;
   expect_rejected(path, "rho_i", "missing");
 }
+// JSON leaves a repeated key to the reader; the case file's reader refuses it (the last one won).
+TEST(CliErrors, KeyGivenTwice) { expect_rejected(mutated_cases("r_i", "0.001, \"r_i\": 0.002"), "\"r_i\"", "twice"); }
 TEST(CliErrors, UnreadableFile) { expect_rejected("/nonexistent/cases.json", "--cases", "/nonexistent/cases.json"); }
 TEST(CliErrors, NotJson) {
   const std::string path = ::testing::TempDir() + "not_json.json";

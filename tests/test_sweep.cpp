@@ -268,6 +268,7 @@ TEST(Sweep, BadPlansExitTwoNamingTheKeyAndRunNothing) {
       {base + "[axes]\n\"fill.seed\" = [[1, 2]]\n", "axes.\"fill.seed\"[0]", "not a scalar"},
       {base + "[axes]\n\"fill.seed\" = 3\n", "axes.\"fill.seed\"", "must be an array"},
       {"base = \"no_such_scene.toml\"\n", "base", "no such file"},
+      {"base = \"" + std::string(DRUMDEM_SCENES) + "\"\n", "base", "is a folder, not a scene file"},
       {base + "[set]\n\"drum.rotation_rmp\" = 100\n", "drum.rotation_rmp", "unknown key"},
       {base + "[axes]\n\"species[0].density_kg_m3\" = [1000.0, -5.0]\n", "species[0].density_kg_m3", "-5"},
       {base + "order = [\"fill.seed\"]\n[axes]\n\"fill.seed\" = [1]\n\"drum.rotation_rpm\" = [100]\n", "order",

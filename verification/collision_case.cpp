@@ -200,10 +200,17 @@ CollisionCase parse_case(const json& j, std::size_t index) {
 std::vector<CollisionCase> parse_cases(const std::string& text, const std::string& origin) {
   json doc;
   try {
-    doc = json::parse(text, [&](int depth, json::parse_event_t, json&) {
+    std::vector<std::set<std::string>> keys;  // of each object open, innermost last
+    doc = json::parse(text, [&](int depth, json::parse_event_t event, json& parsed) {
       if (depth > kMaxDepth)
         reject(origin, "(nested " + std::to_string(depth) + " deep)",
                "a case file must nest at most " + std::to_string(kMaxDepth) + " levels deep");
+      if (event == json::parse_event_t::object_start) keys.emplace_back();
+      if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+      // JSON leaves a repeated key to the reader (RFC 8259 4); nlohmann keeps the last silently
+      if (event == json::parse_event_t::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second)
+        reject(origin, "\"" + parsed.get<std::string>() + "\"",
+               "a key given twice in one object; allowed: each key once");
       return true;
     });
   } catch (const json::exception& e) {  // parse_error, and out_of_range for a number beyond a double (1e505)

@@ -118,9 +118,11 @@ std::string base_file(const toml::node& n, const std::string& key, const std::st
   if (!n.is_string() || n.as_string()->get().empty())
     reject(key, toml_text(n), "must be a scene file name in quotes, relative to the plan" + location(n, path));
   const fs::path base = fs::absolute(fs::path(path).parent_path() / n.as_string()->get()).lexically_normal();
-  if (!fs::is_regular_file(base))
+  std::error_code ec;
+  if (!fs::is_regular_file(base, ec))
     reject(key, toml_text(n),
-           "no such file (" + base.string() +
+           std::string(fs::is_directory(base, ec) ? "is a folder, not a scene file" : "no such file") + " (" +
+               base.string() +
                "); allowed: a scene file relative to the plan, or no base for the built-in S-type scene" +
                location(n, path));
   return base.string();
