@@ -152,7 +152,8 @@ void validate_fill_fits(const Scene& s) {
     const double r = s.species[i].radius_m;
     if (2 * r >= radius)
       reject("species[" + std::to_string(i) + "].radius_m", r,
-             "the disc diameter must be smaller than the drum radius D/2 = " + number_text(radius) + " m");
+             "the disc diameter must be smaller than the drum radius D/2 = " + number_text(radius) +
+                 " m (drum.diameter_m = " + number_text(s.drum.diameter_m) + ")");
     largest = std::max(largest, r);
   }
   if (height < 2 * largest)
