@@ -289,6 +289,14 @@ TEST(Reference2d, ANegligibleDampingIsTheUndampedContact) {
     EXPECT_EQ(r.e_n, undamped.e_n) << a_s;
     EXPECT_EQ(r.e_t, undamped.e_t) << a_s;
   }
+  // Across the limit (b ~ 1e-20 at A ~ 1e-24 s here) the rebound moves smoothly: no failure and
+  // no gain, within the solver's tolerance of the undamped one.
+  for (const double a_s : {1e-26, 1e-25, 1e-24, 3e-24, 1e-23, 1e-22, 1e-20, 1e-18}) {
+    c.dissipation_a_s = a_s;
+    const Reference2dResult r = solve_reference_collision_2d(reference_2d_inputs(c));
+    EXPECT_LE(r.e_n, undamped.e_n + 1e-12) << a_s;
+    EXPECT_GE(r.e_n, undamped.e_n - 1e-11) << a_s;
+  }
   c.dissipation_a_s = 1e-12;  // b ~ 1e-7: 1 - e_n moves by about that
   const Reference2dResult damped = solve_reference_collision_2d(reference_2d_inputs(c));
   EXPECT_LT(damped.e_n, undamped.e_n - 1e-9);

@@ -98,6 +98,16 @@ TEST(VerifyFull, EveryVerdictFollowsFromTheRunsSummaries) {
   const auto again = run_drumdem(quick_form(out, kLadder), out + "/log2");
   EXPECT_NE(again.output.find("ran 0, skipped 7"), std::string::npos) << again.output;
   EXPECT_EQ(nlohmann::json::parse(slurp(out + "/verify.json"))["chi_convergence"]["table"], table);
+
+  // Another ladder in the same folder is refused before anything is written: the plan and the
+  // scenes there still say what the folder's runs were (the sweep would refuse its points anyway).
+  const std::string plan = slurp(out + "/chi-convergence-plan.toml"), report = slurp(out + "/verify.json");
+  const auto other =
+      run_drumdem(quick_form(out, {"--ladder", "verlet=0.04,0.02", "--ladder", "gear5=0.02"}), out + "/log3");
+  EXPECT_EQ(other.status, 2) << other.output;
+  EXPECT_NE(other.output.find("holds a chi ladder of other runs"), std::string::npos) << other.output;
+  EXPECT_EQ(slurp(out + "/chi-convergence-plan.toml"), plan);
+  EXPECT_EQ(slurp(out + "/verify.json"), report);
 }
 
 TEST(VerifyFull, AStepAtWhichTheDrumBlowsUpFailsTheLadder) {

@@ -30,8 +30,9 @@ std::string shown(const json& v) {
   return text.size() <= 80 ? text : text.substr(0, 77) + "...";
 }
 
-// A case file nests three deep; the limit refuses a document that would take the serialiser (and
-// the recursion of its error messages) thousands of levels deep.
+// A case file nests four deep (its object, "cases", a case, "inputs"); the limit refuses a
+// document that would take the serialiser (and the recursion of its error messages) thousands of
+// levels deep.
 constexpr int kMaxDepth = 32;
 
 struct Reader {

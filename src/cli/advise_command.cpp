@@ -71,7 +71,8 @@ void add_advise(CLI::App& app) {
   sub->add_flag("--flow", args->flow,
                 "time from the bench's prepared state (established flow; prepared and cached on first use, which "
                 "takes as long as the scene's settling, spin-up and one rotation) instead of the initial fill");
-  sub->add_option("--cache", args->cache_dir, "bench cache folder for --flow (default as drumdem bench)");
+  sub->add_option("--cache", args->cache_dir, "bench cache folder for --flow (default as drumdem bench)")
+      ->check(a_path());
   sub->add_option("--json", args->json_out, "also write the advice as JSON to this file")->check(a_path());
   sub->callback([args] {
     using namespace verification;

@@ -31,7 +31,8 @@ void add_bench(CLI::App& app) {
   sub->add_option("--repeats", a->options.repeats, "repeats; the median is reported (default 3)")
       ->check(CLI::Range(1, 1000));
   sub->add_option("--cache", a->options.cache_dir,
-                  "folder of prepared states (default $XDG_CACHE_HOME/drumdem, else ~/.cache/drumdem)");
+                  "folder of prepared states (default $XDG_CACHE_HOME/drumdem, else ~/.cache/drumdem)")
+      ->check(a_path());
   sub->add_flag("--json", a->json, "print one JSON object instead of the table");
   sub->add_option("--integrator", a->integrator, "time integrator (same as --set integrator=NAME)");
   sub->callback([a] {

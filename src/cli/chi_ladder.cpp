@@ -5,6 +5,8 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -69,22 +71,37 @@ std::vector<std::string> run_overrides(const PlannedRun& p, const ChiLadder& l) 
 }
 
 // Writes OUT/scenes/<stem>.toml per run and OUT/chi-convergence-plan.toml, a plan whose one axis
-// is base over those files (in the order of `runs`); returns the plan's path.
+// is base over those files (in the order of `runs`); returns the plan's path. An --out that holds
+// another ladder (its plan or one of its scenes other than these) is refused before anything is
+// written: rewritten, they would no longer say what its runs were, and the sweep would refuse the
+// folder's points anyway.
 std::string write_plan(const drum::Scene& scene, const std::vector<PlannedRun>& runs, const ChiLadder& l) {
   const fs::path scenes = fs::path(l.out_dir) / "scenes";
-  fs::create_directories(scenes);
+  const fs::path path = fs::path(l.out_dir) / "chi-convergence-plan.toml";
   std::ostringstream plan;
   plan << "# drumdem verify --full: chi against step, integrator and seed (docs/verification.md)\n"
        << "name = \"chi-convergence\"\nverify = false\n\n[axes]\nbase = [\n";
+  std::vector<std::pair<fs::path, std::string>> files;
   for (const PlannedRun& p : runs) {
-    const drum::Scene s = drum::apply_overrides(scene, run_overrides(p, l));
-    output::write_text_atomically((scenes / (p.stem + ".toml")).string(), drum::to_toml(s));
+    files.emplace_back(scenes / (p.stem + ".toml"), drum::to_toml(drum::apply_overrides(scene, run_overrides(p, l))));
     plan << "  \"scenes/" << p.stem << ".toml\",\n";
   }
   plan << "]\n";
-  const std::string path = (fs::path(l.out_dir) / "chi-convergence-plan.toml").string();
-  output::write_text_atomically(path, plan.str());
-  return path;
+  files.emplace_back(path, plan.str());
+  for (const auto& [file, text] : files) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in.is_open()) continue;
+    const std::string there{std::istreambuf_iterator<char>(in), {}};
+    // a scene written by another build compares resolved (keys added since take their defaults)
+    if (there != text && (file == path || !sweep::same_scene(there, text)))
+      reject("--out", l.out_dir,
+             "holds a chi ladder of other runs (" + file.string() +
+                 " differs from this ladder's); allowed: the same scene and ladder flags (a rerun resumes its "
+                 "runs), or a new --out (nothing was run or written)");
+  }
+  fs::create_directories(scenes);
+  for (const auto& [file, text] : files) output::write_text_atomically(file.string(), text);
+  return path.string();
 }
 
 std::optional<double> number_or_empty(const nlohmann::json& j) {

@@ -72,7 +72,8 @@ void add_collide(CLI::App& app) {
   sub->add_option("--json", args->json_out, "also write the results as one JSON object to this file")->check(a_path());
   sub->add_option("--write-reference", args->write_reference,
                   "write the case file again with every case's outputs set to drumdem's 2-D reference solution "
-                  "(no simulation)");
+                  "(no simulation)")
+      ->check(a_path());
   sub->add_flag("--convergence", args->convergence,
                 "run a dt ladder (tolerance ladder for adaptive integrators) and fit the observed order");
   sub->callback([args, dt] {

@@ -53,7 +53,9 @@ void add_restate(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "restate-errors",
       "state a finished run's summary.json error bars again by this build's estimator, from its timeseries.csv");
-  sub->add_option("dirs", a->dirs, "finished run folders (summary.json and timeseries.csv)")->required();
+  sub->add_option("dirs", a->dirs, "finished run folders (summary.json and timeseries.csv)")
+      ->check(a_path())
+      ->required();
   sub->add_flag("--write", a->write, "rewrite summary.json where an error changes (else only print)");
   sub->callback([a] { run_restate(*a); });
 }

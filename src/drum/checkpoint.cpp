@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "src/drum/scene_io.hpp"
+#include "src/drum/scene_text.hpp"
 #include "src/drum/scene_writer.hpp"
 #include "src/error.hpp"
 #include "src/input_file.hpp"
@@ -244,7 +245,7 @@ RunCounters get_run(Reader& r, std::uint32_t version) {
         Schedule{"next fine sample", c.next_fine_sample_s, true},
         Schedule{"next checkpoint", c.next_checkpoint_rotations, true}})
     if (!(q.value >= 0) || (std::isinf(q.value) && !q.may_be_infinite))
-      r.fail(std::string("its ") + q.name + " at " + std::to_string(q.value) + " is out of range");
+      r.fail(std::string("its ") + q.name + " at " + scene_text::number_text(q.value) + " is out of range");
   c.next_snapshot = r.get<std::uint64_t>();
   c.settle_speed_m_s = r.get<double>();
   c.settled_fill_height_m = r.get<double>();
