@@ -122,13 +122,6 @@ EndFrame end_frame(const CollisionCase& c, const System& sys, double t_end) {
   return f;
 }
 
-// A number as a message shows it (std::to_string's %f prints 1e-11 as 0.000000).
-std::string shortest(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", x);
-  return text;
-}
-
 }  // namespace
 
 CollisionOutcome simulate_collision(const CollisionCase& c, const CollisionOptions& opt) {
@@ -148,7 +141,7 @@ CollisionOutcome simulate_collision(const CollisionCase& c, const CollisionOptio
            "none (a value beyond a double's range on the way)");
   const double dt = opt.dt_s ? *opt.dt_s : t_hertz / opt.steps_per_tc;
   if (opt.dt_s && !(t_hertz / dt <= kMaxStepsPerTc))
-    reject("--dt", dt, "must be at least t_c / 1e7 = " + shortest(t_hertz / kMaxStepsPerTc) + " s for case " + c.id);
+    reject("--dt", dt, "must be at least t_c / 1e7 = " + significant(t_hertz / kMaxStepsPerTc) + " s for case " + c.id);
   const double v_n0 = c.impact_speed_m_s * std::cos(c.impact_angle_deg * std::numbers::pi / 180.0);
 
   const double t0 = -opt.flight_steps * dt;

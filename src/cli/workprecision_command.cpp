@@ -46,9 +46,12 @@ void run_workprecision(const WorkPrecisionArgs& a) {
   using namespace verification;
   const std::vector<CollisionCase> cases = load_cases(a.cases_path);
   const std::vector<std::string> names = chosen_integrators(a.integrators);
-  for (const std::string& id : a.ids)  // before the folder is made
-    if (std::none_of(cases.begin(), cases.end(), [&](const CollisionCase& k) { return k.id == id; }))
-      reject("--id", id, "no case with this id in " + a.cases_path);
+  std::vector<const CollisionCase*> chosen;  // in --id order, each found before the folder is made
+  for (const std::string& id : a.ids) {
+    const auto it = std::find_if(cases.begin(), cases.end(), [&](const CollisionCase& k) { return k.id == id; });
+    if (it == cases.end()) reject("--id", id, "no case with this id in " + a.cases_path);
+    chosen.push_back(&*it);
+  }
   fs::create_directories(a.out_dir);
   std::ostringstream csv, plot_en, plot_many;
   csv << "scene,integrator,adaptive,control,dt_s,cpu_s,force_evaluations,steps,rejected_steps,err_e_n,err_t_c,"
@@ -62,9 +65,8 @@ void run_workprecision(const WorkPrecisionArgs& a) {
     spec.steps_per_tc = {25, 50, 100, 200, 400};
     spec.rel_tols = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7};
   }
-  for (const std::string& id : a.ids) {
-    const CollisionCase* c = nullptr;
-    for (const CollisionCase& k : cases) c = k.id == id ? &k : c;
+  for (const CollisionCase* c : chosen) {
+    const std::string& id = c->id;
     for (const std::string& name : names) {
       std::cerr << "workprecision: " << id << " " << name << "\n";
       const ConvergenceResult r = run_ladder(*c, name, spec);

@@ -82,11 +82,7 @@ RotationLoop rotate(DrumRun& run, SampleRecorder& record) {
       progress->update(std::min(rot, total), run.sys.time(), secs > 0 ? static_cast<double>(loop.steps) / secs : 0);
     }
     if (rot >= rc.next_checkpoint_rotations - 1e-12 && rot < total) {
-      rc.next_checkpoint_rotations += every;
-      if (!(every > 0))
-        rc.next_checkpoint_rotations = INFINITY;
-      else if (rc.next_checkpoint_rotations <= rot + 1e-12)  // more than one interval behind: the next on the grid
-        rc.next_checkpoint_rotations = every * (std::floor((rot + 1e-12) / every) + 1);
+      while (rc.next_checkpoint_rotations <= rot + 1e-12) rc.next_checkpoint_rotations += every;
       run.save_checkpoint(RunPhase::rotating);
     }
     if (opt.stop_after_steps && loop.steps >= opt.stop_after_steps && rot < total) {

@@ -211,9 +211,8 @@ void run_sweep(const SweepOptions& o) {
     reject("--point", *o.point, "allowed: a point index from 0 to " + std::to_string(n - 1) + " (see --list)");
   std::vector<std::string> scenes = check_points(plan, out_dir);
 
-  const std::vector<std::string> foreign = foreign_point_folders(plan, out_dir);
-
   if (o.list) return list_points(plan, out_dir);
+  const std::vector<std::string> foreign = foreign_point_folders(plan, out_dir);
   if (o.status) {
     say_if_no_folder(out_dir);
     print_status(plan, out_dir, scenes, std::cout);
