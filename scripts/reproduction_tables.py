@@ -17,7 +17,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 PAGE = ROOT / "docs" / "reproduction.md"
 # Blocks whose output is plain text, set in the page as a ```text fence around it.
-FENCED = {"bed ceiling D-type", "bed ceiling S-type"}
+FENCED = {"bed ceiling D-type", "bed ceiling S-type", "bed ceiling D-type literal"}
 BLOCKS = {  # marker name: the command whose stdout the block is
     "phase-diagram table": ["scripts/phase_diagram.py", "results/phase_diagram", "--single-seed-sd", "0.024",
                             "--seeds", "1", "--tables-only"],
@@ -52,6 +52,9 @@ BLOCKS = {  # marker name: the command whose stdout the block is
     "bed ceiling S-type": ["scripts/segregation_ceiling.py",
                            "results/four_systems_500/points/0-base=s_type_seed=1/checkpoint.bin.xz",
                            "--study", "22.06,15.12"],
+    "bed ceiling D-type literal": ["scripts/segregation_ceiling.py",
+                                   "results/literal_500/points/1-seed=1_base=d_type/checkpoint.bin.xz",
+                                   "--study", "31.89,11.24"],
 }
 
 
