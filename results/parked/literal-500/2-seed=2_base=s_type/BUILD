@@ -1,0 +1,1 @@
+9afa2deb0c2c
