@@ -16,8 +16,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 PAGE = ROOT / "docs" / "reproduction.md"
-# Blocks whose output is plain text, set in the page as a ```text fence around it.
-FENCED = {"bed ceiling D-type", "bed ceiling S-type", "bed ceiling D-type literal"}
+# Scripts whose output is plain text (not Markdown), set in the page as a ```text fence around it.
+PLAIN_TEXT = {"scripts/segregation_ceiling.py"}
 BLOCKS = {  # marker name: the command whose stdout the block is
     "phase-diagram table": ["scripts/phase_diagram.py", "results/phase_diagram", "--single-seed-sd", "0.024",
                             "--seeds", "1", "--tables-only"],
@@ -78,7 +78,7 @@ def main():
         if run.returncode != 0:
             sys.exit(f"{' '.join(command)} failed (exit {run.returncode}):\n{run.stderr}")
         want = run.stdout.strip() + "\n"
-        if name in FENCED:
+        if command[0] in PLAIN_TEXT:
             want = "```text\n" + want + "```\n"
         a, b = block_span(text, name)
         if text[a:b] != want:
